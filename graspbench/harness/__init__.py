@@ -1,0 +1,1 @@
+"""graspbench.harness (under construction)."""

@@ -1,0 +1,1 @@
+"""graspbench.objects (under construction)."""

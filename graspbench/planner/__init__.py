@@ -1,0 +1,1 @@
+"""graspbench.planner (under construction)."""

@@ -1,0 +1,1 @@
+"""graspbench.robots (under construction)."""

@@ -1,0 +1,265 @@
+"""The front door to every force-closure check: registry, ``available_methods``, ``evaluate``.
+
+Each check is one module in this folder (installed as ``graspbench.methods``) that defines a
+module-level ``SPEC = MethodSpec(...)``. A module is registered only if it imports; the reason a
+module could not be imported is kept in :data:`unavailable`. The rest of graspbench (harness,
+planner, CLI) reaches a check only by its name through :func:`evaluate`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from graspbench.contacts import ContactBatch, ContactSet
+from graspbench.exceptions import (
+    ContactSetError,
+    GraspbenchError,
+    MethodNotFound,
+    OptionError,
+    SolverError,
+)
+from graspbench.quality import Quality
+
+FAMILIES = ("exact", "polyhedral", "approximate")
+
+
+@dataclass(frozen=True)
+class BatchQuality:
+    """Answers of one check on a batch of contact sets.
+
+    Attributes
+    ----------
+    force_closure : (b,) verdicts.
+    margin : (b,) signed margins.
+    status : one status per contact set.
+    solve_time : wall time of the whole batch [s].
+    """
+
+    method: str
+    options: dict[str, Any]
+    force_closure: NDArray[np.bool_]
+    margin: NDArray[np.float64]
+    status: tuple[str, ...]
+    solve_time: float
+
+    def __len__(self) -> int:
+        return int(self.margin.shape[0])
+
+
+@dataclass(frozen=True)
+class MethodSpec:
+    """What a check module registers.
+
+    Attributes
+    ----------
+    name : registered name, used in ``evaluate(cs, method=name)``.
+    family : ``"exact"``, ``"polyhedral"`` or ``"approximate"``.
+    cones : the friction-cone model (``"quadratic"``, ``"polyhedral"``, ``"ellipsoid"``).
+    margin : what the signed margin means, one line.
+    reference : the paper the check implements.
+    run : ``run(cs, **options) -> Quality``; ``method``, ``options``, ``solve_time`` and
+        ``contacts`` are filled in by :func:`evaluate`.
+    options : accepted options and their defaults.
+    check_options : optional validation of option values (raises :class:`OptionError`).
+    batch : optional vectorised ``batch(ContactBatch, **options) -> (fc, margin, statuses)``.
+    """
+
+    name: str
+    family: str
+    cones: str
+    margin: str
+    reference: str
+    run: Callable[..., Quality]
+    options: Mapping[str, Any] = field(default_factory=dict)
+    check_options: Callable[[dict[str, Any]], None] | None = None
+    batch: Callable[..., tuple[NDArray[np.bool_], NDArray[np.float64], Sequence[str]]] | None = None
+
+    def __post_init__(self) -> None:
+        if self.family not in FAMILIES:
+            raise ValueError(f"{self.name}: family {self.family!r} not in {FAMILIES}")
+
+
+_registry: dict[str, MethodSpec] = {}
+#: module name -> why it could not be imported (missing optional dependency, ...)
+unavailable: dict[str, str] = {}
+
+
+def _discover() -> None:
+    for info in sorted(pkgutil.iter_modules(__path__), key=lambda i: i.name):
+        if info.name.startswith("_"):
+            continue
+        try:
+            module = importlib.import_module(f"{__name__}.{info.name}")
+        except ImportError as error:
+            unavailable[info.name] = f"{type(error).__name__}: {error}"
+            continue
+        spec = getattr(module, "SPEC", None)
+        if isinstance(spec, MethodSpec):
+            register(spec)
+
+
+def register(spec: MethodSpec) -> None:
+    """Register a check (outside plug-ins may call this too); a name is registered once."""
+    if spec.name in _registry and _registry[spec.name] is not spec:
+        raise ValueError(f"method {spec.name!r} is already registered")
+    _registry[spec.name] = spec
+
+
+def available_methods() -> list[str]:
+    """Names of the installed checks, sorted."""
+    return sorted(_registry)
+
+
+def get_spec(method: str) -> MethodSpec:
+    """The :class:`MethodSpec` of an installed check; :class:`MethodNotFound` otherwise."""
+    try:
+        return _registry[method]
+    except (KeyError, TypeError):
+        extra = ""
+        if unavailable:
+            extra = "; not importable here: " + ", ".join(
+                f"{k} ({v})" for k, v in sorted(unavailable.items())
+            )
+        raise MethodNotFound(
+            f"unknown method {method!r}; installed methods: {available_methods()}{extra}"
+        ) from None
+
+
+def resolve_options(method: str, options: Mapping[str, Any]) -> dict[str, Any]:
+    """Defaults merged with ``options``; unknown names raise :class:`OptionError`."""
+    spec = get_spec(method)
+    unknown = sorted(set(options) - set(spec.options))
+    if unknown:
+        raise OptionError(
+            f"method {method!r} has no option(s) {unknown}; accepted options: "
+            + ", ".join(f"{k}={v!r}" for k, v in spec.options.items())
+        )
+    merged = {**spec.options, **options}
+    if spec.check_options is not None:
+        spec.check_options(merged)
+    return merged
+
+
+def _check_contacts(contacts: Any) -> ContactSet:
+    if not isinstance(contacts, ContactSet):
+        raise ContactSetError(
+            f"contacts: expected a graspbench.ContactSet, got {type(contacts).__name__}"
+        )
+    return contacts
+
+
+def evaluate(contacts: ContactSet, method: str, **options: Any) -> Quality:
+    """Run the force-closure check ``method`` on a contact set.
+
+    Parameters
+    ----------
+    contacts : the grasp.
+    method : a name from :func:`available_methods`.
+    **options : the check's options (see ``graspbench methods``).
+
+    Returns
+    -------
+    Quality, with ``solve_time`` [s] measured with perf_counter_ns around the check alone.
+
+    Raises
+    ------
+    MethodNotFound, OptionError, ContactSetError
+        For a bad name, option or input.
+    SolverError
+        When a library raised unexpectedly (the original is the ``__cause__``).
+    """
+    cs = _check_contacts(contacts)
+    spec = get_spec(method)
+    opts = resolve_options(method, options)
+    start = time.perf_counter_ns()
+    try:
+        q = spec.run(cs, **opts)
+    except GraspbenchError:
+        raise
+    except Exception as error:  # a library failed: translate, keep the cause
+        raise SolverError(f"method {method!r} failed: {type(error).__name__}: {error}") from error
+    elapsed = (time.perf_counter_ns() - start) * 1e-9
+    return replace(q, method=method, options=opts, solve_time=elapsed, contacts=cs)
+
+
+def evaluate_batch(
+    contacts: ContactBatch | Iterable[ContactSet], method: str, **options: Any
+) -> BatchQuality:
+    """Run a check on many contact sets; vectorised where the method has a batch form.
+
+    A :class:`ContactBatch` (same m and model throughout) uses the method's batch form when it
+    has one; any other sequence is evaluated one set at a time.
+    """
+    spec = get_spec(method)
+    opts = resolve_options(method, options)
+    sets: ContactBatch | list[ContactSet]
+    if isinstance(contacts, ContactBatch):
+        sets = contacts
+    else:
+        sets = [_check_contacts(c) for c in contacts]
+    start = time.perf_counter_ns()
+    if spec.batch is not None and isinstance(sets, ContactBatch):
+        try:
+            fc, margin, status = spec.batch(sets, **opts)
+        except GraspbenchError:
+            raise
+        except Exception as error:
+            raise SolverError(
+                f"method {method!r} (batch) failed: {type(error).__name__}: {error}"
+            ) from error
+        statuses = tuple(status)
+    else:
+        results = [evaluate(cs, method, **opts) for cs in sets]
+        fc = np.array([q.force_closure for q in results], dtype=bool)
+        margin = np.array([q.margin for q in results], dtype=float)
+        statuses = tuple(q.status for q in results)
+    elapsed = (time.perf_counter_ns() - start) * 1e-9
+    return BatchQuality(
+        method=method,
+        options=opts,
+        force_closure=np.asarray(fc, dtype=bool),
+        margin=np.asarray(margin, dtype=float),
+        status=statuses,
+        solve_time=elapsed,
+    )
+
+
+def describe_methods() -> list[dict[str, str]]:
+    """One row per installed check: name, family, cones, margin meaning, reference, options."""
+    return [
+        {
+            "name": s.name,
+            "family": s.family,
+            "cones": s.cones,
+            "margin": s.margin,
+            "reference": s.reference,
+            "options": ", ".join(f"{k}={v!r}" for k, v in s.options.items()),
+            "batch": "yes" if s.batch is not None else "no",
+        }
+        for s in (_registry[n] for n in available_methods())
+    ]
+
+
+_discover()
+
+__all__ = [
+    "FAMILIES",
+    "BatchQuality",
+    "MethodSpec",
+    "available_methods",
+    "describe_methods",
+    "evaluate",
+    "evaluate_batch",
+    "get_spec",
+    "register",
+    "resolve_options",
+    "unavailable",
+]

@@ -1,0 +1,38 @@
+"""Helpers shared by the check modules (not a check itself: the leading underscore)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from graspbench.exceptions import OptionError
+
+
+def check_int(options: dict[str, Any], name: str, minimum: int) -> None:
+    """Raise :class:`OptionError` unless ``options[name]`` is an integer >= ``minimum``."""
+    value = options[name]
+    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+        raise OptionError(f"{name}: {value!r} must be an integer >= {minimum}")
+
+
+def check_float(
+    options: dict[str, Any],
+    name: str,
+    *,
+    minimum: float | None = None,
+    strict: bool = False,
+    allow_none: bool = False,
+) -> None:
+    """Raise :class:`OptionError` unless ``options[name]`` is a number in range."""
+    value = options[name]
+    if value is None and allow_none:
+        return
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise OptionError(f"{name}: {value!r} must be a number")
+    if minimum is not None and (value <= minimum if strict else value < minimum):
+        raise OptionError(f"{name}: {value!r} must be {'>' if strict else '>='} {minimum}")
+
+
+def check_choice(options: dict[str, Any], name: str, choices: tuple[Any, ...]) -> None:
+    """Raise :class:`OptionError` unless ``options[name]`` is one of ``choices``."""
+    if options[name] not in choices:
+        raise OptionError(f"{name}: {options[name]!r} is not one of {list(choices)}")
