@@ -1,0 +1,207 @@
+"""Helpers shared by the hull checks (``l1_hull``, ``linf_hull``): qhull facets, distances.
+
+Not a check itself (the leading underscore keeps it out of the registry).
+
+The signed epsilon of a convex polytope ``P`` given by points is
+
+- ``min_f (-b_f)`` over the facet planes ``a_f . x + b_f = 0`` (``|a_f| = 1``, outward) when the
+  origin lies strictly inside (the radius of the largest origin-centred ball in ``P``);
+- ``-dist(0, P)`` otherwise, with the distance computed exactly as the minimum-norm point of
+  ``P`` (a small QP, :func:`distance_to_hull`), not as the most violated facet plane (that is only
+  a lower bound of the distance).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import sparse
+from scipy.spatial import ConvexHull, QhullError
+
+from graspbench.contacts import ContactSet
+from graspbench.exceptions import SolverError
+from graspbench.methods._common import check_int
+from graspbench.wrench import (
+    RANK_TOL,
+    grasp_rank,
+    local_cone_points,
+    matrix_rank,
+    stacked_primitive_wrenches,
+)
+
+FloatArray = NDArray[np.float64]
+
+#: qhull options: triangulated output ("Qt", which scipy always adds) and exact pre-merges
+#: ("Qx", scipy's and qhull's default for 5-D and up). Joggling ("QJ") is not used: it would
+#: perturb the facets that the epsilon is read from.
+QHULL_OPTIONS = "Qt Qx"
+
+#: The origin is taken as strictly inside only when its distance from every facet plane exceeds
+#: this fraction of the largest point norm (facets through the origin read +-1e-16, not 0).
+INSIDE_TOL = 1e-10
+
+# qhull error codes that mean "the points do not span a full-dimensional hull"
+_FLAT_CODES = ("QH6154", "QH6214", "QH6235", "QH6013")
+
+
+def check_edges(options: dict[str, Any]) -> None:
+    """Option check shared by the polyhedral checks: ``edges`` an integer >= 3."""
+    check_int(options, "edges", 3)
+
+
+def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """``np.cross`` over the last axis, with broadcasting, without its per-call overhead."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def _uniform_point_contacts(cs: ContactSet) -> bool:
+    """True for point contacts that all have friction: the vectorised fast paths apply."""
+    return cs.model == "point" and bool(np.all(cs.friction > 0.0))
+
+
+def primitive_points(cs: ContactSet, edges: int) -> FloatArray:
+    """All primitive wrenches (N, 6), rows as :func:`graspbench.wrench.stacked_primitive_wrenches`.
+
+    Point contacts with friction are computed in one vectorised pass (the hot path of the
+    checks); any other contact set goes through ``stacked_primitive_wrenches`` itself.
+    """
+    if not _uniform_point_contacts(cs):
+        return stacked_primitive_wrenches(cs, edges)[0]
+    ring = local_cone_points(1.0, 0.0, edges, False)  # (k, 4): (1, cos th, sin th, 0)
+    frames = cs.frames  # (m, 3, 3): columns t1, t2, n
+    mu = cs.friction[:, None, None]
+    forces = frames[:, None, :, 2] + mu * (
+        ring[None, :, 1:2] * frames[:, None, :, 0] + ring[None, :, 2:3] * frames[:, None, :, 1]
+    )  # (m, k, 3)
+    torques = cs.torque_scale * _cross(cs.lever_arms[:, None, :], forces)
+    return np.concatenate([forces, torques], axis=2).reshape(-1, 6)
+
+
+def wrench_rank(cs: ContactSet) -> int:
+    """Rank of the grasp matrix G, equal to :func:`graspbench.wrench.grasp_rank`.
+
+    For point contacts with friction G's columns are the frame axes and their torques, built in
+    one pass (the same columns up to order, so the same singular values); otherwise
+    ``grasp_rank`` itself.
+    """
+    if not _uniform_point_contacts(cs):
+        return grasp_rank(cs)
+    axes = np.swapaxes(cs.frames, 1, 2)  # (m, 3 axes, 3)
+    torques = cs.torque_scale * _cross(cs.lever_arms[:, None, :], axes)
+    g = np.concatenate([axes, torques], axis=2).reshape(-1, 6)
+    return matrix_rank(g, RANK_TOL)
+
+
+def affine_rank(points: FloatArray) -> int:
+    """Dimension of the affine hull of ``points`` (N, d); 0 for a single point."""
+    if points.shape[0] < 2:
+        return 0
+    return matrix_rank(points[1:] - points[0])
+
+
+def facet_equations(points: FloatArray) -> FloatArray | None:
+    """Facet planes (F, d + 1) of ``conv(points)`` from qhull, rows ``[a_f, b_f]``.
+
+    ``a_f`` is the outward unit normal and ``a_f . x + b_f <= 0`` inside. Returns None when qhull
+    finds the points flat (not full-dimensional) despite the caller's rank test.
+
+    Raises
+    ------
+    SolverError
+        On any other qhull failure (the QhullError is the ``__cause__``).
+    """
+    try:
+        hull = ConvexHull(points, qhull_options=QHULL_OPTIONS)
+    except QhullError as error:
+        text = str(error)
+        if any(code in text for code in _FLAT_CODES) or "flat" in text:
+            return None
+        raise SolverError(
+            f"qhull failed on {points.shape[0]} points in {points.shape[1]}-D: "
+            f"{text.splitlines()[0] if text else type(error).__name__}"
+        ) from error
+    return np.asarray(hull.equations, dtype=float)
+
+
+def inside_epsilon(equations: FloatArray) -> float:
+    """``min_f (-b_f)``: the distance from the origin to the nearest facet plane (signed)."""
+    return float(-np.max(equations[:, -1]))
+
+
+def inside_tolerance(points: FloatArray) -> float:
+    """Absolute tolerance [wrench units] of the strict-inside test for these points."""
+    return INSIDE_TOL * max(1.0, float(np.max(np.linalg.norm(points, axis=1))))
+
+
+def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
+    """Distance from the origin to ``conv(points)`` and the convex weights of the nearest point.
+
+    Solves the QP ``min |y|^2 / 2  s.t.  y = P^T lam, sum lam = 1, lam >= 0`` with Clarabel, then
+    returns ``|P^T lam|`` for the weights clipped to be non-negative and renormalised, so the
+    reported distance is attained by a point of the hull (an upper bound within solver tolerance
+    of the exact distance, never below it).
+
+    Parameters
+    ----------
+    points : (N, d) the points.
+
+    Returns
+    -------
+    distance : float, in the units of the points.
+    weights : (N,) convex weights of the nearest point.
+
+    Raises
+    ------
+    SolverError
+        If Clarabel does not solve the QP.
+    """
+    import clarabel  # local: only the not-force-closure branch needs it
+
+    n_pts, dim = points.shape
+    if n_pts == 1:
+        return float(np.linalg.norm(points[0])), np.ones(1)
+    nv = n_pts + dim  # x = [lam, y]
+    p = sparse.csc_matrix(
+        (np.ones(dim), (np.arange(n_pts, nv), np.arange(n_pts, nv))), shape=(nv, nv)
+    )
+    q = np.zeros(nv)
+    # rows: y - P^T lam = 0 (dim), sum lam = 1 (1), -lam <= 0 (N)
+    a = np.zeros((dim + 1 + n_pts, nv))
+    a[:dim, :n_pts] = -points.T
+    a[:dim, n_pts:] = np.eye(dim)
+    a[dim, :n_pts] = 1.0
+    a[dim + 1 :, :n_pts] = -np.eye(n_pts)
+    b = np.zeros(dim + 1 + n_pts)
+    b[dim] = 1.0
+    cones = [clarabel.ZeroConeT(dim + 1), clarabel.NonnegativeConeT(n_pts)]
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    settings.tol_gap_abs = 1e-12
+    settings.tol_gap_rel = 1e-10
+    settings.tol_feas = 1e-10
+    solver = clarabel.DefaultSolver(p, q, sparse.csc_matrix(a), b, cones, settings)
+    sol = solver.solve()
+    if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
+        raise SolverError(f"distance QP to the hull of {n_pts} points: Clarabel {sol.status}")
+    lam = np.maximum(np.asarray(sol.x[:n_pts], dtype=float), 0.0)
+    total = float(lam.sum())
+    lam = lam / total if total > 0 else np.full(n_pts, 1.0 / n_pts)
+    return float(np.linalg.norm(points.T @ lam)), lam
+
+
+__all__ = [
+    "INSIDE_TOL",
+    "QHULL_OPTIONS",
+    "affine_rank",
+    "check_edges",
+    "primitive_points",
+    "wrench_rank",
+    "distance_to_hull",
+    "facet_equations",
+    "inside_epsilon",
+    "inside_tolerance",
+]

@@ -1,0 +1,80 @@
+"""Ferrari & Canny L1 grasp wrench space: signed epsilon of the convex hull via qhull.
+
+Ferrari & Canny, *Planning optimal grasps*, ICRA 1992: with polyhedral (inscribed) cones of
+``edges`` generators per contact, the L1 grasp wrench space (total normal force <= 1) is the
+convex hull of all primitive wrenches (:func:`graspbench.wrench.stacked_primitive_wrenches`; soft
+fingers add their torsion poles there, frictionless contacts their normal alone). The grasp is
+force closure iff the origin lies strictly inside; the quality is the radius epsilon of the
+largest origin-centred ball inside the hull. The hull is built by qhull (Barber, Dobkin &
+Huhdanpaa, *The Quickhull algorithm for convex hulls*, 1996) through ``scipy.spatial``.
+
+Margin (signed, wrench units of one newton of total normal force):
+
+- origin strictly inside: ``epsilon = min over facets of the distance from the origin to the
+  facet plane`` (status ``optimal``);
+- otherwise ``-dist(origin, hull)``, the exact distance from a min-norm-point QP
+  (:func:`graspbench.methods._hull.distance_to_hull`), 0 when the origin is on the boundary.
+
+Rank G < 6 never passes (status ``rank_deficient``, no qhull call). A point set that is not
+full-dimensional although G has rank 6 (fewer than 7 points, all on one affine hyperplane) is
+``degenerate``: not force closure, margin ``-dist``. qhull is never reached with a flat set, and a
+flat set that qhull detects itself gives the same verdict; any other qhull error is re-raised as
+:class:`graspbench.SolverError`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from graspbench.contacts import ContactSet
+from graspbench.methods import MethodSpec
+from graspbench.methods._hull import (
+    affine_rank,
+    check_edges,
+    distance_to_hull,
+    facet_equations,
+    inside_epsilon,
+    inside_tolerance,
+    primitive_points,
+    wrench_rank,
+)
+from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, Quality
+
+
+def _outside(points: np.ndarray, status: str, extras: dict[str, Any]) -> Quality:
+    dist, _ = distance_to_hull(points)
+    extras["distance"] = dist
+    return Quality(False, -dist, status=status, extras=extras)
+
+
+def run(cs: ContactSet, *, edges: int = 8) -> Quality:
+    """Signed L1 epsilon of ``cs`` with ``edges`` generators per friction cone."""
+    points = primitive_points(cs, edges)
+    rank = wrench_rank(cs)
+    extras: dict[str, Any] = {"rank": rank, "points": int(points.shape[0])}
+    if rank < 6:
+        return _outside(points, RANK_DEFICIENT, extras)
+    if points.shape[0] < 7 or affine_rank(points) < 6:
+        return _outside(points, DEGENERATE, extras)
+    equations = facet_equations(points)
+    if equations is None:
+        return _outside(points, DEGENERATE, extras)
+    eps = inside_epsilon(equations)
+    extras["facets"] = int(equations.shape[0])
+    if eps > inside_tolerance(points):
+        return Quality(True, eps, status=OPTIMAL, extras=extras)
+    return _outside(points, OPTIMAL, extras)
+
+
+SPEC = MethodSpec(
+    name="l1_hull",
+    family="polyhedral",
+    cones="polyhedral",
+    margin="signed epsilon_L1: ball radius inside conv(primitive wrenches), else -distance",
+    reference="Ferrari & Canny 1992 (L1 GWS); qhull, Barber, Dobkin & Huhdanpaa 1996",
+    run=run,
+    options={"edges": 8},
+    check_options=check_edges,
+)

@@ -1,0 +1,191 @@
+"""Force closure of polyhedral cones as one linear program, solved with HiGHS (highspy).
+
+With inscribed polyhedral cones, a grasp of rank 6 is force closure iff the origin is a strictly
+positive combination of all primitive wrenches ``w_j`` (Murray, Li & Sastry 1994, Prop. 5.2 with
+the cones written by their generators; the LP form as in Trinkle, *A quantitative test for form
+closure grasps*, IROS 1992). The LP of ``DESIGN.md``:
+
+    maximise t  s.t.  sum_j lam_j w_j = 0,  lam_j >= t,  sum_j lam_j = 1
+
+is solved with the substitution ``lam_j = t + mu_j``, ``mu_j >= 0`` (7 rows, N + 1 columns):
+
+    maximise t  s.t.  t sum_j w_j + sum_j mu_j w_j = 0,  N t + sum_j mu_j = 1,  mu >= 0, t free
+
+through highspy's own API (Huangfu & Hall, *Parallelizing the dual revised simplex method*,
+2018), presolve off (it costs more than it saves on 7 rows). ``t* <= 1 / N`` always.
+
+Margin: ``t*`` (dimensionless weight), force closure iff rank G = 6 and ``t* > 1e-10``. Values in
+``(0, 1e-10]`` are read as 0 (the origin on the boundary). If no affine combination of the
+primitive wrenches reaches the origin the LP is infeasible: margin ``-inf``, status
+``infeasible``. Rank G < 6 never passes (status ``rank_deficient``, margin ``min(t*, 0)``).
+The optimal weights are returned as an internal force (local coordinates of
+:mod:`graspbench.wrench`, total normal force 1 N), so :meth:`Quality.residual` can check it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+import threading
+from collections.abc import Iterator
+from typing import Any
+
+import highspy
+import numpy as np
+
+from graspbench.contacts import ContactSet
+from graspbench.methods import MethodSpec
+from graspbench.methods._hull import check_edges, primitive_points, wrench_rank
+from graspbench.quality import (
+    INFEASIBLE,
+    OPTIMAL,
+    RANK_DEFICIENT,
+    SOLVER_FAILED,
+    Quality,
+)
+from graspbench.wrench import local_cone_points
+
+#: ``t*`` at or below this is read as "not strictly positive" (simplex noise is ~1e-16)
+T_TOL = 1e-10
+
+_local = threading.local()
+_INFEASIBLE = {
+    highspy.HighsModelStatus.kInfeasible,
+    highspy.HighsModelStatus.kUnboundedOrInfeasible,
+}
+
+
+@contextlib.contextmanager
+def _quiet_stdout() -> Iterator[None]:
+    """Silence C-level stdout (HiGHS prints a banner when the first instance is built)."""
+    try:
+        sys.stdout.flush()
+        fd = sys.__stdout__.fileno() if sys.__stdout__ is not None else 1
+        saved = os.dup(fd)
+    except (OSError, ValueError, AttributeError):
+        yield
+        return
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), fd)
+            yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+
+
+def _highs() -> highspy.Highs:
+    """One silent HiGHS instance per thread, reused across calls."""
+    h = getattr(_local, "highs", None)
+    if h is None:
+        with _quiet_stdout():
+            h = highspy.Highs()
+        h.silent()
+        h.setOptionValue("presolve", "off")
+        _local.highs = h
+    return h
+
+
+def _lp(points: np.ndarray) -> highspy.HighsLp:
+    n_pts = points.shape[0]
+    a = np.empty((7, n_pts + 1))
+    a[:6, :n_pts] = points.T
+    a[6, :n_pts] = 1.0
+    a[:6, n_pts] = points.sum(axis=0)
+    a[6, n_pts] = float(n_pts)
+    lp = highspy.HighsLp()
+    lp.num_col_ = n_pts + 1
+    lp.num_row_ = 7
+    cost = np.zeros(n_pts + 1)
+    cost[-1] = 1.0
+    lower = np.zeros(n_pts + 1)
+    lower[-1] = -highspy.kHighsInf
+    lp.col_cost_ = cost
+    lp.col_lower_ = lower
+    lp.col_upper_ = np.full(n_pts + 1, highspy.kHighsInf)
+    rhs = np.zeros(7)
+    rhs[6] = 1.0
+    lp.row_lower_ = rhs
+    lp.row_upper_ = rhs
+    lp.sense_ = highspy.ObjSense.kMaximize
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_ = np.arange(0, 7 * (n_pts + 2), 7, dtype=np.int32)
+    lp.a_matrix_.index_ = np.tile(np.arange(7, dtype=np.int32), n_pts + 1)
+    lp.a_matrix_.value_ = a.T.ravel()
+    return lp
+
+
+def _local_generators(cs: ContactSet, edges: int) -> list[np.ndarray]:
+    """Per contact, its cone generators in the local coordinates of its block of G.
+
+    Rows in the order of :func:`graspbench.wrench.primitive_wrenches`; columns
+    (f_n, [f_t1, f_t2], [tau_n]) as the block has them.
+    """
+    soft = cs.model == "soft"
+    out: list[np.ndarray] = []
+    for i in range(cs.m):
+        mu = float(cs.friction[i])
+        mu_t = 0.0 if cs.torsional_friction is None else float(cs.torsional_friction[i])
+        cols = [0] + ([1, 2] if mu > 0 else []) + ([3] if soft and mu_t > 0 else [])
+        out.append(local_cone_points(mu, mu_t, edges, soft)[:, cols])
+    return out
+
+
+def internal_force(cs: ContactSet, edges: int, weights: np.ndarray) -> np.ndarray:
+    """(n,) local force coordinates of ``sum_j weights_j w_j`` (weights over primitives)."""
+    if cs.model == "point" and bool(np.all(cs.friction > 0.0)):
+        ring = local_cone_points(1.0, 0.0, edges, False)[:, :3]  # (k, 3): (1, cos, sin)
+        per = weights.reshape(cs.m, edges) @ ring  # (m, 3): (sum lam, sum lam cos, sum lam sin)
+        per[:, 1:] *= cs.friction[:, None]
+        return per.ravel()
+    parts: list[np.ndarray] = []
+    start = 0
+    for gen in _local_generators(cs, edges):
+        parts.append(gen.T @ weights[start : start + gen.shape[0]])
+        start += gen.shape[0]
+    return np.concatenate(parts)
+
+
+def run(cs: ContactSet, *, edges: int = 8) -> Quality:
+    """Solve the LP of the module docstring for ``cs``."""
+    points = primitive_points(cs, edges)
+    rank = wrench_rank(cs)
+    n_pts = points.shape[0]
+    extras: dict[str, Any] = {"rank": rank, "points": n_pts}
+    h = _highs()
+    h.passModel(_lp(points))
+    h.run()
+    status = h.getModelStatus()
+    if status in _INFEASIBLE:
+        extras["t_star"] = float("-inf")
+        return Quality(
+            False,
+            float("-inf"),
+            status=RANK_DEFICIENT if rank < 6 else INFEASIBLE,
+            extras=extras,
+        )
+    if status != highspy.HighsModelStatus.kOptimal:
+        extras["solver_status"] = h.modelStatusToString(status)
+        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+    x = np.asarray(h.getSolution().col_value, dtype=float)
+    t_star = float(x[-1])
+    extras["t_star"] = t_star
+    force = internal_force(cs, edges, x[:n_pts] + t_star)
+    if rank < 6:
+        return Quality(False, min(t_star, 0.0), status=RANK_DEFICIENT, extras=extras, force=force)
+    if t_star > T_TOL:
+        return Quality(True, t_star, status=OPTIMAL, extras=extras, force=force)
+    return Quality(False, min(t_star, 0.0), status=OPTIMAL, extras=extras, force=force)
+
+
+SPEC = MethodSpec(
+    name="lp",
+    family="polyhedral",
+    cones="polyhedral",
+    margin="t*: largest minimum weight of a convex combination of primitive wrenches equal to 0",
+    reference="LP of Murray, Li & Sastry 1994 Prop. 5.2 / Trinkle 1992; HiGHS (Huangfu & Hall)",
+    run=run,
+    options={"edges": 8},
+    check_options=check_edges,
+)
