@@ -1,0 +1,445 @@
+"""Ellipsoidal approximation of the friction cones (the seed's eq. (9)-(10)).
+
+Harada, Tsuji, Nagata, Yamanobe, Maruyama, Nakamura & Kawai, *Grasp Planning for a Humanoid
+Hand*, in *The Future of Humanoid Robots* (InTech, 2012), section 3.3.2, eq. (9)-(10), read as
+``DESIGN.md`` fixes it. Each contact's friction cone is replaced by one ellipsoid of forces
+
+    (f_i - fmax n_i)^T A_i (f_i - fmax n_i) <= 1,   A_i = U_i diag(1/a_t^2, 1/a_t^2, 1/a_n^2) U_i^T
+
+with ``U_i = [t1 t2 n_i]`` (the contact frame), tangential semi-axis ``a_t = c_t mu_i fmax``
+(``tangential`` = c_t, 1/sqrt(2) in the seed) and normal semi-axis ``a_n = alpha fmax``
+(``alpha`` = 0.5 as in the authors' plugin). The set ``{x : sum_i x_i^T A_i x_i <= m}``, mapped by
+the grasp matrix ``G = [I ... I; gamma [p_i - c]x ...]`` (6 x 3m), is the wrench ellipsoid
+
+    f(w) = (w - fmax G N)^T (G A^-1 G^T)^-1 (w - fmax G N) <= m,     margin = m - f(w) - delta_f
+
+(``delta_f`` = ``threshold``). ``w`` is the wrench the contacts must produce: zero for force
+closure, ``-wrench`` to resist an external ``wrench``. Only ``A^-1 = U diag(a_t^2, a_t^2, a_n^2)
+U^T`` is ever formed, so a frictionless contact (a_t = 0) is a flat ellipsoid along its normal.
+``G A^-1 G^T = H H^T`` with ``H`` the grasp matrix over the contact frames with its columns scaled
+by the semi-axes, and ``f = |L^-1 d|^2`` with ``L`` its Cholesky factor.
+
+Facts worth knowing (measured in the tests, not assumed):
+
+- The ellipsoid lies inside the exact cone iff ``alpha^2 + c_t^2 <= 1`` (0.75 for the defaults),
+  whatever mu; but the set ``sum_i x_i^T A_i x_i <= m`` contains more than the product of the
+  ellipsoids, so the test can err both ways against the exact ``socp``.
+- Rank G < 6 (over the wrench basis of ``DESIGN.md``: the normal alone for mu = 0) is never force
+  closure: status ``"rank_deficient"``, margin 0.0. The rank is certified from the Cholesky factor
+  when G is well conditioned and decided by the SVD of G (as :func:`graspbench.wrench.grasp_rank`)
+  otherwise; no pseudo-inverse is used.
+- Soft finger: 4 x 4 ellipsoids over ``(f, tau_n)`` centred at ``(fmax n_i, 0)`` with a torsion
+  semi-axis ``a_tau = c_t mu_t fmax`` [N m] (by analogy with the tangential one; the seed has no
+  soft finger) and the torsion column ``gamma [0; n_i]`` in G. Inside the 4-D cone under the same
+  condition ``alpha^2 + c_t^2 <= 1``.
+
+``variant="two"`` is the authors' public plugin (kensuke-harada/graspPlugin,
+Grasp/ForceClosureTest.cpp; facts only): two ellipsoids per contact, E1 with semi-axes
+``(0.5 mu fmax, 0.5 mu fmax, 0.5 fmax)`` centred at ``fmax n_i`` and E2 with ``(fmax, fmax,
+0.5 fmax)`` centred at ``0.5 fmax n_i``; all 2^m choices of one ellipsoid per contact are tried
+and the grasp passes if any passes (margin = the largest over the choices). The plugin's planner
+calls it with mu = 0.5, fmax = 5 N, torque scale 5 [1/m], threshold 0.01 and skips grasps of
+fewer than 3 contacts (``min_contacts``, default 3 for this variant; its 1000-grasp comparison
+used torque scale 200). Set those on the ContactSet (``friction``, ``fmax``, ``torque_scale``) and
+here (``threshold=0.01``). What it gets wrong: E2 reaches the cone's apex (its normal extent is
+``[0, fmax]``) with a mu-independent tangential semi-axis ``fmax``, so it leaves the cone near the
+apex for every mu, and at its equator (radius fmax at normal force 0.5 fmax) for every mu < 2. It
+uses tangential force even at frictionless contacts. It therefore claims closure that the exact
+test rejects (``tests/test_ellipsoid.py`` shows such a grasp). Point contacts only.
+"""
+
+from __future__ import annotations
+
+import math
+from itertools import product
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.linalg import lapack
+
+from graspbench.contacts import ContactBatch, ContactSet
+from graspbench.exceptions import OptionError
+from graspbench.methods import MethodSpec
+from graspbench.methods._common import check_choice, check_float
+from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, Quality
+from graspbench.wrench import RANK_TOL
+
+FloatArray = NDArray[np.float64]
+
+#: ``(r @ _SKEW).reshape(..., 3, 3)`` is the cross-product matrix ``[r]x``.
+_SKEW = np.zeros((3, 9))
+_SKEW[2, 1], _SKEW[1, 2] = -1.0, 1.0
+_SKEW[2, 3], _SKEW[0, 5] = 1.0, -1.0
+_SKEW[1, 6], _SKEW[0, 7] = -1.0, 1.0
+_EYE3 = np.eye(3)
+_EYE6 = np.eye(6)
+#: a rank-6 certificate needs sigma_min / sigma_max of G above RANK_TOL with this safety factor
+_CERTIFY = 1e3 * RANK_TOL
+_TANGENTIAL = 1.0 / math.sqrt(2.0)
+_ALPHA = 0.5
+
+
+def _frame_wrenches(
+    positions: FloatArray, frames: FloatArray, center: FloatArray, gamma: FloatArray
+) -> FloatArray:
+    """(b, m, 6, 3) wrenches ``[u; gamma (p - c) x u]`` of the frame columns ``u = t1, t2, n``.
+
+    Parameters
+    ----------
+    positions : (b, m, 3) [m]; frames : (b, m, 3, 3) columns t1 t2 n; center : (b, 3) [m];
+    gamma : (b,) torque scale [1/m].
+    """
+    b, m = positions.shape[:2]
+    arms = (positions - center[:, None, :]) * gamma[:, None, None]
+    wmap = np.empty((b, m, 6, 3))
+    wmap[:, :, :3, :] = _EYE3
+    wmap[:, :, 3:, :] = (arms @ _SKEW).reshape(b, m, 3, 3)
+    return wmap @ frames
+
+
+def _torsion_wrenches(normals: FloatArray, gamma: FloatArray) -> FloatArray:
+    """(b, m, 6) torsion columns ``gamma [0; n_i]`` of soft fingers."""
+    out = np.zeros((*normals.shape[:2], 6))
+    out[:, :, 3:] = normals * gamma[:, None, None]
+    return out
+
+
+def _unit_scale(axes: FloatArray) -> FloatArray:
+    """(b,) ratio of the smallest to the largest positive semi-axis (for the rank certificate)."""
+    pos = np.where(axes > 0, axes, np.inf)
+    return np.asarray(np.min(pos, axis=-1) / np.max(axes, axis=-1))
+
+
+def _certified(m_mat: FloatArray, scale_ratio: FloatArray) -> NDArray[np.bool_]:
+    """(b,) True where rank G = 6 is certain from the eigenvalues of ``M = H H^T``.
+
+    ``H = G_unit diag(axes)``, so sigma_min/sigma_max(G_unit) >= sqrt(lam_min/lam_max) times the
+    ratio of the extreme positive semi-axes; eigenvalue errors are ~1e-16 lam_max, far below the
+    certificate threshold.
+    """
+    lam = np.linalg.eigvalsh(m_mat)
+    top = lam[..., -1]
+    ratio = np.sqrt(np.clip(lam[..., 0], 0.0, None) / np.where(top > 0, top, 1.0))
+    return np.asarray((top > 0) & (ratio * scale_ratio > _CERTIFY))
+
+
+def _exact_rank6(g_unit: FloatArray) -> bool:
+    s = np.linalg.svd(g_unit, compute_uv=False)
+    return bool(s[0] > 0 and s[-1] > RANK_TOL * s[0])
+
+
+def _svd_value(h: FloatArray, d: FloatArray) -> float:
+    """``d^T (H H^T)^-1 d`` through the SVD of H (for a rank-6 but ill-conditioned H)."""
+    u, s, _ = np.linalg.svd(h, full_matrices=False)
+    return float(np.sum((u.T @ d / s) ** 2))
+
+
+class _Problem:
+    """The stacked data of eq. (10) for b grasps of m contacts (one or two ellipsoids each)."""
+
+    def __init__(
+        self,
+        positions: FloatArray,
+        normals: FloatArray,
+        frames: FloatArray,
+        center: FloatArray,
+        gamma: FloatArray,
+        friction: FloatArray,
+        torsion: FloatArray | None,
+        fmax: FloatArray,
+        wrench: FloatArray | None,
+    ) -> None:
+        self.m = positions.shape[1]
+        self.gu = _frame_wrenches(positions, frames, center, gamma)  # (b, m, 6, 3)
+        self.fmax = fmax
+        self.friction = friction
+        self.target = np.zeros((len(gamma), 6))
+        if wrench is not None:  # the contacts produce -wrench; torques scaled by gamma
+            self.target[:, :3] = -wrench[:3]
+            self.target[:, 3:] = -wrench[3:] * gamma[:, None]
+        self.tc = None if torsion is None else _torsion_wrenches(normals, gamma)
+        self.torsion = torsion
+
+    def g_unit(self, k: int) -> FloatArray:
+        """(6, 3m [+ m]) grasp matrix over the wrench basis of grasp k (zero unused columns)."""
+        mask = np.ones((self.m, 3))
+        mask[:, :2] = self.friction[k, :, None] > 0
+        cols = (self.gu[k] * mask[:, None, :]).transpose(1, 0, 2).reshape(6, -1)
+        if self.tc is not None and self.torsion is not None:
+            cols = np.hstack([cols, (self.tc[k] * (self.torsion[k] > 0)[:, None]).T])
+        return np.asarray(cols)
+
+    def one(self, alpha: float, tangential: float) -> tuple[FloatArray, ...]:
+        """H (b, 6, k), M (b, 6, 6), d (b, 6) and the semi-axis ratio (b,) of eq. (10)."""
+        b, m = self.friction.shape
+        at = tangential * self.friction * self.fmax[:, None]  # (b, m)
+        axes = np.empty((b, m, 3))
+        axes[:, :, 0] = at
+        axes[:, :, 1] = at
+        axes[:, :, 2] = alpha * self.fmax[:, None]
+        h = (self.gu * axes[:, :, None, :]).transpose(0, 2, 1, 3).reshape(b, 6, 3 * m)
+        flat = axes.reshape(b, 3 * m)
+        if self.tc is not None and self.torsion is not None:
+            atau = tangential * self.torsion * self.fmax[:, None]
+            h = np.concatenate([h, (self.tc * atau[:, :, None]).transpose(0, 2, 1)], axis=2)
+            flat = np.concatenate([flat, atau], axis=1)
+        m_mat = h @ h.transpose(0, 2, 1)
+        d = self.target - self.fmax[:, None] * self.gu[:, :, :, 2].sum(axis=1)
+        return h, m_mat, d, _unit_scale(flat)
+
+    def two(self) -> tuple[FloatArray, FloatArray, tuple[tuple[int, ...], ...]]:
+        """Per-combination M (b, c, 6, 6) and d (b, c, 6) of the plugin's two ellipsoids."""
+        b, m = self.friction.shape
+        fm = self.fmax[:, None]
+        axes = np.empty((b, m, 2, 3))
+        axes[:, :, 0, :2] = (0.5 * self.friction * fm)[:, :, None]
+        axes[:, :, 0, 2] = 0.5 * fm
+        axes[:, :, 1, :2] = fm[:, :, None]
+        axes[:, :, 1, 2] = 0.5 * fm
+        # per contact and ellipsoid: W U diag(axes^2) U^T W^T, (b, m, 2, 6, 6)
+        hs = self.gu[:, :, None, :, :] * axes[:, :, :, None, :]
+        per = hs @ hs.transpose(0, 1, 2, 4, 3)
+        heights = np.array([1.0, 0.5])
+        nw = self.gu[:, :, :, 2]  # (b, m, 6) wrench of each normal
+        combos = tuple(product((0, 1), repeat=m))
+        idx = np.array(combos, dtype=int)  # (c, m)
+        ar = np.arange(m)
+        m_mat = per[:, ar, idx].sum(axis=2)  # (b, c, 6, 6)
+        centre = heights[idx][None, :, :, None] * nw[:, None, :, :]  # (b, c, m, 6)
+        d = self.target[:, None, :] - fm[:, :, None] * centre.sum(axis=2)
+        return m_mat, d, combos
+
+
+def _problem_single(cs: ContactSet, fmax: float | None, wrench: FloatArray | None) -> _Problem:
+    return _Problem(
+        cs.positions[None],
+        cs.normals[None],
+        cs.frames[None],
+        cs.center[None],
+        np.array([cs.torque_scale]),
+        cs.friction[None],
+        None if cs.torsional_friction is None else cs.torsional_friction[None],
+        np.array([cs.fmax if fmax is None else float(fmax)]),
+        wrench,
+    )
+
+
+def _problem_batch(batch: ContactBatch, fmax: float | None, wrench: FloatArray | None) -> _Problem:
+    return _Problem(
+        batch.positions,
+        batch.normals,
+        batch.frames,
+        batch.center,
+        batch.torque_scale,
+        batch.friction,
+        batch.torsional_friction,
+        batch.fmax if fmax is None else np.full(len(batch), float(fmax)),
+        wrench,
+    )
+
+
+def _as_wrench(wrench: Any) -> FloatArray | None:
+    return None if wrench is None else np.asarray(wrench, dtype=float)
+
+
+def _single_one(
+    cs: ContactSet, alpha: float, tangential: float, fm: float, wrench: FloatArray | None
+) -> tuple[bool, float]:
+    """(rank G = 6, f(w)) of one grasp, variant one, with as few numpy calls as possible.
+
+    The same numbers as :meth:`_Problem.one` (the batch form); here the 6 x 6 system is solved
+    by LAPACK directly: Cholesky ``M = L L^T``, ``f = |L^-1 d|^2``; ``|L^-1|_F^2 = trace(M^-1)``
+    and ``|L|_F^2 = trace(M)`` bound the extreme eigenvalues for the rank certificate.
+    """
+    m = cs.positions.shape[0]
+    frames = cs.frames
+    skew = ((cs.positions - cs.center) @ _SKEW).reshape(m, 3, 3)
+    gu = np.concatenate((frames, cs.torque_scale * (skew @ frames)), axis=1)  # (m, 6, 3)
+    g_unit = gu.transpose(1, 0, 2).reshape(6, 3 * m)  # columns t1 t2 n of each contact
+    axes = cs.friction.repeat(3) * (tangential * fm)
+    a_n = alpha * fm
+    axes[2::3] = a_n
+    d = g_unit[:, 2::3].sum(axis=1) * -fm  # -fmax G N
+    if cs.torsional_friction is not None:
+        tors = np.zeros((6, m))
+        tors[3:] = cs.normals.T * cs.torque_scale
+        g_unit = np.hstack([g_unit, tors])
+        axes = np.concatenate([axes, (tangential * fm) * cs.torsional_friction])
+    if wrench is not None:
+        d[:3] -= wrench[:3]
+        d[3:] -= wrench[3:] * cs.torque_scale
+    h = g_unit * axes
+    mat = h @ h.T
+    chol, info = lapack.dpotrf(mat, lower=1, clean=1)
+    if info == 0:
+        linv, info = lapack.dtrtri(chol, lower=1)
+        inv_flat = linv.ravel(order="K")
+        chol_flat = chol.ravel(order="K")
+        # sigma_min/sigma_max of G >= sqrt(lam_min/lam_max of M) * (smallest/largest semi-axis)
+        lam_ratio = 1.0 / (float(inv_flat @ inv_flat) * float(chol_flat @ chol_flat))
+        pos = axes[axes > 0]
+        if info == 0 and math.sqrt(lam_ratio) * pos.min() > _CERTIFY * pos.max():
+            y = linv @ d
+            return True, float(y @ y)
+    if not _exact_rank6(g_unit * (axes > 0)):
+        return False, math.nan
+    return True, _svd_value(h, d)
+
+
+def _run(
+    cs: ContactSet,
+    *,
+    alpha: float = _ALPHA,
+    tangential: float = _TANGENTIAL,
+    fmax: float | None = None,
+    threshold: float = 0.0,
+    wrench: Any = None,
+    variant: str = "one",
+    min_contacts: int | None = None,
+) -> Quality:
+    """Eq. (10) on one contact set; see the module docstring for every option."""
+    m = cs.positions.shape[0]
+    fm = cs.fmax if fmax is None else float(fmax)
+    if variant == "one":
+        rank6, value = _single_one(cs, alpha, tangential, fm, _as_wrench(wrench))
+        extras: dict[str, Any] = {"f_value": value, "rank6": rank6}
+    else:
+        if cs.model == "soft":
+            raise OptionError("variant='two' (the authors' plugin) takes point contacts only")
+        limit = 3 if min_contacts is None else min_contacts
+        if m < limit:
+            extras = {"skipped": f"{m} contacts < min_contacts={limit}"}
+            return Quality(False, 0.0, status=DEGENERATE, extras=extras)
+        fc, margin, statuses, best = _two(_problem_single(cs, fm, _as_wrench(wrench)), threshold)
+        if statuses[0] == RANK_DEFICIENT:
+            return Quality(False, 0.0, status=RANK_DEFICIENT, extras={"rank6": False})
+        combo = tuple(1 + c for c in best[0])
+        return Quality(bool(fc[0]), float(margin[0]), extras={"combination": combo})
+    if not rank6:
+        return Quality(False, 0.0, status=RANK_DEFICIENT, extras=extras)
+    margin = m - value - threshold
+    return Quality(margin > 0.0, margin, status=OPTIMAL, extras=extras)
+
+
+def _finish(
+    m: int, rank6: NDArray[np.bool_], values: FloatArray, threshold: float
+) -> tuple[NDArray[np.bool_], FloatArray, list[str]]:
+    margin = np.where(rank6, m - values - threshold, 0.0)
+    statuses = [OPTIMAL if ok else RANK_DEFICIENT for ok in rank6.tolist()]
+    return margin > 0.0, margin, statuses
+
+
+def _solve_values(m_mat: FloatArray, d: FloatArray, ok: NDArray[np.bool_]) -> FloatArray:
+    """``d^T M^-1 d`` over stacked (..., 6, 6) systems; entries where ``ok`` is False are nan."""
+    safe = np.where(ok[..., None, None], m_mat, _EYE6)
+    x = np.linalg.solve(safe, d[..., None])[..., 0]
+    return np.where(ok, np.einsum("...i,...i->...", x, d), np.nan)
+
+
+def _two(
+    prob: _Problem, threshold: float
+) -> tuple[NDArray[np.bool_], FloatArray, list[str], list[tuple[int, ...]]]:
+    """Variant two over the stacked grasps: the best of the 2^m combinations each."""
+    m_mat, d, combos = prob.two()
+    b = m_mat.shape[0]
+    rank6 = np.array([_exact_rank6(prob.g_unit(k)) for k in range(b)], dtype=bool)
+    # each combination's M is positive definite where rank G = 6 (E2 adds tangential columns)
+    values = _solve_values(m_mat, d, np.broadcast_to(rank6[:, None], m_mat.shape[:2]))
+    best = np.argmin(np.where(np.isnan(values), np.inf, values), axis=1)
+    fc, margin, statuses = _finish(prob.m, rank6, values[np.arange(b), best], threshold)
+    return fc, margin, statuses, [combos[i] for i in best.tolist()]
+
+
+def _batch(
+    batch: ContactBatch,
+    *,
+    alpha: float = _ALPHA,
+    tangential: float = _TANGENTIAL,
+    fmax: float | None = None,
+    threshold: float = 0.0,
+    wrench: Any = None,
+    variant: str = "one",
+    min_contacts: int | None = None,
+) -> tuple[NDArray[np.bool_], FloatArray, list[str]]:
+    """Vectorised eq. (10) over a :class:`ContactBatch` (same m and model throughout).
+
+    Returns
+    -------
+    force_closure : (b,); margin : (b,); statuses : b status strings.
+    """
+    prob = _problem_batch(batch, fmax, _as_wrench(wrench))
+    b, m = len(batch), batch.m
+    if variant == "two":
+        if batch.model == "soft":
+            raise OptionError("variant='two' (the authors' plugin) takes point contacts only")
+        limit = 3 if min_contacts is None else min_contacts
+        if m < limit:
+            return np.zeros(b, dtype=bool), np.zeros(b), [DEGENERATE] * b
+        fc, margin, statuses, _ = _two(prob, threshold)
+        return fc, margin, statuses
+    h, m_mat, d, ratio = prob.one(alpha, tangential)
+    rank6 = _certified(m_mat, ratio)
+    values = _solve_values(m_mat, d, rank6)
+    for k in np.flatnonzero(~rank6).tolist():  # ill-conditioned: decide the rank exactly
+        if _exact_rank6(prob.g_unit(k)):
+            rank6[k] = True
+            values[k] = _svd_value(h[k], d[k])
+    return _finish(m, rank6, values, threshold)
+
+
+def _check(options: dict[str, Any]) -> None:
+    check_float(options, "alpha", minimum=0.0, strict=True)
+    check_float(options, "tangential", minimum=0.0, strict=True)
+    check_float(options, "fmax", minimum=0.0, strict=True, allow_none=True)
+    check_float(options, "threshold", minimum=0.0)
+    check_choice(options, "variant", ("one", "two"))
+    for name in ("alpha", "tangential", "fmax", "threshold"):
+        value = options[name]
+        if value is not None and not math.isfinite(value):
+            raise OptionError(f"{name}: {value!r} must be finite")
+    wrench = options["wrench"]
+    if wrench is not None:
+        try:
+            arr = np.asarray(wrench, dtype=float)
+        except (TypeError, ValueError) as error:
+            raise OptionError(f"wrench: {wrench!r} cannot be read as 6 numbers") from error
+        if arr.shape != (6,) or not np.all(np.isfinite(arr)):
+            raise OptionError(
+                f"wrench: expected 6 finite numbers (force [N], torque [N m]), got {wrench!r}"
+            )
+    mc = options["min_contacts"]
+    if options["variant"] == "one":
+        if mc is not None:
+            raise OptionError("min_contacts: only meaningful with variant='two'")
+    else:
+        if mc is not None and (isinstance(mc, bool) or not isinstance(mc, int) or mc < 1):
+            raise OptionError(f"min_contacts: {mc!r} must be an integer >= 1 (or None = 3)")
+        if options["alpha"] != _ALPHA or options["tangential"] != _TANGENTIAL:
+            raise OptionError(
+                "alpha, tangential: variant='two' uses the plugin's fixed semi-axes; leave them"
+                f" at their defaults (got alpha={options['alpha']!r},"
+                f" tangential={options['tangential']!r})"
+            )
+
+
+SPEC = MethodSpec(
+    name="ellipsoid",
+    family="approximate",
+    cones="ellipsoid",
+    margin="m - f(w) - threshold: room left inside the seed's wrench ellipsoid, eq. (10)",
+    reference="Harada et al. 2012, Grasp Planning for a Humanoid Hand, eq. (9)-(10);"
+    " variant two: the authors' graspPlugin ForceClosureTest",
+    run=_run,
+    options={
+        "alpha": _ALPHA,
+        "tangential": _TANGENTIAL,
+        "fmax": None,
+        "threshold": 0.0,
+        "wrench": None,
+        "variant": "one",
+        "min_contacts": None,
+    },
+    check_options=_check,
+    batch=_batch,
+)
