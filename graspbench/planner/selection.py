@@ -1,0 +1,81 @@
+"""Grasp-style selection, seed eq. (1)-(5).
+
+A style i may grasp box j if the sorted edges of GRCmax exceed those of the OCP and the OCP's
+exceed those of GRCmin (eq. 1-2, elementwise, strictly) and the object mass lies in the style's
+range (eq. 4-5). Candidates are ranked by ``l_ij = |sort(e_des,i) - sort(e_o,j)|`` (eq. 3).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from graspbench.planner.ocp import OCP
+from graspbench.planner.styles import GraspStyle
+
+FloatArray = NDArray[np.float64]
+
+
+def sort_desc(edges: FloatArray) -> FloatArray:
+    """``sort(a)`` of the seed: the elements in decreasing order."""
+    return np.sort(np.asarray(edges, dtype=float))[::-1]
+
+
+@dataclass(frozen=True)
+class StyleMatch:
+    """A style that passed eq. (1), (2), (4) and (5) for one OCP.
+
+    Attributes
+    ----------
+    style : the grasp style.
+    ocp : the object box (region).
+    b_max, b_min : (3,) the left-hand sides of eq. (1) and (2) [m] (all > 0).
+    cost : l_ij of eq. (3) [m].
+    """
+
+    style: GraspStyle
+    ocp: OCP
+    b_max: FloatArray
+    b_min: FloatArray
+    cost: float
+
+
+def match(style: GraspStyle, ocp: OCP, mass: float) -> StyleMatch | None:
+    """The match of one style with one box, or None when eq. (1), (2), (4) or (5) fails."""
+    eo = sort_desc(ocp.edges)
+    b_max = sort_desc(style.grc_max.edges) - eo
+    b_min = eo - sort_desc(style.grc_min.edges)
+    if np.any(b_max <= 0) or np.any(b_min <= 0):
+        return None
+    if not (style.mass_max - mass > 0 and mass - style.mass_min > 0):
+        return None
+    cost = float(np.linalg.norm(sort_desc(style.grc_des.edges) - eo))
+    return StyleMatch(style, ocp, b_max, b_min, cost)
+
+
+def select_styles(
+    styles: Sequence[GraspStyle], boxes: Sequence[OCP], mass: float
+) -> list[StyleMatch]:
+    """Every (style, box) pair that passes eq. (1), (2), (4), (5), ranked by eq. (3).
+
+    Parameters
+    ----------
+    styles : candidate grasp styles.
+    boxes : OCPs of the object (its regions).
+    mass : object mass [kg].
+
+    Returns
+    -------
+    list of StyleMatch, smallest ``cost`` first (ties: style order, then region).
+    """
+    found = []
+    for j, box in enumerate(boxes):
+        for i, style in enumerate(styles):
+            m = match(style, box, mass)
+            if m is not None:
+                found.append((m.cost, j, i, m))
+    found.sort(key=lambda t: (t[0], t[1], t[2]))
+    return [t[3] for t in found]

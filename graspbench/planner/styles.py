@@ -1,0 +1,409 @@
+"""Grasp styles: reference postures with their grasping rectangular convexes (seed sec. 3.1).
+
+A style (``fingertip3``, ``fingertip4`` or ``envelope4``, each ``-small``, ``-mid`` or
+``-large``) is a reference posture of the hand with
+
+- the finger links that touch the object, each with the joint assigned to it (closed by small
+  steps until the link touches, sec. 3.5) and the sign of the closing motion;
+- three grasping rectangular convexes (GRC) in the palm frame: ``max`` (the largest box the
+  fingers can hold without hitting it), ``min`` and ``des`` (the smallest and the desired box);
+- the approach vector (an outer normal of the GRC, in the palm frame: the palm's ``z``);
+- the range of object mass the style may hold [kg] (eq. 4-5).
+
+The data live in ``data/<hand>_styles.yaml``. For the ``hdh`` hand the file is DERIVED from the
+hand's geometry by :func:`derive_styles` (``python -m graspbench.planner.styles`` rewrites it):
+each posture is solved by least squares so that the contact links lie on a reference cylinder of
+diameter ``D`` (axis along the palm's ``y``, the fingers' spread direction), and the GRC edges are
+measured by forward kinematics:
+
+- ``x`` (the thumb-finger opposition): ``D`` at the reference posture; ``max`` / ``min`` add the
+  change of the thumb-to-fingertip distance along ``x`` when the assigned joints are opened by
+  :data:`OPEN` / closed by :data:`CLOSE` [rad];
+- ``y`` (spread): ``des`` spans the finger contacts plus two link radii, ``min`` spans the finger
+  contacts (each finger must find the object), ``max`` is :data:`OPEN_SIDE` (nothing limits it);
+- ``z`` (along the approach): ``des = D``; ``min`` 1 cm; ``max`` from the palm surface out to
+  :data:`OPEN_SIDE` (the box is open on the side away from the palm).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+
+from graspbench.exceptions import ConfigError
+
+FloatArray = NDArray[np.float64]
+
+DATA = Path(__file__).parent / "data"
+KINDS = ("fingertip3", "fingertip4", "envelope4")
+SIZES = ("small", "mid", "large")
+#: opening [rad] of the assigned joints that measures GRCmax
+OPEN = 0.4
+#: closing [rad] of the assigned joints that measures GRCmin
+CLOSE = 0.3
+#: extent [m] of GRCmax along the directions the hand does not bound
+OPEN_SIDE = 0.30
+#: clearance [m] between the palm surface and GRCmax
+PALM_CLEARANCE = 0.005
+
+
+@dataclass(frozen=True)
+class GRC:
+    """A grasping rectangular convex in the palm frame.
+
+    Attributes
+    ----------
+    center : (3,) box centre in the palm frame [m].
+    rotation : (3, 3) box axes in the palm frame (columns).
+    edges : (3,) edge lengths along those axes [m] (x: opposition, y: spread, z: approach).
+    """
+
+    center: FloatArray
+    rotation: FloatArray
+    edges: FloatArray
+
+    @property
+    def pose(self) -> FloatArray:
+        """(4, 4) pose of the box in the palm frame."""
+        out = np.eye(4)
+        out[:3, :3] = self.rotation
+        out[:3, 3] = self.center
+        return out
+
+
+@dataclass(frozen=True)
+class StyleContact:
+    """One contact link of a style.
+
+    Attributes
+    ----------
+    finger : finger name.
+    link : link (body frame) that touches the object.
+    joint : the joint assigned to the link, closed until the link touches.
+    direction : +1 or -1, the sign of the joint motion that closes the link onto the object.
+    """
+
+    finger: str
+    link: str
+    joint: str
+    direction: float
+
+
+@dataclass(frozen=True)
+class GraspStyle:
+    """A reference grasp of one hand (see the module docstring).
+
+    Attributes
+    ----------
+    name : ``"<kind>-<size>"``.
+    kind, size : one of :data:`KINDS`, one of :data:`SIZES`.
+    hand : the hand the posture belongs to.
+    fingers : fingers used, thumb first.
+    contacts : the contact links.
+    posture : joint name -> reference angle [rad] (hand joints only, couplings applied).
+    grc_max, grc_min, grc_des : the three GRCs.
+    approach : (3,) approach vector in the palm frame (unit).
+    mass_min, mass_max : admissible object mass [kg].
+    diameter : diameter of the reference cylinder the posture was solved for [m].
+    """
+
+    name: str
+    kind: str
+    size: str
+    hand: str
+    fingers: tuple[str, ...]
+    contacts: tuple[StyleContact, ...]
+    posture: dict[str, float]
+    grc_max: GRC
+    grc_min: GRC
+    grc_des: GRC
+    approach: FloatArray
+    mass_min: float
+    mass_max: float
+    diameter: float
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain-Python form (the YAML record)."""
+
+        def grc(g: GRC) -> dict[str, Any]:
+            return {
+                "center": [round(float(x), 5) for x in g.center],
+                "edges": [round(float(x), 5) for x in g.edges],
+            }
+
+        return {
+            "kind": self.kind,
+            "size": self.size,
+            "fingers": list(self.fingers),
+            "diameter": round(self.diameter, 5),
+            "contacts": [
+                {"finger": c.finger, "link": c.link, "joint": c.joint, "direction": c.direction}
+                for c in self.contacts
+            ],
+            "posture": {k: round(float(v), 5) for k, v in self.posture.items()},
+            "grc": {"max": grc(self.grc_max), "min": grc(self.grc_min), "des": grc(self.grc_des)},
+            "approach": [float(x) for x in self.approach],
+            "mass": [self.mass_min, self.mass_max],
+        }
+
+
+def _vec(value: Any, where: str, n: int = 3) -> FloatArray:
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as error:
+        raise ConfigError(f"{where}: expected {n} numbers, got {value!r}") from error
+    if arr.shape != (n,) or not np.isfinite(arr).all():
+        raise ConfigError(f"{where}: expected {n} finite numbers, got {value!r}")
+    return arr
+
+
+def style_from_dict(name: str, hand: str, rec: dict[str, Any], where: str) -> GraspStyle:
+    """One style from its YAML record; :class:`ConfigError` naming the key if it is bad."""
+    try:
+        kind, size = str(rec["kind"]), str(rec["size"])
+        if kind not in KINDS or size not in SIZES:
+            raise ConfigError(f"{where}.{name}: kind/size {kind!r}/{size!r} not in {KINDS}/{SIZES}")
+        grcs = {}
+        for key in ("max", "min", "des"):
+            g = rec["grc"][key]
+            edges = _vec(g["edges"], f"{where}.{name}.grc.{key}.edges")
+            if np.any(edges <= 0):
+                raise ConfigError(f"{where}.{name}.grc.{key}.edges: must be > 0, got {edges}")
+            grcs[key] = GRC(_vec(g["center"], f"{where}.{name}.grc.{key}.center"), np.eye(3), edges)
+        approach = _vec(rec["approach"], f"{where}.{name}.approach")
+        mass = _vec(rec["mass"], f"{where}.{name}.mass", 2)
+        contacts = tuple(
+            StyleContact(str(c["finger"]), str(c["link"]), str(c["joint"]), float(c["direction"]))
+            for c in rec["contacts"]
+        )
+    except KeyError as error:
+        raise ConfigError(f"{where}.{name}: missing key {error.args[0]!r}") from None
+    return GraspStyle(
+        name=name,
+        kind=kind,
+        size=size,
+        hand=hand,
+        fingers=tuple(rec["fingers"]),
+        contacts=contacts,
+        posture={str(k): float(v) for k, v in rec["posture"].items()},
+        grc_max=grcs["max"],
+        grc_min=grcs["min"],
+        grc_des=grcs["des"],
+        approach=approach / np.linalg.norm(approach),
+        mass_min=float(mass[0]),
+        mass_max=float(mass[1]),
+        diameter=float(rec.get("diameter", 0.0)),
+    )
+
+
+@cache
+def _load_cached(hand: str) -> tuple[GraspStyle, ...]:
+    path = DATA / f"{hand}_styles.yaml"
+    if not path.is_file():
+        known = sorted(p.name.removesuffix("_styles.yaml") for p in DATA.glob("*_styles.yaml"))
+        raise ConfigError(f"no grasp styles for hand {hand!r}; hands with styles: {known}")
+    doc = yaml.safe_load(path.read_text())
+    return tuple(style_from_dict(name, hand, rec, path.name) for name, rec in doc["styles"].items())
+
+
+def load_styles(hand: str = "hdh", names: list[str] | None = None) -> list[GraspStyle]:
+    """The grasp styles of a hand (all, or those named), in file order."""
+    styles = list(_load_cached(hand))
+    if names is None:
+        return styles
+    by_name = {s.name: s for s in styles}
+    unknown = [n for n in names if n not in by_name]
+    if unknown:
+        raise ConfigError(f"unknown grasp style(s) {unknown}; styles of {hand!r}: {list(by_name)}")
+    return [by_name[n] for n in names]
+
+
+# --- derivation from the hand geometry ---------------------------------------------------------
+
+#: (kind, size) -> (reference diameter D [m], contact-plane x, z of the cylinder axis [m],
+#: thumb contact y [m], mass range [kg])
+_SPECS: dict[tuple[str, str], tuple[float, float, float, float, tuple[float, float]]] = {
+    ("fingertip3", "small"): (0.035, 0.0875, 0.045, -0.03, (0.0, 0.25)),
+    ("fingertip3", "mid"): (0.055, 0.1125, 0.045, -0.03, (0.0, 0.25)),
+    ("fingertip3", "large"): (0.075, 0.1375, 0.045, -0.03, (0.0, 0.25)),
+    ("fingertip4", "small"): (0.035, 0.0875, 0.045, -0.03, (0.0, 0.30)),
+    ("fingertip4", "mid"): (0.055, 0.1125, 0.045, -0.03, (0.0, 0.30)),
+    ("fingertip4", "large"): (0.075, 0.1375, 0.045, -0.03, (0.0, 0.30)),
+    ("envelope4", "small"): (0.050, 0.07, 0.0, -0.03, (0.20, 1.5)),
+    ("envelope4", "mid"): (0.065, 0.07, 0.0, -0.03, (0.20, 1.5)),
+    ("envelope4", "large"): (0.080, 0.07, 0.0, -0.03, (0.20, 1.5)),
+}
+_FINGER_Y = {"index": -0.032, "middle": 0.0, "third": 0.032}
+
+
+def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no cover - offline
+    from scipy.optimize import least_squares
+
+    from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
+
+    d_ref, x_far, z_axis, thumb_y, mass = _SPECS[(kind, size)]
+    envelope = kind == "envelope4"
+    fingers = ("thumb", "index", "middle") if kind == "fingertip3" else tuple(robot.fingers)
+    radius = d_ref / 2
+    # fingertip: the far-side finger tips touch at x_far, the thumb tip at x_far - D, in the plane
+    # z = 0.045; envelope: links around a cylinder resting PALM_CLEARANCE + r off the palm
+    cx = x_far - radius if not envelope else x_far
+    cz = z_axis if not envelope else radius + r + 0.018
+    palm = robot.palm_frame
+    q = robot.q0.copy()
+
+    def palm_point(qq: FloatArray, frame: str) -> FloatArray:
+        poses = robot.frame_poses(robot.apply_couplings(qq), [palm, frame])
+        t = np.linalg.solve(poses[palm], poses[frame])
+        return t[:3, 3]
+
+    def seg(qq: FloatArray, a: str, b: str, c: FloatArray) -> float:
+        pa, pb = palm_point(qq, a), palm_point(qq, b)
+        ab = pb - pa
+        t = np.clip((c - pa) @ ab / (ab @ ab), 0.0, 1.0)
+        return float(np.linalg.norm(pa + t * ab - c))
+
+    contacts: list[StyleContact] = []
+    for finger in fingers:
+        joints = [j for j in robot.fingers[finger] if j in robot.actuated_joints]
+        idx = robot.q_indices(joints)
+        lo, hi = robot.joint_limits
+        y = thumb_y if finger == "thumb" else _FINGER_Y[finger]
+        links = robot.links[finger] + [robot.tips[finger]]
+        base = q.copy()
+        center = np.array([cx, y, cz])
+        pairs = [(-2, -1)] if finger == "thumb" else [(0, 1), (-2, -1)]
+        side = -1.0 if finger == "thumb" else 1.0
+        target = np.array([cx + side * radius, y, cz])
+
+        def res(
+            x: FloatArray,
+            base: FloatArray = base,
+            idx: Any = idx,
+            links: Any = links,
+            center: FloatArray = center,
+            pairs: Any = pairs,
+            target: FloatArray = target,
+        ) -> Any:
+            qq = base.copy()
+            qq[idx] = x
+            if envelope:
+                d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
+                return np.r_[d, 0.003 * x]
+            return np.r_[palm_point(qq, links[-1]) - target, 0.01 * x]
+
+        x0 = np.clip(np.full(len(idx), 0.5), lo[idx], hi[idx])
+        sol = least_squares(res, x0, bounds=(lo[idx], hi[idx]))
+        q[idx] = sol.x
+        q = robot.apply_couplings(q)
+        # contact links and their assigned joints; the sign closes the link onto the object
+        if envelope and finger != "thumb":
+            pairs_links = [(links[0], joints[1]), (links[-2], joints[2])]
+        else:
+            flex = joints[2] if finger == "thumb" else joints[1]
+            pairs_links = [(robot.links[finger][-1], flex)]
+        for link, joint in pairs_links:
+            contacts.append(StyleContact(finger, link, joint, 0.0))
+
+    axis_point = np.array([cx, 0.0, cz])
+
+    def point(qq: FloatArray, c: StyleContact) -> FloatArray:
+        chain = robot.links[c.finger] + [robot.tips[c.finger]]
+        k = chain.index(c.link)
+        if not envelope:
+            return palm_point(qq, chain[-1])
+        return 0.5 * (palm_point(qq, chain[k]) + palm_point(qq, chain[k + 1]))
+
+    def opposition(qq: FloatArray) -> float:
+        if not envelope:
+            tips = [palm_point(qq, robot.tips[f]) for f in fingers]
+            return float(np.mean([t[0] for t in tips[1:]]) - tips[0][0])
+        d = [np.linalg.norm((point(qq, c) - axis_point)[[0, 2]]) for c in contacts]
+        return float(2 * (np.mean(d) - r))
+
+    # closing direction: the sign of the joint motion that moves the link towards the axis
+    signed = []
+    for c in contacts:
+        i = robot.q_index(c.joint)
+        here = point(q, c)
+        dq = q.copy()
+        dq[i] += 1e-3
+        there = point(robot.apply_couplings(dq), c)
+        to_axis = axis_point - here
+        to_axis[1] = 0.0
+        sign = 1.0 if (there - here) @ to_axis > 0 else -1.0
+        signed.append(StyleContact(c.finger, c.link, c.joint, sign))
+    lo, hi = robot.joint_limits
+
+    def moved(delta: float) -> FloatArray:
+        qq = q.copy()
+        for c in signed:
+            i = robot.q_index(c.joint)
+            qq[i] = np.clip(q[i] + c.direction * delta, lo[i], hi[i])
+        return robot.apply_couplings(qq)
+
+    ref = opposition(q)
+    ex_max = d_ref + opposition(moved(-OPEN)) - ref
+    ex_min = max(d_ref + opposition(moved(CLOSE)) - ref, 0.005)
+    finger_y = [_FINGER_Y[f] for f in fingers if f != "thumb"]
+    spread = max(finger_y) - min(finger_y)
+    des = GRC(
+        np.array([cx, float(np.mean(finger_y)), cz]),
+        np.eye(3),
+        np.array([d_ref, spread + 2 * r, d_ref]),
+    )
+    zmax = PALM_CLEARANCE + OPEN_SIDE / 2
+    grc_max = GRC(np.array([cx, 0.0, zmax]), np.eye(3), np.array([ex_max, OPEN_SIDE, OPEN_SIDE]))
+    grc_min = GRC(
+        np.array([cx, des.center[1], cz]), np.eye(3), np.array([ex_min, max(spread, 0.01), 0.01])
+    )
+    posture = {j: float(q[robot.q_index(j)]) for j in robot.hand_joints}
+    return GraspStyle(
+        name=f"{kind}-{size}",
+        kind=kind,
+        size=size,
+        hand=robot.name,
+        fingers=fingers,
+        contacts=tuple(signed),
+        posture=posture,
+        grc_max=grc_max,
+        grc_min=grc_min,
+        grc_des=des,
+        approach=np.array([0.0, 0.0, 1.0]),
+        mass_min=mass[0],
+        mass_max=mass[1],
+        diameter=d_ref,
+    )
+
+
+def derive_styles(hand: str = "hdh") -> list[GraspStyle]:  # pragma: no cover - offline
+    """The nine reference styles of a hand, solved from its geometry (see module docstring)."""
+    from graspbench.robots import load
+
+    robot = load(hand)
+    return [_derive_one(robot, k, s) for k in KINDS for s in SIZES]
+
+
+def write_styles(hand: str = "hdh") -> Path:  # pragma: no cover - offline
+    """Rewrite ``data/<hand>_styles.yaml`` from :func:`derive_styles`."""
+    styles = derive_styles(hand)
+    doc = {
+        "hand": hand,
+        "note": "derived by `python -m graspbench.planner.styles`; palm frame, SI units",
+        "styles": {s.name: s.to_dict() for s in styles},
+    }
+    path = DATA / f"{hand}_styles.yaml"
+    DATA.mkdir(exist_ok=True)
+    path.write_text(yaml.safe_dump(doc, sort_keys=False, width=100))
+    _load_cached.cache_clear()
+    return path
+
+
+if __name__ == "__main__":  # pragma: no cover
+    print(write_styles())

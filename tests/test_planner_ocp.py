@@ -1,0 +1,118 @@
+"""OCP boxes, region splitting, grasp styles and style selection (seed eq. 1-5)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+import graspbench.objects as objects
+from graspbench.exceptions import ConfigError, ModelError
+from graspbench.planner.ocp import OCP, mark_touching, ocp_from_mesh, ocp_from_points, split_regions
+from graspbench.planner.selection import match, select_styles, sort_desc
+from graspbench.planner.styles import GRC, KINDS, SIZES, load_styles
+
+
+def test_ocp_of_a_rotated_box_recovers_its_axes_and_edges():
+    rot = trimesh.transformations.euler_matrix(0.3, -0.5, 1.1)
+    mesh = trimesh.creation.box(extents=(0.20, 0.10, 0.05), transform=rot)
+    box = ocp_from_mesh(mesh)
+    np.testing.assert_allclose(box.edges, [0.20, 0.10, 0.05], atol=1e-9)
+    # each box axis is parallel to the matching column of the rotation
+    np.testing.assert_allclose(np.abs(np.sum(box.rotation * rot[:3, :3], axis=0)), 1.0, atol=1e-9)
+    assert np.linalg.det(box.rotation) == pytest.approx(1.0)
+
+
+def test_ocp_of_a_can_has_its_dimensions_and_contains_every_vertex():
+    can = objects.load("can_200ml")
+    (box,) = split_regions(can.mesh)
+    np.testing.assert_allclose(box.edges, [0.094, 0.053, 0.053], atol=1e-3)
+    assert box.contains(can.mesh.vertices, tol=1e-9).all()
+    assert all(box.free)
+
+
+def test_vase_splits_into_three_regions_with_the_shared_faces_blocked():
+    vase = objects.load("vase")
+    boxes = split_regions(vase.mesh)
+    assert len(boxes) == 3
+    heights = [b.center[2] for b in boxes]
+    assert heights == sorted(heights)
+    widths = [float(np.max(b.edges[:2])) for b in boxes]
+    assert widths[1] < widths[0] and widths[1] < widths[2]  # the narrow waist in the middle
+    # the middle region touches both neighbours: its two faces along z are not free
+    assert sum(boxes[1].free) == 4 and sum(boxes[0].free) == 5 and sum(boxes[2].free) == 5
+    for b in boxes:
+        for f in b.faces():
+            if not b.free[f.index]:
+                assert abs(f.normal[2]) > 0.99
+
+
+def test_face_on_the_table_is_not_free():
+    can = objects.load("can_350ml")
+    table = objects.table(0.72)
+    pose = can.pose_on(table.surface_height, (0.6, 0.0))
+    (box,) = split_regions(can.mesh)
+    world = box.transformed(pose)
+    import fcl
+
+    env = [
+        fcl.CollisionObject(fcl.Box(*b.extents), fcl.Transform(b.pose[:3, :3], b.pose[:3, 3]))
+        for b in table.parts.values()
+    ]
+    (marked,) = mark_touching([world], env)
+    blocked = [f for f in marked.faces() if not marked.free[f.index]]
+    assert len(blocked) == 1
+    np.testing.assert_allclose(blocked[0].normal, [0, 0, -1], atol=1e-6)
+
+
+def test_bad_inputs_raise_model_error():
+    with pytest.raises(ModelError, match="points"):
+        ocp_from_points(np.zeros((2, 3)))
+    with pytest.raises(ModelError, match="max_regions"):
+        split_regions(objects.load("can_200ml").mesh, max_regions=0)
+
+
+def test_nine_styles_with_ordered_grcs():
+    styles = load_styles("hdh")
+    assert sorted(s.name for s in styles) == sorted(f"{k}-{s}" for k in KINDS for s in SIZES)
+    for s in styles:
+        assert np.all(s.grc_min.edges < s.grc_des.edges + 1e-9), s.name
+        assert np.all(s.grc_des.edges < s.grc_max.edges), s.name
+        assert len(s.contacts) == (7 if s.kind == "envelope4" else int(s.kind[-1]))
+        assert s.fingers[0] == "thumb"
+        np.testing.assert_allclose(s.approach, [0, 0, 1])
+    with pytest.raises(ConfigError, match="unknown grasp style"):
+        load_styles("hdh", ["fingertip5-mid"])
+    with pytest.raises(ConfigError, match="no grasp styles"):
+        load_styles("nohand")
+
+
+def test_style_selection_follows_eq_1_to_5():
+    styles = load_styles("hdh")
+    can = OCP(np.zeros(3), np.eye(3), np.array([0.094, 0.053, 0.053]))
+    light = select_styles(styles, [can], 0.15)
+    assert light and all(m.style.kind != "envelope4" for m in light)  # eq. (5): too light
+    heavy = select_styles(styles, [can], 0.35)
+    assert heavy and all(m.style.kind == "envelope4" for m in heavy)  # eq. (4): too heavy
+    costs = [m.cost for m in light]
+    assert costs == sorted(costs)
+    best = light[0]
+    expect = np.linalg.norm(sort_desc(best.style.grc_des.edges) - sort_desc(can.edges))
+    assert best.cost == pytest.approx(expect)
+    # eq. (1): an object larger than every GRCmax is rejected
+    huge = OCP(np.zeros(3), np.eye(3), np.array([0.5, 0.4, 0.3]))
+    assert select_styles(styles, [huge], 0.15) == []
+
+
+def test_match_rejects_boundary_cases_strictly():
+    s = load_styles("hdh", ["fingertip4-mid"])[0]
+    exact = OCP(np.zeros(3), np.eye(3), sort_desc(s.grc_max.edges))
+    assert match(s, exact, 0.1) is None  # b_max = 0 is not > 0
+    ok = OCP(np.zeros(3), np.eye(3), s.grc_des.edges)
+    assert match(s, ok, 0.1) is not None
+    assert match(s, ok, s.mass_max) is None
+
+
+def test_grc_pose_is_homogeneous():
+    g = GRC(np.array([0.1, 0.0, 0.05]), np.eye(3), np.array([0.05, 0.08, 0.05]))
+    assert g.pose[3, 3] == 1.0 and g.pose[0, 3] == pytest.approx(0.1)
