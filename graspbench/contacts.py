@@ -41,7 +41,7 @@ def _check_finite(arr: FloatArray, field: str) -> None:
     if bad.any():
         idx = tuple(int(i) for i in np.argwhere(bad)[0])
         raise ContactSetError(
-            f"{field}: value at index {idx if len(idx) > 1 else idx[0]} is {arr[idx]!r};"
+            f"{field}: value at index {idx if len(idx) > 1 else idx[0]} is {float(arr[idx])!r};"
             f" every entry must be finite (shape {arr.shape})"
         )
 
@@ -58,7 +58,9 @@ def _per_contact(value: ArrayLike, m: int, field: str, *, minimum: float = 0.0) 
     below = np.flatnonzero(arr < minimum)
     if below.size:
         i = int(below[0])
-        raise ContactSetError(f"{field}: value at index {i} is {arr[i]!r}; must be >= {minimum}")
+        raise ContactSetError(
+            f"{field}: value at index {i} is {float(arr[i])!r}; must be >= {minimum}"
+        )
     return arr
 
 
