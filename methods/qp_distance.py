@@ -1,0 +1,190 @@
+"""Signed distance from the origin to the polyhedral L1 grasp wrench space, as QPs (qpsolvers).
+
+The L1 grasp wrench space of Ferrari & Canny (*Planning optimal grasps*, ICRA 1992) with inscribed
+polyhedral cones is ``H = conv{w_j}`` over the primitive wrenches (``edges`` generators per
+contact, unit normal force). The grasp is force closure iff the origin is interior to H. The
+distance from the origin to H is the minimum-norm point QP
+
+    d^2 = min_lambda |W^T lambda|^2  s.t.  lambda >= 0,  sum lambda = 1
+
+solved by any backend that qpsolvers finds installed (option ``solver``); a small Tikhonov term
+``delta |lambda|^2`` (``delta = 1e-8``) makes the Hessian positive definite for the backends that
+need it (quadprog, daqp), the same for every backend. The returned point ``x = W^T lambda`` lies
+in H, so the true distance is within ``[sqrt(|x|^2 - delta |lambda|^2), |x|]``.
+
+When that lower end exceeds ``tol`` the origin is outside: the margin is ``-|x|`` (minus the
+distance, as DESIGN.md fixes for hulls). Otherwise the origin is (nearly) in H and the interior
+margin is the largest r such that the origin can move a distance r along each of the 12 signed
+wrench axes ``+-e_k`` and stay in H:
+
+    r* = max r  s.t.  W^T lambda_k = r d_k,  lambda_k >= 0,  sum lambda_k = 1  (k = 1..12)
+
+equivalently the radius of the largest origin-centred cross-polytope ``r conv{+-e_k}`` inside H,
+so ``epsilon_L1 <= r* <= sqrt(6) epsilon_L1``. It separates into one LP per axis (r* is the least
+of the 12 optima), each solved by the same backend as a QP with the regularisation
+``1e-8 |(lambda, s)|^2``, which makes its solution unique (so every backend returns the same
+point) and can only lower r*, by about 1e-8. The grasp is force closure iff rank G = 6 and
+r* > ``tol``; the margin is r* then, and ``-|x|`` (<= 0) otherwise (the axis LPs are infeasible
+when the origin is outside H). Margins are in wrench units (N, and N for
+the gamma-scaled torques).
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import Any
+
+import numpy as np
+import qpsolvers
+from numpy.typing import NDArray
+from scipy import sparse
+
+from graspbench.contacts import ContactSet
+from graspbench.exceptions import SolverError
+from graspbench.methods import MethodSpec
+from graspbench.methods._common import check_choice, check_float, check_int
+from graspbench.quality import OPTIMAL, RANK_DEFICIENT, SOLVER_FAILED, Quality
+from graspbench.wrench import grasp_rank, stacked_primitive_wrenches
+
+FloatArray = NDArray[np.float64]
+
+#: backends that take equality constraints and bounds (qpsolvers names), in preference order.
+#: osqp is left out: its ADMM stops at 100,000 iterations without converging on some of the
+#: degenerate axis LPs (measured on random 4-contact grasps), so its verdicts would not be its own.
+_FITS = ("clarabel", "daqp", "highs", "proxqp", "quadprog", "scs")
+SOLVERS: tuple[str, ...] = tuple(s for s in _FITS if s in qpsolvers.available_solvers)
+#: backend accuracy settings (their own names): quirks are data, not branches
+ACCURACY: dict[str, dict[str, Any]] = {
+    "clarabel": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10},
+    "scs": {"eps_abs": 1e-10, "eps_rel": 1e-10, "max_iters": 200000},
+    "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
+    "highs": {},
+    "daqp": {},
+    "quadprog": {},
+}
+_DENSE = set(qpsolvers.dense_solvers)
+REGULARISATION = 1e-8
+LP_REGULARISATION = 1e-8
+
+_AXES = np.vstack([np.eye(6), -np.eye(6)])
+
+
+def _solve(
+    solver: str, p: FloatArray, q: FloatArray, a: FloatArray, b: FloatArray, lb: FloatArray
+) -> FloatArray | None:
+    """Solve ``min 1/2 x^T P x + q^T x, A x = b, x >= lb`` with a qpsolvers backend."""
+    if solver in _DENSE:
+        mats: tuple[Any, Any] = (p, a)
+    else:
+        mats = (sparse.csc_matrix(p), sparse.csc_matrix(a))
+    problem = qpsolvers.Problem(mats[0], q, None, None, mats[1], b, lb, None)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            sol = qpsolvers.solve_problem(problem, solver=solver, **ACCURACY.get(solver, {}))
+    except (qpsolvers.QPError, ValueError, ArithmeticError) as error:
+        raise SolverError(f"qp_distance: backend {solver!r} failed: {error}") from error
+    if not sol.found or sol.x is None or not np.all(np.isfinite(sol.x)):
+        return None
+    return np.asarray(sol.x, dtype=float)
+
+
+def hull_distance(w: FloatArray, solver: str) -> tuple[float, float, FloatArray] | None:
+    """Distance [wrench units] from the origin to ``conv(w)``: upper and lower bounds, point.
+
+    Parameters
+    ----------
+    w : (N, 6) points.
+    solver : a qpsolvers backend name.
+
+    Returns
+    -------
+    (d, d_low, x): ``d = |x|`` with x (6,) the nearest point found (a point of the hull), and
+    ``d_low`` the lower bound left by the regularisation; None when the backend found nothing.
+    """
+    n_pts = len(w)
+    p = 2.0 * (w @ w.T) + 2.0 * REGULARISATION * np.eye(n_pts)
+    lam = _solve(solver, p, np.zeros(n_pts), np.ones((1, n_pts)), np.ones(1), np.zeros(n_pts))
+    if lam is None:
+        return None
+    lam = np.maximum(lam, 0.0)
+    lam /= lam.sum()
+    x = w.T @ lam
+    d = float(np.linalg.norm(x))
+    d_low = float(np.sqrt(max(d * d - REGULARISATION * float(lam @ lam), 0.0)))
+    return d, d_low, x
+
+
+def axis_margin(w: FloatArray, solver: str) -> float | None:
+    """Largest r with ``r (+-e_k)`` in ``conv(w)`` for all 12 signed axes (see module doc).
+
+    One small regularised LP per axis ``d``: ``max s, W^T lambda = s d, lambda >= 0,
+    sum lambda = 1``; r is the least of the 12 optima (None when a backend fails).
+    """
+    n_pts = len(w)
+    nv = n_pts + 1
+    a = np.zeros((7, nv))
+    a[:6, :n_pts] = w.T
+    a[6, :n_pts] = 1.0
+    b = np.zeros(7)
+    b[6] = 1.0
+    q = np.zeros(nv)
+    q[-1] = -1.0
+    p = LP_REGULARISATION * np.eye(nv)
+    lb = np.zeros(nv)
+    best = float("inf")
+    for axis in _AXES:
+        a[:6, -1] = -axis
+        x = _solve(solver, p, q, a, b, lb)
+        if x is None:
+            return None
+        best = min(best, float(x[-1]))
+    return best
+
+
+def run(cs: ContactSet, *, solver: str = "clarabel", edges: int = 8, tol: float = 1e-7) -> Quality:
+    """Signed QP distance of ``cs``'s L1 wrench space; see the module docstring."""
+    w, _ = stacked_primitive_wrenches(cs, edges)
+    rank = grasp_rank(cs)
+    extras: dict[str, Any] = {"rank": rank, "n_points": len(w), "solver": solver}
+    found = hull_distance(w, solver)
+    if found is None:
+        extras["failed"] = "distance"
+        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+    dist, dist_low, nearest = found
+    extras["distance"] = dist
+    extras["distance_lower"] = dist_low
+    extras["nearest_point"] = nearest
+    if dist_low > tol:
+        code = RANK_DEFICIENT if rank < 6 else OPTIMAL
+        return Quality(False, -dist, status=code, extras=extras)
+    if rank < 6:
+        return Quality(False, -dist, status=RANK_DEFICIENT, extras=extras)
+    r = axis_margin(w, solver)
+    if r is None:
+        # infeasible (the origin is just outside H) or a failure: never a pass
+        extras["failed"] = "axis_margin"
+        code = OPTIMAL if dist > tol else SOLVER_FAILED
+        return Quality(False, -dist, status=code, extras=extras)
+    extras["axis_margin"] = r
+    if r > tol:
+        return Quality(True, r, status=OPTIMAL, extras=extras)
+    return Quality(False, -dist, status=OPTIMAL, extras=extras)
+
+
+def _check(options: dict[str, Any]) -> None:
+    check_choice(options, "solver", SOLVERS)
+    check_int(options, "edges", 3)
+    check_float(options, "tol", minimum=0.0, strict=True)
+
+
+SPEC = MethodSpec(
+    name="qp_distance",
+    family="polyhedral",
+    cones="polyhedral",
+    margin="outside: -distance from the origin to the L1 GWS; inside: cross-polytope radius r*",
+    reference="Ferrari & Canny 1992 L1 GWS; minimum-norm point QP via qpsolvers (any backend)",
+    run=run,
+    options={"solver": "clarabel", "edges": 8, "tol": 1e-7},
+    check_options=_check,
+)
