@@ -1,0 +1,350 @@
+"""The ellipsoid check (seed eq. (9)-(10)) against an independent evaluation written here."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import graspbench as gb
+from graspbench.wrench import grasp_rank
+
+CT = 1.0 / math.sqrt(2.0)
+
+
+def reference_f(cs, alpha=0.5, tangential=CT, fmax=None, wrench=None, mu_t_axis=True):
+    """Eq. (10) with plain loops: explicit A_i, its explicit inverse, G A^-1 G^T inverted."""
+    fm = cs.fmax if fmax is None else fmax
+    m = cs.m
+    soft = cs.model == "soft"
+    k = 4 if soft else 3
+    g = np.zeros((6, k * m))
+    a_inv = np.zeros((k * m, k * m))
+    centre = np.zeros(k * m)
+    for i in range(m):
+        r = cs.positions[i] - cs.center
+        for j in range(3):
+            e = np.zeros(3)
+            e[j] = 1.0
+            g[:3, k * i + j] = e
+            g[3:, k * i + j] = cs.torque_scale * np.cross(r, e)
+        u = cs.frames[i]
+        a_t = tangential * cs.friction[i] * fm
+        a_n = alpha * fm
+        a = u @ np.diag([1 / a_t**2, 1 / a_t**2, 1 / a_n**2]) @ u.T
+        block = np.linalg.inv(a)
+        if soft:
+            g[3:, k * i + 3] = cs.torque_scale * cs.normals[i]
+            a_tau = tangential * cs.torsional_friction[i] * fm
+            full = np.zeros((4, 4))
+            full[:3, :3] = block
+            full[3, 3] = a_tau**2
+            block = full
+        a_inv[k * i : k * i + k, k * i : k * i + k] = block
+        centre[k * i : k * i + 3] = fm * cs.normals[i]
+    w = np.zeros(6)
+    if wrench is not None:
+        w = -np.asarray(wrench, dtype=float)
+        w[3:] *= cs.torque_scale
+    d = w - g @ centre
+    return float(d @ np.linalg.inv(g @ a_inv @ g.T) @ d)
+
+
+def random_grasp(rng, m, *, soft=False, mu=None):
+    v = rng.normal(size=(m, 3))
+    v /= np.linalg.norm(v, axis=1, keepdims=True)
+    normals = -v + 0.4 * rng.normal(size=(m, 3))
+    friction = rng.uniform(0.2, 1.0, size=m) if mu is None else mu
+    if soft:
+        return gb.ContactSet(
+            0.05 * v,
+            normals,
+            friction,
+            model="soft",
+            torsional_friction=rng.uniform(0.001, 0.02, size=m),
+        )
+    return gb.ContactSet(0.05 * v, normals, friction, fmax=rng.uniform(0.5, 5.0))
+
+
+def ring(m=3, mu=0.5, beta=0.0, radius=0.05, **kw):
+    th = 2 * np.pi * np.arange(m) / m
+    radial = np.c_[np.cos(th), np.sin(th), np.zeros(m)]
+    normals = -radial * np.cos(beta) + np.array([0.0, 0.0, np.sin(beta)])
+    return gb.ContactSet(radius * radial, normals, mu, **kw)
+
+
+@pytest.mark.parametrize("m", [3, 4, 5, 6])
+def test_matches_independent_evaluation(m):
+    rng = np.random.default_rng(100 + m)
+    for _ in range(15):
+        cs = random_grasp(rng, m)
+        options = {"alpha": rng.uniform(0.2, 0.9), "tangential": rng.uniform(0.3, 1.0)}
+        q = gb.evaluate(cs, "ellipsoid", **options)
+        ref = reference_f(cs, **options)
+        assert q.status == "optimal"
+        assert q.extras["f_value"] == pytest.approx(ref, rel=1e-8, abs=1e-10)
+        assert q.margin == pytest.approx(m - ref, rel=1e-8, abs=1e-9)
+        assert q.force_closure == (m - ref > 0)
+
+
+def test_matches_independent_evaluation_with_wrench_fmax_threshold():
+    rng = np.random.default_rng(7)
+    for _ in range(10):
+        cs = random_grasp(rng, 4)
+        wrench = rng.normal(size=6) * np.array([1, 1, 1, 0.02, 0.02, 0.02])
+        q = gb.evaluate(cs, "ellipsoid", wrench=wrench, fmax=3.0, threshold=0.01)
+        ref = reference_f(cs, fmax=3.0, wrench=wrench)
+        assert q.margin == pytest.approx(4 - ref - 0.01, rel=1e-8, abs=1e-9)
+
+
+def test_soft_finger_matches_independent_evaluation():
+    rng = np.random.default_rng(11)
+    for m in (2, 3, 4):
+        for _ in range(5):
+            cs = random_grasp(rng, m, soft=True)
+            q = gb.evaluate(cs, "ellipsoid")
+            assert q.status == "optimal"
+            assert q.margin == pytest.approx(m - reference_f(cs), rel=1e-8, abs=1e-9)
+
+
+def test_three_contacts_at_120_degrees():
+    cs = ring(3, mu=0.5)
+    q = gb.evaluate(cs, "ellipsoid")
+    # the centres fmax n_i balance exactly: f(0) = 0, margin = m
+    assert q.force_closure
+    assert q.margin == pytest.approx(3.0, abs=1e-12)
+    assert gb.evaluate(cs, "ellipsoid", threshold=0.25).margin == pytest.approx(2.75, abs=1e-12)
+
+
+def test_gravity_wrench_reduces_the_margin():
+    cs = ring(3, mu=0.5, fmax=5.0)
+    weight = np.array([0.0, 0.0, -9.81 * 0.3, 0.0, 0.0, 0.0])  # 300 g
+    q = gb.evaluate(cs, "ellipsoid", wrench=weight)
+    assert q.margin == pytest.approx(3.0 - reference_f(cs, wrench=weight), rel=1e-10)
+    assert 0 < q.margin < 3.0
+    heavy = gb.evaluate(cs, "ellipsoid", wrench=20 * weight)  # 6 kg: too heavy
+    assert not heavy.force_closure
+
+
+def test_antipodal_pair_is_rank_deficient():
+    p = np.array([[0.05, 0, 0], [-0.05, 0, 0]])
+    for mu in (0.5, 5.0):
+        q = gb.evaluate(gb.ContactSet(p, -p, mu), "ellipsoid")
+        assert not q.force_closure
+        assert q.status == "rank_deficient"
+        assert q.margin == 0.0
+
+
+def test_rank_deficient_grasps_never_pass():
+    """Contacts on one line (rank <= 5) with large friction: never FC, single or batch."""
+    rng = np.random.default_rng(3)
+    sets = []
+    for _ in range(60):
+        m = 4
+        z = rng.uniform(-0.05, 0.05, size=m)
+        normals = rng.normal(size=(m, 3))
+        sets.append(gb.ContactSet(np.c_[np.zeros(m), np.zeros(m), z], normals, 3.0))
+    for cs in sets:
+        assert grasp_rank(cs) < 6
+        q = gb.evaluate(cs, "ellipsoid", threshold=0.0)
+        assert (q.force_closure, q.status) == (False, "rank_deficient")
+        assert q.margin <= 0.0
+    bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid")
+    assert not bq.force_closure.any()
+    assert set(bq.status) == {"rank_deficient"}
+    assert np.all(bq.margin <= 0.0)
+
+
+def test_near_degenerate_grasps_follow_grasp_rank():
+    """Rank decided by the SVD of G when the Cholesky certificate is not conclusive."""
+    rng = np.random.default_rng(5)
+    sets = []
+    for eps in (1e-3, 1e-6, 1e-8, 1e-10, 1e-12, 0.0):
+        for _ in range(4):
+            z = np.linspace(-0.05, 0.05, 4)
+            p = np.c_[eps * rng.normal(size=4), eps * rng.normal(size=4), z]
+            n = rng.normal(size=(4, 3))
+            n[:, 2] = 0.0
+            sets.append(gb.ContactSet(p, n, 1.0))
+    bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid")
+    seen = set()
+    for k, cs in enumerate(sets):
+        q = gb.evaluate(cs, "ellipsoid")
+        full = grasp_rank(cs) == 6
+        seen.add(full)
+        assert (q.status == "optimal") == full
+        assert bq.status[k] == q.status
+        assert bq.margin[k] == pytest.approx(q.margin, rel=1e-6, abs=1e-9)
+    assert seen == {True, False}
+
+
+def test_frictionless_form_closure_box():
+    """Seven frictionless contacts on a unit box: flat ellipsoids (A^-1 only), a verdict."""
+    p = np.array(
+        [
+            [0.5, -0.4, 0.4],
+            [-0.5, -0.1, -0.2],
+            [-0.3, 0.5, -0.2],
+            [0.0, -0.5, 0.4],
+            [0.2, -0.1, 0.5],
+            [-0.1, 0.3, -0.5],
+            [-0.1, 0.1, -0.5],
+        ]
+    )
+    n = np.array([[-1, 0, 0], [1, 0, 0], [0, -1, 0], [0, 1, 0], [0, 0, -1], [0, 0, 1], [0, 0, 1]])
+    cs = gb.ContactSet(p, n, 0.0)
+    assert grasp_rank(cs) == 6
+    assert gb.evaluate(cs, "socp").force_closure
+    q = gb.evaluate(cs, "ellipsoid")
+    assert q.status == "optimal"
+    # independent: M = sum a_n^2 v v^T (a flat ellipsoid), d = -fmax sum v
+    pairs = zip(p, n, strict=True)
+    v = np.vstack([np.r_[ni, np.cross(pi, ni) * cs.torque_scale] for pi, ni in pairs])
+    a_n = 0.5
+    mat = a_n**2 * v.T @ v
+    d = -v.sum(axis=0)
+    assert q.extras["f_value"] == pytest.approx(d @ np.linalg.solve(mat, d), rel=1e-9)
+    assert q.margin == pytest.approx(7 - q.extras["f_value"], rel=1e-12)
+    # five of them: rank 5 at most
+    assert gb.evaluate(gb.ContactSet(p[2:], n[2:], 0.0), "ellipsoid").status == "rank_deficient"
+
+
+def test_soft_fingers_antipodal_need_torsion():
+    p = np.array([[0.05, 0, 0], [-0.05, 0, 0]])
+    with_t = gb.ContactSet(p, -p, 0.8, model="soft", torsional_friction=0.01)
+    q = gb.evaluate(with_t, "ellipsoid")
+    assert q.status == "optimal"
+    assert q.force_closure
+    assert q.margin == pytest.approx(2 - reference_f(with_t), abs=1e-9)
+    without = gb.ContactSet(p, -p, 0.8, model="soft", torsional_friction=0.0)
+    assert gb.evaluate(without, "ellipsoid").status == "rank_deficient"
+
+
+@pytest.mark.parametrize("soft", [False, True])
+@pytest.mark.parametrize("m", [2, 3, 4, 5])
+def test_batch_equals_single(m, soft):
+    rng = np.random.default_rng(1000 + 10 * m + soft)
+    sets = [random_grasp(rng, m, soft=soft) for _ in range(120)]
+    if not soft:  # mix in frictionless contacts
+        sets += [random_grasp(rng, m, mu=rng.choice([0.0, 0.5], size=m)) for _ in range(40)]
+    options = {"threshold": 0.01, "wrench": [0.1, 0.0, -0.5, 0.001, 0.0, 0.002], "fmax": 2.0}
+    bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid", **options)
+    single = [gb.evaluate(cs, "ellipsoid", **options) for cs in sets]
+    assert list(bq.status) == [q.status for q in single]
+    np.testing.assert_array_equal(bq.force_closure, [q.force_closure for q in single])
+    np.testing.assert_allclose(bq.margin, [q.margin for q in single], rtol=1e-9, atol=1e-9)
+    assert 0 < bq.force_closure.sum() < len(sets) or m == 2
+
+
+def test_ellipsoid_inside_cone_iff_alpha2_plus_ct2_le_1():
+    """The one-ellipsoid model is inside the exact cone for the defaults (0.75 <= 1)."""
+    mu = 0.4
+    u = np.linspace(-1, 1, 2001)  # (f_n - fmax) / a_n along the boundary
+    for alpha, ct, inside in ((0.5, CT, True), (0.8, 0.7, False), (0.6, 0.8, True)):
+        f_n = 1.0 + alpha * u
+        f_t = ct * mu * np.sqrt(1 - u**2)
+        assert bool(np.all(f_t <= mu * f_n + 1e-12)) == inside
+
+
+def test_variant_two_second_ellipsoid_leaves_the_cone():
+    fmax = 5.0
+    for mu in (0.5, 1.0, 3.0):
+        # E2: centre 0.5 fmax n, semi-axes (fmax, fmax, 0.5 fmax); boundary points:
+        u = np.linspace(-1, 1, 4001)
+        f_n = 0.5 * fmax + 0.5 * fmax * u
+        f_t = fmax * np.sqrt(1 - u**2)
+        assert np.any(f_t > mu * f_n + 1e-9)  # outside the cone, near the apex for every mu
+        if mu < 2:  # and at its equator
+            assert fmax > mu * 0.5 * fmax
+        # E1 (centre fmax n, semi-axes 0.5 (mu fmax, mu fmax, fmax)) stays inside
+        g_n = fmax + 0.5 * fmax * u
+        g_t = 0.5 * mu * fmax * np.sqrt(1 - u**2)
+        assert np.all(g_t <= mu * g_n + 1e-12)
+
+
+def test_variant_two_false_positive_against_exact():
+    """Normals tilted 1 rad off the contact plane need mu >= tan(1) = 1.56; mu = 0.5."""
+    cs = ring(3, mu=0.5, beta=1.0, fmax=5.0, torque_scale=5.0)
+    exact = gb.evaluate(cs, "socp")
+    assert not exact.force_closure
+    two = gb.evaluate(cs, "ellipsoid", variant="two", threshold=0.01)
+    assert two.force_closure  # the plugin's test claims closure: a false positive
+    assert two.extras["combination"] == (2, 2, 2)  # ... through the second ellipsoid
+    assert not gb.evaluate(cs, "ellipsoid").force_closure  # the one-ellipsoid model rejects it
+
+
+def test_variant_two_margin_is_best_combination():
+    rng = np.random.default_rng(21)
+    cs = random_grasp(rng, 3)
+    q = gb.evaluate(cs, "ellipsoid", variant="two")
+    # independent: loop over the 8 combinations with explicit inverses of A_i^-1 blocks
+    fm = cs.fmax
+    best = -np.inf
+    for combo in np.ndindex(2, 2, 2):
+        g = np.zeros((6, 9))
+        a_inv = np.zeros((9, 9))
+        centre = np.zeros(9)
+        for i, c in enumerate(combo):
+            r = cs.positions[i] - cs.center
+            for j in range(3):
+                e = np.eye(3)[j]
+                g[:3, 3 * i + j] = e
+                g[3:, 3 * i + j] = cs.torque_scale * np.cross(r, e)
+            axes = [0.5 * cs.friction[i] * fm] * 2 + [0.5 * fm] if c == 0 else [fm, fm, 0.5 * fm]
+            u = cs.frames[i]
+            a_inv[3 * i : 3 * i + 3, 3 * i : 3 * i + 3] = u @ np.diag(np.square(axes)) @ u.T
+            centre[3 * i : 3 * i + 3] = (1.0 if c == 0 else 0.5) * fm * cs.normals[i]
+        d = -g @ centre
+        best = max(best, 3 - float(d @ np.linalg.inv(g @ a_inv @ g.T) @ d))
+    assert q.margin == pytest.approx(best, rel=1e-9)
+
+
+def test_variant_two_min_contacts_and_batch():
+    p = np.array([[0.05, 0, 0], [-0.05, 0, 0]])
+    pair = gb.ContactSet(p, -p, 0.5)
+    skipped = gb.evaluate(pair, "ellipsoid", variant="two")
+    assert (skipped.force_closure, skipped.status, skipped.margin) == (False, "degenerate", 0.0)
+    assert gb.evaluate(pair, "ellipsoid", variant="two", min_contacts=2).status == (
+        "rank_deficient"
+    )
+    rng = np.random.default_rng(8)
+    sets = [random_grasp(rng, 4) for _ in range(40)]
+    bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid", variant="two", threshold=0.01)
+    single = [gb.evaluate(cs, "ellipsoid", variant="two", threshold=0.01) for cs in sets]
+    np.testing.assert_allclose(bq.margin, [q.margin for q in single], rtol=1e-9, atol=1e-9)
+    assert bq.force_closure.sum() > sum(
+        q.force_closure for q in (gb.evaluate(cs, "ellipsoid") for cs in sets)
+    )
+
+
+@pytest.mark.parametrize(
+    ("options", "needle"),
+    [
+        ({"alpha": 0.0}, "alpha"),
+        ({"alpha": "big"}, "alpha"),
+        ({"tangential": -1.0}, "tangential"),
+        ({"fmax": 0.0}, "fmax"),
+        ({"fmax": float("inf")}, "fmax"),
+        ({"threshold": -0.1}, "threshold"),
+        ({"variant": "three"}, "variant"),
+        ({"wrench": [1.0, 2.0]}, "wrench"),
+        ({"wrench": [0, 0, np.nan, 0, 0, 0]}, "wrench"),
+        ({"wrench": "heavy"}, "wrench"),
+        ({"min_contacts": 3}, "min_contacts"),
+        ({"variant": "two", "min_contacts": 0}, "min_contacts"),
+        ({"variant": "two", "alpha": 0.3}, "alpha"),
+        ({"gamma": 1.0}, "accepted options"),
+    ],
+)
+def test_bad_options_raise(options, needle):
+    with pytest.raises(gb.OptionError, match=needle):
+        gb.evaluate(ring(3), "ellipsoid", **options)
+
+
+def test_variant_two_refuses_soft_fingers():
+    cs = ring(3, model="soft", torsional_friction=0.01)
+    with pytest.raises(gb.OptionError, match="point contacts only"):
+        gb.evaluate(cs, "ellipsoid", variant="two")
+    with pytest.raises(gb.OptionError, match="point contacts only"):
+        gb.evaluate_batch(gb.ContactBatch([cs]), "ellipsoid", variant="two")
