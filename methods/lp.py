@@ -18,8 +18,9 @@ Margin: ``t*`` (dimensionless weight), force closure iff rank G = 6 and ``t* > 1
 ``(0, 1e-10]`` are read as 0 (the origin on the boundary). If no affine combination of the
 primitive wrenches reaches the origin the LP is infeasible: margin ``-inf``, status
 ``infeasible``. Rank G < 6 never passes (status ``rank_deficient``, margin ``min(t*, 0)``).
-The optimal weights are returned as an internal force (local coordinates of
-:mod:`graspbench.wrench`, total normal force 1 N), so :meth:`Quality.residual` can check it.
+When ``t* >= 0`` the optimal weights are returned as an internal force (local coordinates of
+:mod:`graspbench.wrench`, total normal force 1 N), so :meth:`Quality.residual` can check it;
+with ``t* < 0`` some weights are negative, no force inside the cones exists, and none is returned.
 """
 
 from __future__ import annotations
@@ -171,7 +172,8 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
     x = np.asarray(h.getSolution().col_value, dtype=float)
     t_star = float(x[-1])
     extras["t_star"] = t_star
-    force = internal_force(cs, edges, x[:n_pts] + t_star)
+    # lam = mu + t* is a force inside the cones only when t* >= 0
+    force = internal_force(cs, edges, x[:n_pts] + t_star) if t_star >= 0.0 else None
     if rank < 6:
         return Quality(False, min(t_star, 0.0), status=RANK_DEFICIENT, extras=extras, force=force)
     if t_star > T_TOL:
