@@ -1,0 +1,235 @@
+"""The exact SOCP check: known answers, residuals, an independent cvxpy model, solver errors."""
+
+from __future__ import annotations
+
+import cvxpy as cp
+import numpy as np
+import pytest
+
+import graspbench as gb
+from graspbench.methods import socp
+from graspbench.wrench import grasp_matrix, grasp_rank
+
+BOX_P = np.array(
+    [
+        [0.5, -0.4, 0.4],
+        [-0.5, -0.1, -0.2],
+        [-0.3, 0.5, -0.2],
+        [0.0, -0.5, 0.4],
+        [0.2, -0.1, 0.5],
+        [-0.1, 0.3, -0.5],
+        [-0.1, 0.1, -0.5],
+    ]
+)
+BOX_N = np.array([[-1, 0, 0], [1, 0, 0], [0, -1, 0], [0, 1, 0], [0, 0, -1], [0, 0, 1], [0, 0, 1]])
+
+
+def ring(m=3, mu=0.5, radius=0.05, **kw):
+    th = 2 * np.pi * np.arange(m) / m
+    p = radius * np.c_[np.cos(th), np.sin(th), np.zeros(m)]
+    return gb.ContactSet(p, -p, mu, **kw)
+
+
+def cvxpy_s_star(cs):
+    """The SOCP of DESIGN.md written independently in cvxpy (over grasp_matrix)."""
+    gm = grasp_matrix(cs)
+    f = cp.Variable(gm.n)
+    s = cp.Variable()
+    cons = [gm.matrix @ f == 0, sum(f[b.start] for b in gm.blocks) == cs.m]
+    for i, b in enumerate(gm.blocks):
+        fn = f[b.start]
+        mu = float(cs.friction[i])
+        parts = []
+        if gm.friction_columns[i]:
+            parts.append(f[b.start + 1 : b.start + 3])
+        if gm.torsion_columns[i]:
+            scale = (mu if mu > 0 else 1.0) / float(cs.torsional_friction[i])
+            parts.append(scale * f[b.stop - 1 : b.stop])
+        lead = mu * fn if gm.friction_columns[i] else fn
+        if parts:
+            cons.append(cp.SOC(lead - s, cp.hstack(parts)))
+        else:
+            cons.append(fn >= s)
+    prob = cp.Problem(cp.Maximize(s), cons)
+    prob.solve(solver=cp.CLARABEL)
+    return prob.status, (None if s.value is None else float(s.value))
+
+
+@pytest.mark.parametrize("mu", [0.1, 0.5, 1.3])
+def test_three_contacts_at_120_degrees_s_star_is_mu(mu):
+    q = gb.evaluate(ring(3, mu), "socp")
+    assert q.force_closure
+    assert q.status == "optimal"
+    assert q.margin == pytest.approx(mu, abs=1e-7)
+    assert q.extras["rank"] == 6
+    assert q.residual().ok(1e-6)
+
+
+def test_two_antipodal_point_contacts_rank_5():
+    p = np.array([[0.05, 0, 0], [-0.05, 0, 0]])
+    for mu in (0.5, 3.0):
+        q = gb.evaluate(gb.ContactSet(p, -p, mu), "socp")
+        assert q.extras["rank"] == 5
+        assert not q.force_closure
+        assert q.status == "rank_deficient"
+        assert q.margin <= 0.0
+
+
+def test_two_antipodal_soft_fingers():
+    p = np.array([[0.05, 0, 0], [-0.05, 0, 0]])
+    soft = gb.ContactSet(p, -p, 0.5, model="soft", torsional_friction=0.01)
+    q = gb.evaluate(soft, "socp")
+    assert q.extras["rank"] == 6
+    assert q.force_closure
+    # f_n = 1, no tangential force, no torsion: s* = mu
+    assert q.margin == pytest.approx(0.5, abs=1e-7)
+    assert q.residual().ok(1e-6)
+    no_torsion = gb.ContactSet(p, -p, 0.5, model="soft", torsional_friction=0.0)
+    q0 = gb.evaluate(no_torsion, "socp")
+    assert q0.extras["rank"] == 5
+    assert (q0.force_closure, q0.status) == (False, "rank_deficient")
+
+
+def test_seven_frictionless_contacts_form_closure():
+    cs = gb.ContactSet(BOX_P, BOX_N, 0.0)
+    q = gb.evaluate(cs, "socp")
+    assert q.force_closure
+    assert q.margin == pytest.approx(0.875, abs=1e-6)
+    assert q.residual().ok(1e-6)
+    assert q.force.shape == (7,)  # one column per frictionless contact
+    for drop in range(7):  # six frictionless contacts are never form closure
+        keep = [i for i in range(7) if i != drop]
+        assert not gb.evaluate(gb.ContactSet(BOX_P[keep], BOX_N[keep], 0.0), "socp").force_closure
+
+
+def test_one_contact_is_never_force_closure():
+    for mu in (0.0, 0.5, 5.0):
+        q = gb.evaluate(gb.ContactSet([[0.0, 0.0, 0.05]], [[0.0, 0.0, -1.0]], mu), "socp")
+        assert not q.force_closure
+        assert q.margin <= 0.0
+    soft = gb.ContactSet([[0, 0, 0.05]], [[0, 0, -1]], 1.0, model="soft", torsional_friction=0.02)
+    assert not gb.evaluate(soft, "socp").force_closure
+
+
+def test_box_held_on_one_face_only():
+    corners = np.array([[0.4, 0.4], [-0.4, 0.4], [-0.4, -0.4], [0.4, -0.4]])
+    p = np.c_[corners, np.full(4, -0.5)]
+    cs = gb.ContactSet(p, np.tile([0.0, 0.0, 1.0], (4, 1)), 0.8)
+    q = gb.evaluate(cs, "socp")
+    assert grasp_rank(cs) == 6
+    assert not q.force_closure
+    assert q.status == "infeasible"
+    assert q.margin == float("-inf")
+
+
+def test_build_socp_matches_a_dense_model_from_grasp_matrix():
+    rng = np.random.default_rng(4)
+    for trial in range(30):
+        m = int(rng.integers(1, 6))
+        v = rng.normal(size=(m, 3))
+        p, n = 0.05 * v, -v + 0.3 * rng.normal(size=(m, 3))
+        mu = rng.uniform(0.2, 1.0, size=m) * (rng.random(m) < 0.7)
+        if trial % 2:
+            mut = rng.uniform(0.0, 0.02, size=m) * (rng.random(m) < 0.7)
+            cs = gb.ContactSet(p, n, mu, model="soft", torsional_friction=mut)
+        else:
+            cs = gb.ContactSet(p, n, mu)
+        gm = grasp_matrix(cs)
+        _, q, a, b, cones, nf = socp.build_socp(cs)
+        assert nf == gm.n
+        dense = a.toarray()
+        np.testing.assert_allclose(dense[:6, : gm.n], gm.matrix, atol=1e-15)
+        assert b[6] == m
+        assert np.array_equal(
+            dense[6, : gm.n] != 0, np.isin(np.arange(gm.n), [bl.start for bl in gm.blocks])
+        )
+        assert q[-1] == -1.0
+        sizes = [bl.stop - bl.start for bl in gm.blocks]
+        n_soc = sum(size > 1 for size in sizes)
+        assert len(cones) == 1 + n_soc + (min(sizes) == 1)
+        assert dense.shape == (7 + sum(sizes), gm.n + 1)
+
+
+def test_matches_independent_cvxpy_model():
+    rng = np.random.default_rng(12)
+    for trial in range(12):
+        m = int(rng.integers(2, 6))
+        v = rng.normal(size=(m, 3))
+        v /= np.linalg.norm(v, axis=1, keepdims=True)
+        mu = rng.uniform(0.2, 1.0, size=m)
+        if trial % 3 == 2:
+            mu = mu * (rng.random(m) < 0.5)
+        if trial % 3 == 1:
+            cs = gb.ContactSet(
+                0.05 * v,
+                -v + 0.3 * rng.normal(size=(m, 3)),
+                mu,
+                model="soft",
+                torsional_friction=rng.uniform(0.001, 0.02, size=m),
+            )
+        else:
+            cs = gb.ContactSet(0.05 * v, -v + 0.3 * rng.normal(size=(m, 3)), mu)
+        q = gb.evaluate(cs, "socp")
+        status, s_ref = cvxpy_s_star(cs)
+        if q.status == "infeasible":
+            assert status == "infeasible"
+            continue
+        assert status == "optimal"
+        assert q.extras["s_star"] == pytest.approx(s_ref, abs=1e-6)
+        res = q.residual()
+        assert res.equilibrium < 1e-6
+        if q.extras["s_star"] > 0:  # strictly inside every cone
+            assert res.cone <= 1e-6
+
+
+def test_residual_of_returned_force_on_random_grasps():
+    rng = np.random.default_rng(9)
+    checked = 0
+    for _ in range(80):
+        v = rng.normal(size=(4, 3))
+        v /= np.linalg.norm(v, axis=1, keepdims=True)
+        cs = gb.ContactSet(0.05 * v, -v + 0.3 * rng.normal(size=(4, 3)), 0.7)
+        q = gb.evaluate(cs, "socp")
+        if q.force_closure:
+            checked += 1
+            assert q.residual().ok(1e-6)
+            assert q.residual().normal_sum == pytest.approx(4.0, abs=1e-6)
+    assert checked > 10
+
+
+def test_library_errors_become_solver_error(monkeypatch):
+    def boom(*args, **kwargs):
+        raise RuntimeError("kkt factorisation exploded")
+
+    monkeypatch.setattr(socp.clarabel, "DefaultSolver", boom)
+    with pytest.raises(gb.SolverError, match="kkt factorisation exploded") as info:
+        gb.evaluate(ring(3), "socp")
+    assert isinstance(info.value.__cause__, RuntimeError)
+
+
+def test_solver_that_stops_reports_failure(monkeypatch):
+    class Stopped:
+        status = socp.clarabel.SolverStatus.MaxIterations
+        iterations = 100
+        x = [0.0] * 10
+
+    class Solver:
+        def __init__(self, *args):
+            pass
+
+        def solve(self):
+            return Stopped()
+
+    monkeypatch.setattr(socp.clarabel, "DefaultSolver", Solver)
+    q = gb.evaluate(ring(3), "socp")
+    assert (q.force_closure, q.status, q.margin) == (False, "solver_failed", 0.0)
+    assert "MaxIterations" in q.extras["solver_status"]
+
+
+@pytest.mark.parametrize(
+    ("options", "needle"),
+    [({"tol": 0.0}, "tol"), ({"max_iter": 0}, "max_iter"), ({"eps": 1}, "accepted")],
+)
+def test_bad_options(options, needle):
+    with pytest.raises(gb.OptionError, match=needle):
+        gb.evaluate(ring(3), "socp", **options)
