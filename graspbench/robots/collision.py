@@ -1,0 +1,600 @@
+"""Distances between links, objects and the environment with python-fcl.
+
+A :class:`CollisionObject` wraps one python-fcl geometry (a primitive or a triangle mesh) with
+its world pose and a triangle mesh of its surface. :func:`distance` returns the signed distance,
+the nearest points and the OUTWARD surface normal of the second object at its nearest point:
+
+- ``normal_b`` points OUT of ``b`` (from ``b``'s surface into free space, towards ``a`` when they
+  are apart). A finger pushing on an object ``b`` at ``point_b`` pushes along ``-normal_b``,
+  which is graspbench's contact normal convention (normals INTO the object).
+- If ``b`` is a mesh, ``normal_b`` is the normal of the mesh face fcl reports as the nearest
+  (its triangle id ``b2``), as the seed did with PQP; when the nearest point lies on an edge
+  or vertex (shared by several faces), the face among those sharing it whose normal points
+  most towards ``a`` (fcl reports any one of them). If ``b`` is a primitive (sphere, capsule,
+  box, cylinder), it is the analytic normal at ``point_b`` (fcl's GJK places nearest points
+  of curved primitives to ~1e-5 m, so such normals are good to ~1e-3 rad).
+- Separated: ``distance > 0``. Touching or penetrating: ``distance = -depth <= 0``; for two
+  primitives the depth is fcl's exact signed distance; with a mesh it is the deepest vertex of
+  one body inside the other (``trimesh.proximity.signed_distance``), an approximation at the
+  resolution of the meshes (fcl alone reads 0 for penetrating meshes).
+
+Frames: every point and normal is in the world frame [m].
+
+python-fcl quirk this module works around: for a primitive against a mesh, python-fcl 0.7
+returns nearest points swapped and in local frames; such pairs are therefore computed mesh
+against mesh (the primitive tessellated), which gives world points and triangle ids.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import fcl
+import numpy as np
+import trimesh
+from numpy.typing import NDArray
+
+from graspbench.exceptions import ModelError
+
+FloatArray = NDArray[np.float64]
+
+PRIMITIVES = ("sphere", "capsule", "box", "cylinder")
+
+
+def _bvh(mesh: trimesh.Trimesh) -> Any:
+    model = fcl.BVHModel()
+    model.beginModel(len(mesh.vertices), len(mesh.faces))
+    model.addSubModel(np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int32))
+    model.endModel()
+    return model
+
+
+def _tf(pose: FloatArray) -> Any:
+    return fcl.Transform(np.ascontiguousarray(pose[:3, :3]), np.ascontiguousarray(pose[:3, 3]))
+
+
+def _check_pose(pose: Any) -> FloatArray:
+    if pose is None:
+        return np.eye(4)
+    arr = np.asarray(pose, dtype=float)
+    if arr.shape != (4, 4) or not np.all(np.isfinite(arr)):
+        raise ModelError(f"pose must be a finite (4, 4) homogeneous matrix, got shape {arr.shape}")
+    rot = arr[:3, :3]
+    if not np.allclose(rot @ rot.T, np.eye(3), atol=1e-6) or np.linalg.det(rot) < 0:
+        raise ModelError("pose rotation is not a proper rotation matrix")
+    return arr
+
+
+@dataclass
+class CollisionObject:
+    """A python-fcl geometry at a world pose, with its surface mesh.
+
+    Attributes
+    ----------
+    kind : ``"mesh"``, ``"sphere"``, ``"capsule"``, ``"box"`` or ``"cylinder"``.
+    mesh : trimesh.Trimesh
+        Surface in the object's own frame (for primitives, a fine tessellation).
+    pose : ndarray, shape (4, 4)
+        World pose of the object's frame. Change it with :meth:`set_pose`.
+    params : dict
+        Primitive sizes [m] (``radius``, ``length``, ``extents``).
+    name : str
+    """
+
+    kind: str
+    mesh: trimesh.Trimesh
+    pose: FloatArray
+    params: dict[str, Any] = field(default_factory=dict)
+    name: str = ""
+    geometry: Any = None  # the fcl geometry used for primitive-primitive queries
+    _fcl: Any = None
+    _fcl_mesh: Any = None
+
+    def __post_init__(self) -> None:
+        self.pose = _check_pose(self.pose)
+        if self.kind == "mesh":
+            self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
+            self._fcl = self._fcl_mesh
+        else:
+            self._fcl = fcl.CollisionObject(self.geometry, _tf(self.pose))
+
+    @property
+    def is_primitive(self) -> bool:
+        """True for spheres, capsules, boxes and cylinders."""
+        return self.kind in PRIMITIVES
+
+    @property
+    def fcl_object(self) -> Any:
+        """The ``fcl.CollisionObject`` (primitive or BVH) at the current pose."""
+        return self._fcl
+
+    def mesh_object(self) -> Any:
+        """An ``fcl.CollisionObject`` of the surface mesh (built on first use) at the pose."""
+        if self._fcl_mesh is None:
+            self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
+        return self._fcl_mesh
+
+    def set_pose(self, pose: Any) -> CollisionObject:
+        """Move the object to a world ``pose`` (4, 4); returns self."""
+        self.pose = _check_pose(pose)
+        tf = _tf(self.pose)
+        self._fcl.setTransform(tf)
+        if self._fcl_mesh is not None and self._fcl_mesh is not self._fcl:
+            self._fcl_mesh.setTransform(tf)
+        return self
+
+    def world_mesh(self) -> trimesh.Trimesh:
+        """The surface mesh moved to the world frame."""
+        out = self.mesh.copy()
+        out.apply_transform(self.pose)
+        return out
+
+
+# --- constructors ---------------------------------------------------------------------------
+def _positive(what: str, **values: float) -> None:
+    for key, value in values.items():
+        if not (np.isfinite(value) and value > 0):
+            raise ModelError(f"{what}: {key} must be > 0 [m], got {value!r}")
+
+
+def from_mesh(mesh: trimesh.Trimesh, pose: Any = None, name: str = "") -> CollisionObject:
+    """A triangle mesh (in its own frame) at a world ``pose``."""
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+        raise ModelError(f"collision mesh {name!r} must be a non-empty trimesh.Trimesh")
+    return CollisionObject("mesh", mesh, _check_pose(pose), name=name)
+
+
+def sphere(radius: float, pose: Any = None, name: str = "") -> CollisionObject:
+    """A sphere of ``radius`` [m] centred at the pose's origin."""
+    _positive("sphere", radius=radius)
+    mesh = trimesh.creation.icosphere(subdivisions=4, radius=radius)
+    return CollisionObject(
+        "sphere", mesh, _check_pose(pose), {"radius": radius}, name, fcl.Sphere(radius)
+    )
+
+
+def capsule(radius: float, length: float, pose: Any = None, name: str = "") -> CollisionObject:
+    """A capsule along the pose's z axis: segment ``length`` [m] centred at the origin."""
+    _positive("capsule", radius=radius, length=length)
+    mesh = trimesh.creation.capsule(height=length, radius=radius, count=[48, 24])
+    params = {"radius": radius, "length": length}
+    return CollisionObject(
+        "capsule", mesh, _check_pose(pose), params, name, fcl.Capsule(radius, length)
+    )
+
+
+def box(extents: Sequence[float], pose: Any = None, name: str = "") -> CollisionObject:
+    """A box of ``extents`` (x, y, z) [m] centred at the pose's origin."""
+    ex = [float(e) for e in extents]
+    if len(ex) != 3:
+        raise ModelError(f"box extents must have 3 entries, got {len(ex)}")
+    _positive("box", x=ex[0], y=ex[1], z=ex[2])
+    mesh = trimesh.creation.box(extents=ex)
+    return CollisionObject("box", mesh, _check_pose(pose), {"extents": ex}, name, fcl.Box(*ex))
+
+
+def cylinder(radius: float, length: float, pose: Any = None, name: str = "") -> CollisionObject:
+    """A cylinder along the pose's z axis, ``length`` [m] centred at the origin."""
+    _positive("cylinder", radius=radius, length=length)
+    mesh = trimesh.creation.cylinder(radius=radius, height=length, sections=96)
+    params = {"radius": radius, "length": length}
+    return CollisionObject(
+        "cylinder", mesh, _check_pose(pose), params, name, fcl.Cylinder(radius, length)
+    )
+
+
+def from_object(obj: Any, pose: Any = None) -> CollisionObject:
+    """A :class:`graspbench.objects.GraspObject` (its mesh) at a world ``pose``."""
+    return from_mesh(obj.mesh, pose, name=obj.name)
+
+
+def from_environment(env: Any) -> list[CollisionObject]:
+    """One exact box per part of a :class:`graspbench.objects.Environment`."""
+    return [box(list(b.extents), b.pose, name=f"{env.name}/{n}") for n, b in env.parts.items()]
+
+
+# --- queries --------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class DistanceResult:
+    """Result of :func:`distance` (world frame, metres).
+
+    Attributes
+    ----------
+    distance : float
+        > 0 apart, <= 0 touching or penetrating (minus the depth).
+    point_a, point_b : ndarray, shape (3,)
+        Nearest points on ``a`` and ``b`` (when penetrating: the deepest point and its
+        projection on the other surface).
+    normal_b : ndarray, shape (3,)
+        Unit outward normal of ``b`` at ``point_b`` (see module docstring).
+    triangle_b : int
+        Triangle of ``b``'s mesh that gave the normal, -1 for a primitive.
+    """
+
+    distance: float
+    point_a: FloatArray
+    point_b: FloatArray
+    normal_b: FloatArray
+    triangle_b: int = -1
+
+    @property
+    def in_collision(self) -> bool:
+        """True if touching or penetrating."""
+        return self.distance <= 0.0
+
+
+_DREQ = fcl.DistanceRequest(enable_nearest_points=True, enable_signed_distance=True)
+
+
+def _face_normal_world(obj: CollisionObject, tri: int) -> FloatArray:
+    n = obj.mesh.face_normals[tri]
+    return np.asarray(obj.pose[:3, :3] @ n, dtype=float)
+
+
+def _best_face(obj: CollisionObject, tri: int, point: FloatArray, towards: FloatArray) -> int:
+    """The reported triangle, or a better one sharing ``point``.
+
+    If ``point`` lies on an edge or vertex shared with other faces, the face among them whose
+    normal is closest to ``towards`` (world, unit).
+    """
+    mesh = obj.mesh
+    rot, t = obj.pose[:3, :3], obj.pose[:3, 3]
+    local_u = rot.T @ towards
+    if mesh.face_normals[tri] @ local_u > 0.9999:
+        return tri
+    local_p = rot.T @ (point - t)
+    verts = mesh.faces[tri]
+    cand = np.unique(np.concatenate([mesh.vertex_faces[v] for v in verts]))
+    cand = cand[cand >= 0]
+    normals = mesh.face_normals[cand]
+    offsets = np.einsum("ij,ij->i", normals, mesh.vertices[mesh.faces[cand, 0]])
+    on_plane = np.abs(normals @ local_p - offsets) < 1e-7 + 1e-6 * float(mesh.scale)
+    cand, normals = cand[on_plane], normals[on_plane]
+    if len(cand) == 0:  # pragma: no cover - numerical corner
+        return tri
+    return int(cand[int(np.argmax(normals @ local_u))])
+
+
+def _unit(v: FloatArray) -> FloatArray | None:
+    norm = float(np.linalg.norm(v))
+    return v / norm if norm > 1e-12 else None
+
+
+def distance(a: CollisionObject, b: CollisionObject) -> DistanceResult:
+    """Signed distance between ``a`` and ``b`` with nearest points and ``b``'s outward normal.
+
+    See the module docstring for the normal and penetration conventions.
+    """
+    primitive_pair = a.is_primitive and b.is_primitive
+    oa, ob = (a.fcl_object, b.fcl_object) if primitive_pair else (a.mesh_object(), b.mesh_object())
+    res = fcl.DistanceResult()
+    try:
+        d = float(fcl.distance(oa, ob, _DREQ, res))
+    except Exception as error:  # pragma: no cover - fcl failure
+        raise ModelError(f"fcl distance failed for {a.name!r}, {b.name!r}: {error}") from error
+    pa, pb = np.array(res.nearest_points[0], float), np.array(res.nearest_points[1], float)
+    if d > 0.0:
+        tri = -1 if primitive_pair else int(res.b2)
+        normal = None
+        if b.kind == "mesh" and tri >= 0:
+            gap = _unit(pa - pb)
+            if gap is not None:
+                tri = _best_face(b, tri, pb, gap)
+            normal = _face_normal_world(b, tri)
+        if normal is None:
+            normal = _primitive_normal(b, pb, pa)
+        if normal is None:  # pragma: no cover - distance > 0 with equal points
+            normal = _face_normal_world(b, max(tri, 0))
+        return DistanceResult(d, pa, pb, normal, tri if b.kind == "mesh" else -1)
+    if primitive_pair:
+        return _primitive_penetration(a, b, d, pa, pb)
+    return _mesh_penetration(a, b)
+
+
+def _primitive_normal(b: CollisionObject, pb: FloatArray, pa: FloatArray) -> FloatArray | None:
+    """Outward normal of a primitive ``b`` at its surface point ``pb`` (world).
+
+    Spheres, capsules and cylinder sides use their core (centre, segment, axis), which is
+    insensitive to GJK's ~1e-6 m error in the nearest points; otherwise the gap direction.
+    """
+    rot, t = b.pose[:3, :3], b.pose[:3, 3]
+    local = rot.T @ (pb - t)
+    gap = _unit(pa - pb)
+    core = None
+    if b.kind == "sphere":
+        core = np.zeros(3)
+    elif b.kind == "capsule":
+        half = 0.5 * b.params["length"]
+        core = np.array([0.0, 0.0, np.clip(local[2], -half, half)])
+    elif b.kind == "cylinder":
+        half, radius = 0.5 * b.params["length"], b.params["radius"]
+        on_side = abs(abs(local[2]) - half) > 1e-5 and abs(np.hypot(*local[:2]) - radius) < 1e-5
+        on_cap = abs(abs(local[2]) - half) < 1e-5 and np.hypot(*local[:2]) < radius - 1e-5
+        if on_side:
+            core = np.array([0.0, 0.0, local[2]])
+        elif on_cap:
+            return rot @ np.array([0.0, 0.0, np.sign(local[2])])
+    if core is not None:
+        n = _unit(local - core)
+        if n is not None:
+            return rot @ n
+    return gap
+
+
+def _primitive_penetration(
+    a: CollisionObject, b: CollisionObject, d: float, pa: FloatArray, pb: FloatArray
+) -> DistanceResult:
+    req = fcl.CollisionRequest(num_max_contacts=16, enable_contact=True)
+    res = fcl.CollisionResult()
+    fcl.collide(a.fcl_object, b.fcl_object, req, res)
+    if res.contacts:
+        c = max(res.contacts, key=lambda c: c.penetration_depth)
+        normal = -np.asarray(c.normal, float)  # fcl's normal points from a to b
+        depth = max(float(c.penetration_depth), -d)
+        return DistanceResult(-depth, pa, pb, normal / np.linalg.norm(normal), -1)
+    gap = _unit(pa - pb)
+    return DistanceResult(min(d, 0.0), pa, pb, gap if gap is not None else np.zeros(3), -1)
+
+
+def _mesh_penetration(a: CollisionObject, b: CollisionObject) -> DistanceResult:
+    """Depth of the deepest vertex of one body inside the other (both meshes)."""
+    wa, wb = a.world_mesh(), b.world_mesh()
+    best: tuple[float, Any, Any, Any, int] = (0.0, None, None, None, -1)  # depth, pa, pb, nb, tri
+    if wb.is_watertight:
+        sd = trimesh.proximity.signed_distance(wb, wa.vertices)  # > 0 inside b
+        k = int(np.argmax(sd))
+        if sd[k] > best[0]:
+            closest, _, tri = trimesh.proximity.closest_point(wb, wa.vertices[k : k + 1])
+            best = (float(sd[k]), wa.vertices[k], closest[0], wb.face_normals[tri[0]], int(tri[0]))
+    if wa.is_watertight:
+        sd = trimesh.proximity.signed_distance(wa, wb.vertices)  # b's vertices inside a
+        k = int(np.argmax(sd))
+        if sd[k] > best[0]:
+            closest, _, _ = trimesh.proximity.closest_point(wa, wb.vertices[k : k + 1])
+            _, _, tri_b = trimesh.proximity.closest_point(wb, wb.vertices[k : k + 1])
+            out_of_a = _unit(wb.vertices[k] - closest[0])
+            best = (
+                float(sd[k]),
+                closest[0],
+                wb.vertices[k],
+                out_of_a if out_of_a is not None else wb.face_normals[tri_b[0]],
+                int(tri_b[0]),
+            )
+    depth, pa, pb, nb, tri = best
+    if pa is None:  # touching within tolerance, no vertex inside: report contact at 0
+        req = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
+        res = fcl.CollisionResult()
+        fcl.collide(a.mesh_object(), b.mesh_object(), req, res)
+        if res.contacts:
+            c = res.contacts[0]
+            tri = int(c.b2)
+            nb = _face_normal_world(b, tri) if tri >= 0 else -np.asarray(c.normal, float)
+            p = np.asarray(c.pos, float)
+            return DistanceResult(-float(c.penetration_depth), p, p, nb, tri)
+        return DistanceResult(0.0, np.zeros(3), np.zeros(3), np.zeros(3), -1)
+    return DistanceResult(-depth, np.asarray(pa), np.asarray(pb), np.asarray(nb, float), tri)
+
+
+def collide(a: CollisionObject, b: CollisionObject) -> bool:
+    """True if ``a`` and ``b`` touch or overlap (fcl collision test, no distance)."""
+    req = fcl.CollisionRequest(num_max_contacts=1, enable_contact=False)
+    oa, ob = (
+        (a.fcl_object, b.fcl_object)
+        if a.is_primitive and b.is_primitive
+        else (a.mesh_object(), b.mesh_object())
+    )
+    return bool(fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0)
+
+
+# --- robot links ----------------------------------------------------------------------------
+@dataclass
+class LinkGeometry:
+    """One collision geometry of a robot link at a configuration.
+
+    Attributes
+    ----------
+    link : str
+        Link (pinocchio body frame) name.
+    name : str
+        Geometry name in the pinocchio GeometryModel.
+    mesh : trimesh.Trimesh
+        Surface in the geometry's own frame.
+    pose : ndarray, shape (4, 4)
+        World pose of the geometry.
+    obj : CollisionObject
+        Ready for :func:`distance` (at ``pose``).
+    """
+
+    link: str
+    name: str
+    mesh: trimesh.Trimesh
+    pose: FloatArray
+    obj: CollisionObject
+
+
+def _from_coal(gobj: Any) -> CollisionObject:
+    """A CollisionObject (at identity) from a pinocchio geometry object."""
+    geom = gobj.geometry
+    cls = type(geom).__name__
+    name = str(gobj.name)
+    if cls.startswith("BVHModel") or cls == "Convex":
+        path = str(gobj.meshPath)
+        try:
+            loaded: Any = trimesh.load(path, force="mesh")
+        except Exception as error:
+            raise ModelError(f"could not read collision mesh {path}: {error}") from error
+        loaded.apply_scale(np.asarray(gobj.meshScale, float))
+        return from_mesh(loaded, None, name)
+    if cls == "Box":
+        return box(list(2 * np.asarray(geom.halfSide, float)), None, name)
+    if cls == "Sphere":
+        return sphere(float(geom.radius), None, name)
+    if cls == "Capsule":
+        return capsule(float(geom.radius), 2 * float(geom.halfLength), None, name)
+    if cls == "Cylinder":
+        return cylinder(float(geom.radius), 2 * float(geom.halfLength), None, name)
+    raise ModelError(f"geometry {name!r}: unsupported collision type {cls}")
+
+
+_CACHE: dict[int, dict[str, Any]] = {}
+_DEFAULT_PAIRS: dict[int, list[tuple[str, str]]] = {}
+
+
+def _robot_cache(robot: Any) -> dict[str, Any]:
+    """Geometry name -> (link, joint id, placement (4, 4), CollisionObject), per model.
+
+    Robots loaded under the same name share these objects (their poses are set by every
+    query), so results stay valid until the next query on that model.
+    """
+    key = id(robot.geometry)
+    cache = _CACHE.get(key)
+    if cache is None:
+        cache = {}
+        gm = robot.geometry
+        for gobj in gm.geometryObjects:
+            link = robot.model.frames[gobj.parentFrame].name
+            cache[str(gobj.name)] = (
+                link,
+                int(gobj.parentJoint),
+                np.array(gobj.placement.homogeneous),
+                _from_coal(gobj),
+            )
+        _CACHE[key] = cache
+    return cache
+
+
+def link_geometries(robot: Any, q: Any, links: Iterable[str] | None = None) -> list[LinkGeometry]:
+    """Collision geometries of ``robot`` at ``q`` (all links, or those in ``links``)."""
+    cache = _robot_cache(robot)
+    wanted = None if links is None else set(links)
+    if wanted is not None:
+        known = {v[0] for v in cache.values()}
+        missing = wanted - known
+        if missing:
+            raise ModelError(
+                f"links without collision geometry on {robot.name!r}: {sorted(missing)}; "
+                f"links with geometry: {sorted(known)}"
+            )
+    data = robot.fk(q)
+    out = []
+    for name, (link, joint, placement, obj) in cache.items():
+        if wanted is not None and link not in wanted:
+            continue
+        pose = np.array(data.oMi[joint].homogeneous) @ placement
+        obj.set_pose(pose)
+        out.append(LinkGeometry(link, name, obj.mesh, pose, obj))
+    return out
+
+
+def _min_result(results: Iterable[DistanceResult]) -> DistanceResult | None:
+    best = None
+    for r in results:
+        if best is None or r.distance < best.distance:
+            best = r
+    return best
+
+
+def link_distances(
+    robot: Any, q: Any, obstacle: CollisionObject | Sequence[CollisionObject], links=None
+) -> dict[str, DistanceResult]:
+    """Distance from each link to an obstacle (one object or several, e.g. an environment).
+
+    Links default to every touching finger link and the palm; each result is the smallest over
+    the link's geometries and over the obstacles. ``normal_b`` is the obstacle's outward normal.
+    """
+    obstacles = [obstacle] if isinstance(obstacle, CollisionObject) else list(obstacle)
+    if not obstacles:
+        raise ModelError("link_distances needs at least one obstacle")
+    if links is None:
+        links = [robot.palm_link] + [lk for v in robot.links.values() for lk in v]
+    out: dict[str, DistanceResult] = {}
+    for g in link_geometries(robot, q, links):
+        best = _min_result(distance(g.obj, o) for o in obstacles)
+        if best is not None and (g.link not in out or best.distance < out[g.link].distance):
+            out[g.link] = best
+    return out
+
+
+def link_object_distance(robot: Any, q: Any, link: str, obj: CollisionObject) -> DistanceResult:
+    """Distance from one link to one object (``normal_b`` = the object's outward normal)."""
+    return link_distances(robot, q, obj, [link])[link]
+
+
+def environment_distances(
+    robot: Any, q: Any, env: Sequence[CollisionObject], links=None
+) -> dict[str, DistanceResult]:
+    """Distance from each link (default: all links with geometry) to the nearest env part."""
+    if links is None:
+        links = sorted({v[0] for v in _robot_cache(robot).values()})
+    return link_distances(robot, q, env, links)
+
+
+def _adjacent(robot: Any, link_a: str, link_b: str) -> bool:
+    """Same joint, or one link is the nearest link-with-geometry above the other."""
+    m = robot.model
+    with_geometry = {v[1] for v in _robot_cache(robot).values()}
+    ja = m.frames[robot.frame_id(link_a)].parentJoint
+    jb = m.frames[robot.frame_id(link_b)].parentJoint
+
+    def geometric_parent(j: int) -> int:
+        j = m.parents[j]
+        while j > 0 and j not in with_geometry:
+            j = m.parents[j]
+        return int(j)
+
+    return bool(ja == jb or geometric_parent(ja) == jb or geometric_parent(jb) == ja)
+
+
+def self_collision_pairs(
+    robot: Any, links: Iterable[str] | None = None, drop_touching_at_q0: bool = True
+) -> list[tuple[str, str]]:
+    """Pairs of links to test for self-collision.
+
+    All pairs among ``links`` (default: the hand's links, palm included) except links on the
+    same joint, adjacent links, and (``drop_touching_at_q0``) pairs already touching at the
+    reference configuration ``robot.q0`` (overlapping model geometry, as an SRDF would
+    disable them).
+    """
+    cache = _robot_cache(robot)
+    if links is None:
+        hand = {robot.palm_link} | {lk for v in robot.links.values() for lk in v}
+        links = sorted({v[0] for v in cache.values() if v[0] in hand})
+    names = list(links)
+    pairs = [(a, b) for a, b in itertools.combinations(names, 2) if not _adjacent(robot, a, b)]
+    if drop_touching_at_q0:
+        at_q0 = self_distances(robot, robot.q0, pairs)
+        pairs = [p for p in pairs if p in at_q0 and at_q0[p].distance > 0.0]
+    return pairs
+
+
+def self_distances(
+    robot: Any, q: Any, pairs: Sequence[tuple[str, str]] | None = None
+) -> dict[tuple[str, str], DistanceResult]:
+    """Distance of every pair in ``pairs`` (default :func:`self_collision_pairs`) at ``q``."""
+    if pairs is None:
+        key = id(robot.geometry)
+        if key not in _DEFAULT_PAIRS:
+            _DEFAULT_PAIRS[key] = self_collision_pairs(robot)
+        pairs = _DEFAULT_PAIRS[key]
+    needed = {lk for p in pairs for lk in p}
+    geoms: dict[str, list[LinkGeometry]] = {}
+    for g in link_geometries(robot, q, needed):
+        geoms.setdefault(g.link, []).append(g)
+    out: dict[tuple[str, str], DistanceResult] = {}
+    for la, lb in pairs:
+        best = _min_result(distance(ga.obj, gb.obj) for ga in geoms[la] for gb in geoms[lb])
+        if best is not None:
+            out[(la, lb)] = best
+    return out
+
+
+def min_self_distance(robot: Any, q: Any, pairs=None) -> tuple[float, tuple[str, str] | None]:
+    """The smallest self distance [m] at ``q`` and the pair of links that has it."""
+    res = self_distances(robot, q, pairs)
+    if not res:
+        return float("inf"), None
+    pair = min(res, key=lambda p: res[p].distance)
+    return res[pair].distance, pair

@@ -1,0 +1,149 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+import graspbench as gb
+import graspbench.objects as objects
+import graspbench.robots as robots
+from graspbench.robots import collision as col
+
+
+def _pose(t=(0, 0, 0), axis=(1, 0, 0), angle=0.0):
+    m = trimesh.transformations.rotation_matrix(angle, axis)
+    m[:3, 3] = t
+    return m
+
+
+@pytest.mark.parametrize(
+    "center,expected",
+    [((0.05, 0.0, 0.03), 0.02), ((0.0, 0.03, 0.09), 0.02), ((0.0, -0.1, 0.0), 0.07)],
+)
+def test_sphere_capsule_distance_is_analytic(center, expected):
+    cap = col.capsule(0.02, 0.1)  # segment z in [-0.05, 0.05]
+    ball = col.sphere(0.01, _pose(center))
+    res = col.distance(ball, cap)
+    assert res.distance == pytest.approx(expected, abs=1e-5)  # fcl's GJK tolerance
+    assert np.linalg.norm(res.point_a - res.point_b) == pytest.approx(res.distance, abs=1e-9)
+    seg = np.clip(center[2], -0.05, 0.05)
+    radial = np.asarray(center) - [0, 0, seg]
+    # fcl's GJK places curved primitives' nearest points to ~1e-5 m: normals to ~1e-3 rad
+    np.testing.assert_allclose(res.normal_b, radial / np.linalg.norm(radial), atol=3e-3)
+    # the same sphere as a tessellated mesh: within the tessellation error
+    mesh_ball = col.from_mesh(trimesh.creation.icosphere(4, 0.01), _pose(center))
+    assert col.distance(mesh_ball, cap).distance == pytest.approx(expected, abs=5e-4)
+
+
+@pytest.mark.parametrize("angle,height", [(0.0, 0.2), (0.4, 0.25), (1.1, 0.3)])
+def test_box_plane_distance_is_analytic(angle, height):
+    plane = col.box([10.0, 10.0, 0.02], _pose((0, 0, -0.01)), name="floor")  # top face z = 0
+    pose = _pose((0.1, -0.2, height), (1, 0, 0), angle)
+    block = col.box([0.1, 0.2, 0.3], pose)
+    corners = trimesh.transform_points(
+        trimesh.bounds.corners([[-0.05, -0.1, -0.15], [0.05, 0.1, 0.15]]), pose
+    )
+    expected = corners[:, 2].min()
+    res = col.distance(block, plane)
+    assert res.distance == pytest.approx(expected, abs=1e-9)
+    np.testing.assert_allclose(res.normal_b, [0, 0, 1], atol=1e-9)
+    assert res.point_b[2] == pytest.approx(0.0, abs=1e-9)
+    mesh_plane = col.from_mesh(trimesh.creation.box([10.0, 10.0, 0.02]), _pose((0, 0, -0.01)))
+    res_mesh = col.distance(block, mesh_plane)
+    assert res_mesh.distance == pytest.approx(expected, abs=1e-9)
+    np.testing.assert_allclose(res_mesh.normal_b, [0, 0, 1], atol=1e-9)  # face normal
+    assert res_mesh.triangle_b >= 0
+
+
+def test_normals_on_a_cylinder_mesh_match_the_analytic_normal():
+    can = objects.load("can_350ml")
+    r, h = can.dims["radius"], can.dims["height"]
+    target = col.from_object(can)
+    rng = np.random.default_rng(4)
+    sides = 48  # facets of the built-in cylinder: a face normal is within pi/48 of radial
+    for phi, z in zip(rng.uniform(0, 2 * np.pi, 20), rng.uniform(-0.4 * h, 0.4 * h, 20),
+                      strict=True):  # fmt: skip
+        radial = np.array([np.cos(phi), np.sin(phi), 0.0])
+        probe = col.sphere(0.005, _pose(radial * (r + 0.02) + [0, 0, z]))
+        res = col.distance(probe, target)
+        assert res.triangle_b >= 0
+        angle = np.arccos(np.clip(res.normal_b @ radial, -1, 1))
+        assert angle <= np.pi / sides + 1e-6
+        facet = (2 * r + 0.02) * (1 - np.cos(np.pi / sides))  # flat facets inside the circle
+        assert res.distance == pytest.approx(0.015, abs=facet + 1e-5)
+    top = col.distance(col.sphere(0.005, _pose((0.01, 0.0, h / 2 + 0.03))), target)
+    np.testing.assert_allclose(top.normal_b, [0, 0, 1], atol=1e-9)
+    assert top.distance == pytest.approx(0.025, abs=1e-9)
+    # exact primitive cylinder: the normal is radial at any angle
+    exact = col.cylinder(r, h)
+    phi = 0.3
+    radial = np.array([np.cos(phi), np.sin(phi), 0.0])
+    res = col.distance(col.sphere(0.005, _pose(radial * (r + 0.02))), exact)
+    np.testing.assert_allclose(res.normal_b, radial, atol=3e-3)
+
+
+def test_penetration_gives_negative_distance():
+    ball = col.sphere(0.1, _pose((0, 0, 0.55)))
+    block = col.box([1.0, 1.0, 1.0])
+    res = col.distance(ball, block)
+    assert res.distance == pytest.approx(-0.05, abs=1e-6) and res.in_collision
+    np.testing.assert_allclose(res.normal_b, [0, 0, 1], atol=1e-6)
+    mesh_ball = col.from_mesh(trimesh.creation.icosphere(3, 0.1), _pose((0, 0, 0.55)))
+    mesh_block = col.from_mesh(trimesh.creation.box([1.0, 1.0, 1.0]))
+    res = col.distance(mesh_ball, mesh_block)
+    assert res.distance == pytest.approx(-0.05, abs=2e-3)
+    np.testing.assert_allclose(res.normal_b, [0, 0, 1], atol=1e-6)
+    assert col.collide(mesh_ball, mesh_block)
+    assert not col.collide(col.sphere(0.1, _pose((0, 0, 0.7))), block)
+
+
+def test_link_object_distances_are_consistent():
+    r = robots.load("hdh")
+    can = objects.load("can_200ml")
+    obj = col.from_object(can, _pose((0.16, 0.0, 0.06)))
+    dist = col.link_distances(r, r.q0, obj)
+    assert set(dist) == {r.palm_link} | {lk for v in r.links.values() for lk in v}
+    for res in dist.values():
+        assert res.distance > 0
+        gap = res.point_a - res.point_b
+        assert np.linalg.norm(gap) == pytest.approx(res.distance, abs=1e-9)
+        assert res.normal_b @ gap > 0  # out of the object, towards the link
+    # palm front face x = 0.110, can rim x = 0.16 - 0.0265 at z = 0.013 (< the palm's 0.015)
+    assert dist["hdh_base"].distance == pytest.approx(0.16 - 0.0265 - 0.110, abs=1e-7)
+    one = col.link_object_distance(r, r.q0, "index_distal", obj)
+    assert one.distance == pytest.approx(dist["index_distal"].distance)
+    with pytest.raises(gb.ModelError, match="links without collision geometry"):
+        col.link_distances(r, r.q0, obj, ["index_tip"])
+
+
+def test_environment_and_self_distances():
+    r = robots.load("talos_hdh")
+    env = col.from_environment(objects.table(height=0.72, distance=0.3))
+    dist = col.environment_distances(r, r.q0, env)
+    assert min(d.distance for d in dist.values()) > 0.0  # standing clear of the table
+    hand = robots.load("hdh")
+    d0, _ = col.min_self_distance(hand, hand.q0)
+    assert d0 > 0
+    q = hand.q0.copy()
+    q[hand.q_index("index_abd")] = 0.35  # index and middle fingers pressed together
+    q[hand.q_index("middle_abd")] = -0.35
+    d1, pair = col.min_self_distance(hand, q)
+    assert d1 < 0 and set(pair) <= {lk for f in ("index", "middle") for lk in hand.links[f]}
+
+
+def test_bad_collision_input():
+    with pytest.raises(gb.ModelError, match="radius must be > 0"):
+        col.sphere(-1.0)
+    with pytest.raises(gb.ModelError, match=r"\(4, 4\)"):
+        col.box([1, 1, 1], np.eye(3))
+    with pytest.raises(gb.ModelError, match="non-empty"):
+        col.from_mesh(trimesh.Trimesh())
+
+
+def test_collision_geometries_follow_the_links():
+    r = robots.load("hdh")
+    q = r.q0.copy()
+    q[r.q_index("index_mcp")] = 1.0
+    geoms = {g.link: g for g in r.collision_geometries(q)}
+    np.testing.assert_allclose(geoms["index_distal"].pose, r.frame_pose(q, "index_distal"))
+    assert geoms["index_distal"].obj.world_mesh().bounds.shape == (2, 3)
