@@ -1,0 +1,421 @@
+"""``graspbench bench``: how long each installed force-closure check takes.
+
+Timing follows ``DESIGN.md``: sequential, warm (one untimed call first), ``perf_counter_ns``
+around ``evaluate(...)`` alone (the registry's overhead included, as users call it), many
+repeats, medians. The grasps are seeded random contacts on a sphere. Four parts:
+
+1. median time per check for every installed method (registry-driven) and every size m; a check
+   that refuses a size (:class:`graspbench.ProblemTooLarge`) shows as ``refused``;
+2. the ellipsoid check's vectorised batch throughput (grasps/s);
+3. ``socp`` through Clarabel's own API against the same SOCP written in cvxpy (a new problem per
+   call, and a cached parametrised problem re-solved), with the ratio and the largest s* gap;
+4. ``l1_hull`` against qhull's own time (scipy ``ConvexHull``) on the same primitive wrenches.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from functools import lru_cache
+from statistics import median
+from typing import Any
+
+import numpy as np
+
+from graspbench.contacts import ContactBatch, ContactSet
+from graspbench.exceptions import GraspbenchError, OptionError, ProblemTooLarge
+
+DEFAULT_SIZES = (3, 4, 5)
+
+
+def sphere_grasps(
+    m: int, count: int, seed: int = 0, *, radius: float = 0.05, friction: float = 0.5
+) -> list[ContactSet]:
+    """``count`` seeded random grasps of ``m`` point contacts on a sphere of ``radius`` [m].
+
+    Positions uniform on the sphere; normals inward, tilted by a random perturbation (so that
+    some grasps are force closure and some are not).
+    """
+    rng = np.random.default_rng([seed, m])
+    out = []
+    for _ in range(count):
+        v = rng.normal(size=(m, 3))
+        v /= np.linalg.norm(v, axis=1, keepdims=True)
+        normals = -v + 0.3 * rng.normal(size=(m, 3))
+        out.append(ContactSet(radius * v, normals, friction))
+    return out
+
+
+@dataclass
+class Timing:
+    """Per-call times of one thing [s]; ``note`` says why there are none (refused, error)."""
+
+    times: list[float] = field(default_factory=list)
+    note: str = ""
+
+    @property
+    def median(self) -> float:
+        """Median time [s] (nan without times)."""
+        return median(self.times) if self.times else float("nan")
+
+    @property
+    def p90(self) -> float:
+        """90th percentile [s] (nan without times)."""
+        return float(np.percentile(self.times, 90)) if self.times else float("nan")
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready summary (microseconds)."""
+        return {
+            "median_us": self.median * 1e6,
+            "p90_us": self.p90 * 1e6,
+            "calls": len(self.times),
+            "note": self.note,
+        }
+
+
+def time_calls(
+    call: Callable[[Any], Any], items: Sequence[Any], repeats: int, budget: float
+) -> Timing:
+    """Time ``call(item)`` round-robin over ``items``, ``repeats`` rounds, within ``budget`` [s].
+
+    One untimed warm-up call on the first item; at least one timed call whatever the budget.
+    """
+    out = Timing()
+    call(items[0])
+    spent = 0.0
+    for _ in range(repeats):
+        for item in items:
+            start = time.perf_counter_ns()
+            call(item)
+            dt = (time.perf_counter_ns() - start) * 1e-9
+            out.times.append(dt)
+            spent += dt
+            if spent > budget:
+                return out
+    return out
+
+
+def time_method(method: str, grasps: Sequence[ContactSet], repeats: int, budget: float) -> Timing:
+    """Median-ready times of ``evaluate(cs, method)``; refusals and errors become a note."""
+    from graspbench.methods import evaluate
+
+    try:
+        return time_calls(lambda cs: evaluate(cs, method), grasps, repeats, budget)
+    except ProblemTooLarge as error:
+        return Timing(note=f"refused: {error}")
+    except GraspbenchError as error:
+        return Timing(note=f"error: {type(error).__name__}: {error}")
+
+
+def ellipsoid_throughput(
+    batch_size: int, repeats: int, seed: int = 0, m: int = 4
+) -> dict[str, Any]:
+    """Grasps per second of the ellipsoid batch form (``evaluate_batch``) at size m."""
+    from graspbench.methods import evaluate_batch
+
+    batch = ContactBatch(sphere_grasps(m, batch_size, seed + 1))
+    evaluate_batch(batch, "ellipsoid")
+    times = []
+    for _ in range(max(1, min(repeats, 7))):
+        start = time.perf_counter_ns()
+        evaluate_batch(batch, "ellipsoid")
+        times.append((time.perf_counter_ns() - start) * 1e-9)
+    t = median(times)
+    return {"m": m, "batch": batch_size, "median_s": t, "grasps_per_s": batch_size / t}
+
+
+# ---------------------------------------------------------------- the SOCP through cvxpy
+def _split(cs: ContactSet) -> Any:
+    from graspbench.wrench import grasp_matrix
+
+    gm = grasp_matrix(cs)
+    if cs.model != "point" or not all(gm.friction_columns):
+        raise OptionError("the cvxpy comparison takes point contacts with friction only")
+    return gm.matrix
+
+
+def socp_cvxpy_fresh(cs: ContactSet) -> float:
+    """s* of the force-closure SOCP of ``DESIGN.md`` built and solved anew in cvxpy (Clarabel)."""
+    import cvxpy as cp
+
+    g = _split(cs)
+    m = cs.m
+    f = cp.Variable(3 * m)
+    s = cp.Variable()
+    cons = [g @ f == 0, cp.sum(f[0::3]) == m]
+    for i in range(m):
+        cons.append(cp.SOC(float(cs.friction[i]) * f[3 * i] - s, f[3 * i + 1 : 3 * i + 3]))
+    prob = cp.Problem(cp.Maximize(s), cons)
+    prob.solve(solver=cp.CLARABEL)
+    return float("nan") if s.value is None else float(s.value)
+
+
+@lru_cache(maxsize=16)
+def _cvxpy_cached(m: int) -> tuple[Any, Any, Any, Any]:
+    import cvxpy as cp
+
+    g = cp.Parameter((6, 3 * m))
+    mu = cp.Parameter(m, nonneg=True)
+    f = cp.Variable(3 * m)
+    s = cp.Variable()
+    cons = [g @ f == 0, cp.sum(f[0::3]) == m]
+    for i in range(m):
+        cons.append(cp.SOC(mu[i] * f[3 * i] - s, f[3 * i + 1 : 3 * i + 3]))
+    return cp.Problem(cp.Maximize(s), cons), g, mu, s
+
+
+def socp_cvxpy_cached(cs: ContactSet) -> float:
+    """s* of the same SOCP: one parametrised cvxpy problem per m, re-solved with new data."""
+    import cvxpy as cp
+
+    prob, g, mu, s = _cvxpy_cached(cs.m)
+    g.value = _split(cs)
+    mu.value = np.asarray(cs.friction)
+    prob.solve(solver=cp.CLARABEL)
+    return float("nan") if s.value is None else float(s.value)
+
+
+def socp_comparison(grasps: Sequence[ContactSet], repeats: int, budget: float) -> dict[str, Any]:
+    """Clarabel API (``evaluate(cs, "socp")``) against the cvxpy models on the same grasps."""
+    from graspbench.methods import evaluate
+
+    def s_api(cs: ContactSet) -> float:
+        return float(evaluate(cs, "socp").extras["s_star"])
+
+    gap = max(
+        max(abs(s_api(cs) - socp_cvxpy_fresh(cs)), abs(s_api(cs) - socp_cvxpy_cached(cs)))
+        for cs in grasps
+        if np.isfinite(s_api(cs))
+    )
+    api = time_calls(s_api, grasps, repeats, budget)
+    fresh = time_calls(socp_cvxpy_fresh, grasps, repeats, budget)
+    cached = time_calls(socp_cvxpy_cached, grasps, repeats, budget)
+    return {
+        "m": grasps[0].m,
+        "clarabel_api": api.as_dict(),
+        "cvxpy_new_problem": fresh.as_dict(),
+        "cvxpy_cached_problem": cached.as_dict(),
+        "ratio_new": fresh.median / api.median,
+        "ratio_cached": cached.median / api.median,
+        "max_s_gap": gap,
+    }
+
+
+def hull_comparison(grasps: Sequence[ContactSet], repeats: int, budget: float) -> dict[str, Any]:
+    """``evaluate(cs, "l1_hull")`` against scipy's ``ConvexHull`` on the same primitive wrenches.
+
+    The points (edges = 8) are computed before the timer; qhull gets the options l1_hull uses.
+    Timed over all grasps and over the force-closure ones alone (where l1_hull needs no
+    distance computation after the hull).
+    """
+    from scipy.spatial import ConvexHull
+
+    from graspbench.methods import evaluate
+    from graspbench.wrench import stacked_primitive_wrenches
+
+    try:
+        from graspbench.methods._hull import QHULL_OPTIONS as options
+    except ImportError:  # pragma: no cover - depends on l1_hull's helpers
+        options = None
+    points = {id(cs): stacked_primitive_wrenches(cs, 8)[0] for cs in grasps}
+    fc = [cs for cs in grasps if evaluate(cs, "l1_hull").force_closure]
+    out: dict[str, Any] = {"m": grasps[0].m, "qhull_options": options, "fc_grasps": len(fc)}
+    for label, sets in (("all", list(grasps)), ("fc", fc)):
+        if not sets:
+            continue
+        method = time_calls(lambda cs: evaluate(cs, "l1_hull"), sets, repeats, budget)
+        qhull = time_calls(
+            lambda cs: ConvexHull(points[id(cs)], qhull_options=options), sets, repeats, budget
+        )
+        out[label] = {
+            "l1_hull": method.as_dict(),
+            "qhull": qhull.as_dict(),
+            "ratio": method.median / qhull.median,
+        }
+    return out
+
+
+# ---------------------------------------------------------------------- the command
+def run_bench(
+    *,
+    methods: Sequence[str] | None = None,
+    sizes: Sequence[int] = DEFAULT_SIZES,
+    grasps: int = 10,
+    repeats: int = 20,
+    budget: float = 3.0,
+    batch_size: int = 20_000,
+    seed: int = 0,
+    progress: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Run every part of the benchmark; returns a JSON-ready dict."""
+    from graspbench.methods import available_methods, get_spec
+
+    names = available_methods() if methods is None else list(methods)
+    for name in names:
+        get_spec(name)  # MethodNotFound lists the installed ones
+    say = progress or (lambda _msg: None)
+    sets = {m: sphere_grasps(m, grasps, seed) for m in sizes}
+    per_method: dict[str, dict[str, Any]] = {}
+    for name in names:
+        per_method[name] = {}
+        for m in sizes:
+            say(f"{name} m={m}")
+            per_method[name][str(m)] = time_method(name, sets[m], repeats, budget).as_dict()
+    out: dict[str, Any] = {
+        "machine": {
+            "python": platform.python_version(),
+            "platform": platform.platform(),
+            "cpus": os.cpu_count(),
+            "load_average": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
+        },
+        "settings": {
+            "sizes": list(sizes),
+            "grasps": grasps,
+            "repeats": repeats,
+            "budget_s": budget,
+            "seed": seed,
+            "friction": 0.5,
+        },
+        "methods": per_method,
+    }
+    m4 = 4 if 4 in sets else sizes[0]
+    if "ellipsoid" in names:
+        say("ellipsoid batch")
+        out["ellipsoid_batch"] = ellipsoid_throughput(batch_size, repeats, seed, m4)
+    if "socp" in names:
+        say("socp: Clarabel API vs cvxpy")
+        out["socp_vs_cvxpy"] = socp_comparison(
+            sets.get(m4) or sphere_grasps(m4, grasps, seed), repeats, budget
+        )
+    if "l1_hull" in names:
+        out["l1_hull_vs_qhull"] = []
+        for m in sizes:
+            say(f"l1_hull vs qhull m={m}")
+            out["l1_hull_vs_qhull"].append(hull_comparison(sets[m], repeats, budget))
+    return out
+
+
+def _us(value: float) -> str:
+    if not np.isfinite(value):
+        return "-"
+    return f"{value:,.1f}" if value < 1e4 else f"{value:,.0f}"
+
+
+def print_report(result: dict[str, Any]) -> None:
+    """Rich tables of a :func:`run_bench` result."""
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console(width=140)
+    sizes = result["settings"]["sizes"]
+    table = Table(title="median time per check [us] (warm, evaluate(), seeded grasps on a sphere)")
+    table.add_column("method")
+    for m in sizes:
+        table.add_column(f"m={m}", justify="right")
+    for name, cells in result["methods"].items():
+        row = []
+        for m in sizes:
+            c = cells[str(m)]
+            if c["calls"]:
+                row.append(_us(c["median_us"]))
+            else:
+                row.append("refused" if c["note"].startswith("refused") else "error")
+        table.add_row(name, *row)
+    console.print(table)
+    if "ellipsoid_batch" in result:
+        e = result["ellipsoid_batch"]
+        console.print(
+            f"ellipsoid batch (m={e['m']}, {e['batch']:,} grasps): "
+            f"{e['grasps_per_s']:,.0f} grasps/s ({e['median_s'] * 1e3:.1f} ms per batch)"
+        )
+    if "socp_vs_cvxpy" in result:
+        s = result["socp_vs_cvxpy"]
+        t = Table(title=f"socp, m={s['m']}: Clarabel API vs the same SOCP in cvxpy")
+        for col in ("formulation", "median [us]", "p90 [us]", "x slower than API"):
+            t.add_column(col, justify="right" if col != "formulation" else "left")
+        t.add_row("Clarabel API (socp)", _us(s["clarabel_api"]["median_us"]),
+                  _us(s["clarabel_api"]["p90_us"]), "1.0")  # fmt: skip
+        t.add_row("cvxpy, new problem", _us(s["cvxpy_new_problem"]["median_us"]),
+                  _us(s["cvxpy_new_problem"]["p90_us"]), f"{s['ratio_new']:.1f}")  # fmt: skip
+        t.add_row("cvxpy, cached problem", _us(s["cvxpy_cached_problem"]["median_us"]),
+                  _us(s["cvxpy_cached_problem"]["p90_us"]), f"{s['ratio_cached']:.1f}")  # fmt: skip
+        console.print(t)
+        console.print(f"largest |s* gap| between the formulations: {s['max_s_gap']:.1e}")
+    if "l1_hull_vs_qhull" in result:
+        t = Table(title="l1_hull vs qhull (scipy ConvexHull) on the same primitive wrenches [us]")
+        for col in ("m", "grasps", "l1_hull", "qhull", "ratio"):
+            t.add_column(col, justify="right")
+        for h in result["l1_hull_vs_qhull"]:
+            for label in ("all", "fc"):
+                if label in h:
+                    c = h[label]
+                    t.add_row(str(h["m"]), label, _us(c["l1_hull"]["median_us"]),
+                              _us(c["qhull"]["median_us"]), f"{c['ratio']:.2f}")  # fmt: skip
+        console.print(t)
+    load = result["machine"].get("load_average")
+    if load:
+        console.print(f"load average at start: {load[0]:.2f} ({result['machine']['cpus']} cpus)")
+
+
+def _int_list(text: str) -> list[int]:
+    try:
+        values = [int(v) for v in text.split(",") if v.strip()]
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(f"expected integers like 3,4,5, got {text!r}") from error
+    if not values or min(values) < 1:
+        raise argparse.ArgumentTypeError(f"expected integers >= 1, got {text!r}")
+    return values
+
+
+def register(sub: Any) -> None:
+    """Add the ``bench`` sub-command."""
+    p = sub.add_parser("bench", help="time every installed force-closure check")
+    p.add_argument("--repeats", type=int, default=20, help="timed rounds over the grasps")
+    p.add_argument("--grasps", type=int, default=10, help="seeded random grasps per size")
+    p.add_argument("--sizes", type=_int_list, default=list(DEFAULT_SIZES), help="e.g. 3,4,5")
+    p.add_argument("--methods", default=None, help="comma-separated names (default: all)")
+    p.add_argument("--budget", type=float, default=3.0, help="seconds per method and size")
+    p.add_argument("--batch-size", type=int, default=20_000, help="ellipsoid batch size")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", metavar="OUT", default=None, help="also write the results here")
+    p.set_defaults(func=_run)
+
+
+def _run(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    if args.repeats < 1 or args.grasps < 1 or args.batch_size < 1 or args.budget <= 0:
+        raise OptionError("--repeats, --grasps, --batch-size must be >= 1 and --budget > 0")
+    methods = None if args.methods is None else [s for s in args.methods.split(",") if s]
+    console = Console(stderr=True)
+    result = run_bench(
+        methods=methods,
+        sizes=args.sizes,
+        grasps=args.grasps,
+        repeats=args.repeats,
+        budget=args.budget,
+        batch_size=args.batch_size,
+        seed=args.seed,
+        progress=lambda msg: console.log(msg),
+    )
+    print_report(result)
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as handle:
+            json.dump(result, handle, indent=2)
+    return 0
+
+
+__all__ = [
+    "hull_comparison",
+    "run_bench",
+    "socp_comparison",
+    "socp_cvxpy_cached",
+    "socp_cvxpy_fresh",
+    "sphere_grasps",
+    "time_calls",
+]
