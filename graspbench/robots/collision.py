@@ -56,7 +56,8 @@ def _tf(pose: FloatArray) -> Any:
     return fcl.Transform(np.ascontiguousarray(pose[:3, :3]), np.ascontiguousarray(pose[:3, 3]))
 
 
-def _check_pose(pose: Any) -> FloatArray:
+def check_pose(pose: Any) -> FloatArray:
+    """``pose`` as a checked (4, 4) homogeneous matrix (identity for None)."""
     if pose is None:
         return np.eye(4)
     arr = np.asarray(pose, dtype=float)
@@ -94,7 +95,7 @@ class CollisionObject:
     _fcl_mesh: Any = None
 
     def __post_init__(self) -> None:
-        self.pose = _check_pose(self.pose)
+        self.pose = check_pose(self.pose)
         if self.kind == "mesh":
             self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
             self._fcl = self._fcl_mesh
@@ -119,7 +120,7 @@ class CollisionObject:
 
     def set_pose(self, pose: Any) -> CollisionObject:
         """Move the object to a world ``pose`` (4, 4); returns self."""
-        self.pose = _check_pose(pose)
+        self.pose = check_pose(pose)
         tf = _tf(self.pose)
         self._fcl.setTransform(tf)
         if self._fcl_mesh is not None and self._fcl_mesh is not self._fcl:
@@ -144,7 +145,7 @@ def from_mesh(mesh: trimesh.Trimesh, pose: Any = None, name: str = "") -> Collis
     """A triangle mesh (in its own frame) at a world ``pose``."""
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise ModelError(f"collision mesh {name!r} must be a non-empty trimesh.Trimesh")
-    return CollisionObject("mesh", mesh, _check_pose(pose), name=name)
+    return CollisionObject("mesh", mesh, check_pose(pose), name=name)
 
 
 def sphere(radius: float, pose: Any = None, name: str = "") -> CollisionObject:
@@ -152,7 +153,7 @@ def sphere(radius: float, pose: Any = None, name: str = "") -> CollisionObject:
     _positive("sphere", radius=radius)
     mesh = trimesh.creation.icosphere(subdivisions=4, radius=radius)
     return CollisionObject(
-        "sphere", mesh, _check_pose(pose), {"radius": radius}, name, fcl.Sphere(radius)
+        "sphere", mesh, check_pose(pose), {"radius": radius}, name, fcl.Sphere(radius)
     )
 
 
@@ -162,7 +163,7 @@ def capsule(radius: float, length: float, pose: Any = None, name: str = "") -> C
     mesh = trimesh.creation.capsule(height=length, radius=radius, count=[48, 24])
     params = {"radius": radius, "length": length}
     return CollisionObject(
-        "capsule", mesh, _check_pose(pose), params, name, fcl.Capsule(radius, length)
+        "capsule", mesh, check_pose(pose), params, name, fcl.Capsule(radius, length)
     )
 
 
@@ -173,7 +174,7 @@ def box(extents: Sequence[float], pose: Any = None, name: str = "") -> Collision
         raise ModelError(f"box extents must have 3 entries, got {len(ex)}")
     _positive("box", x=ex[0], y=ex[1], z=ex[2])
     mesh = trimesh.creation.box(extents=ex)
-    return CollisionObject("box", mesh, _check_pose(pose), {"extents": ex}, name, fcl.Box(*ex))
+    return CollisionObject("box", mesh, check_pose(pose), {"extents": ex}, name, fcl.Box(*ex))
 
 
 def cylinder(radius: float, length: float, pose: Any = None, name: str = "") -> CollisionObject:
@@ -182,7 +183,7 @@ def cylinder(radius: float, length: float, pose: Any = None, name: str = "") -> 
     mesh = trimesh.creation.cylinder(radius=radius, height=length, sections=96)
     params = {"radius": radius, "length": length}
     return CollisionObject(
-        "cylinder", mesh, _check_pose(pose), params, name, fcl.Cylinder(radius, length)
+        "cylinder", mesh, check_pose(pose), params, name, fcl.Cylinder(radius, length)
     )
 
 

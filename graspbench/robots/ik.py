@@ -26,6 +26,7 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from graspbench.exceptions import ModelError
+from graspbench.robots.collision import check_pose
 
 FloatArray = NDArray[np.float64]
 
@@ -59,13 +60,8 @@ class IKResult:
 
 
 def _check_pose(pose: Any) -> pin.SE3:
-    arr = np.asarray(pose, dtype=float)
-    if arr.shape != (4, 4) or not np.all(np.isfinite(arr)):
-        raise ModelError(f"target pose must be a finite (4, 4) matrix, got shape {arr.shape}")
-    rot = arr[:3, :3]
-    if not np.allclose(rot @ rot.T, np.eye(3), atol=1e-6) or np.linalg.det(rot) < 0:
-        raise ModelError("target pose rotation is not a rotation matrix")
-    return pin.SE3(rot, arr[:3, 3])
+    arr = check_pose(pose)
+    return pin.SE3(arr[:3, :3], arr[:3, 3])
 
 
 def _pose_errors(current: pin.SE3, target: pin.SE3) -> tuple[float, float]:
@@ -74,51 +70,89 @@ def _pose_errors(current: pin.SE3, target: pin.SE3) -> tuple[float, float]:
     return pos, rot
 
 
+@dataclass
+class _PoseTask:
+    """A frame pose target over some one-dof joints (plus optional extra coordinates)."""
+
+    robot: Any
+    target: pin.SE3
+    fid: int
+    qidx: NDArray[np.int64]
+    vidx: NDArray[np.int64]
+    lo: FloatArray
+    hi: FloatArray
+    extra_q: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    extra_v: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    extra_lo: FloatArray = field(default_factory=lambda: np.zeros(0))
+    extra_hi: FloatArray = field(default_factory=lambda: np.zeros(0))
+
+    @classmethod
+    def over(cls, robot: Any, target: pin.SE3, frame: str, joints: Sequence[str]) -> _PoseTask:
+        qidx = robot.q_indices(joints)
+        lo, hi = robot.joint_limits
+        return cls(robot, target, robot.frame_id(frame), qidx, robot.v_indices(joints),
+                   lo[qidx], hi[qidx])  # fmt: skip
+
+
 def _dls_pose(
-    robot: Any,
-    q: FloatArray,
-    target: pin.SE3,
-    fid: int,
-    vidx: NDArray[np.int64],
-    extra_v: Sequence[int],
-    bounds: tuple[FloatArray, FloatArray],
-    qidx: NDArray[np.int64],
-    max_iterations: int,
-    tol_position: float,
-    tol_rotation: float,
-    extra_bounds: tuple[FloatArray, FloatArray] | None = None,
-    extra_q: Sequence[int] = (),
+    task: _PoseTask, q: FloatArray, max_iterations: int, tol_position: float, tol_rotation: float
 ) -> tuple[FloatArray, int, float, float]:
     """Levenberg-Marquardt on log6 with clamped steps; returns (q, iterations, pos, rot)."""
-    model, data = robot.model, robot.data
-    lo, hi = bounds
-    cols = np.r_[vidx, np.asarray(extra_v, dtype=np.int64)].astype(np.int64)
+    model, data = task.robot.model, task.robot.data
+    cols = np.r_[task.vidx, task.extra_v].astype(np.int64)
+    n = len(task.qidx)
     q = q.copy()
     pos_err = rot_err = np.inf
     it = 0
     for it in range(1, max_iterations + 1):  # noqa: B007
         pin.framesForwardKinematics(model, data, q)
-        current = data.oMf[fid]
-        err_se3 = current.actInv(target)
+        current = data.oMf[task.fid]
+        err_se3 = current.actInv(task.target)
         err = pin.log6(err_se3).vector
-        pos_err, rot_err = _pose_errors(current, target)
+        pos_err, rot_err = _pose_errors(current, task.target)
         if pos_err < tol_position and rot_err < tol_rotation:
             break
-        jac = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL)[:, cols]
+        jac = pin.computeFrameJacobian(model, data, q, task.fid, pin.LOCAL)[:, cols]
         jac = pin.Jlog6(err_se3) @ jac
         lam = 1e-4 * float(err @ err) + 1e-8
         dq = np.linalg.solve(jac.T @ jac + lam * np.eye(len(cols)), jac.T @ err)
         step = float(np.max(np.abs(dq)))
         if step > 0.5:
             dq *= 0.5 / step
-        q[qidx] = np.clip(q[qidx] + dq[: len(qidx)], lo, hi)
-        if len(extra_q):
-            ex = np.asarray(extra_q, dtype=np.int64)
-            val = q[ex] + dq[len(qidx) :]
-            if extra_bounds is not None:
-                val = np.clip(val, extra_bounds[0], extra_bounds[1])
-            q[ex] = val
+        q[task.qidx] = np.clip(q[task.qidx] + dq[:n], task.lo, task.hi)
+        if len(task.extra_q):
+            q[task.extra_q] = np.clip(q[task.extra_q] + dq[n:], task.extra_lo, task.extra_hi)
     return q, it, pos_err, rot_err
+
+
+def _solve_with_restarts(
+    task: _PoseTask,
+    q: FloatArray,
+    restarts: int,
+    seed: int,
+    max_iterations: int,
+    tol_position: float,
+    tol_rotation: float,
+) -> tuple[FloatArray, float, float, int, int]:
+    """DLS from ``q``, then from seeded random starts; returns (q, pos, rot, iters, attempts)."""
+    rng = np.random.default_rng(seed)
+    best: tuple[float, FloatArray, float, float] | None = None
+    total, attempt = 0, 0
+    start = q.copy()
+    for attempt in range(1, restarts + 2):  # noqa: B007
+        q_try, it, pe, re = _dls_pose(task, start, max_iterations, tol_position, tol_rotation)
+        total += it
+        score = pe + 0.1 * re
+        if best is None or score < best[0]:
+            best = (score, q_try, pe, re)
+        if pe < tol_position and re < tol_rotation:
+            break
+        start = q.copy()
+        start[task.qidx] = rng.uniform(np.maximum(task.lo, -np.pi), np.minimum(task.hi, np.pi))
+        if len(task.extra_q):
+            start[task.extra_q] = rng.uniform(task.extra_lo, task.extra_hi)
+    assert best is not None
+    return best[1], best[2], best[3], total, attempt
 
 
 def arm_ik(
@@ -157,33 +191,15 @@ def arm_ik(
     q = robot.check_q(q_init)
     target = _check_pose(target_pose)
     frame = frame or robot.palm_frame
-    fid = robot.frame_id(frame)
     names = list(joints) if joints is not None else list(robot.arm_joints)
     if not names:
         raise ModelError(f"robot {robot.name!r} has no arm joints; pass joints=[...]")
-    qidx, vidx = robot.q_indices(names), robot.v_indices(names)
     lo_all, hi_all = robot.joint_limits
-    lo, hi = lo_all[qidx], hi_all[qidx]
-    rng = np.random.default_rng(seed)
-    best: tuple[float, FloatArray, float, float] | None = None
-    total = 0
-    start = np.clip(q, lo_all, hi_all)
-    attempt = 0
-    for attempt in range(1, restarts + 2):  # noqa: B007
-        q_try, it, pe, re = _dls_pose(
-            robot, start, target, fid, vidx, (), (lo, hi), qidx,
-            max_iterations, tol_position, tol_rotation,
-        )  # fmt: skip
-        total += it
-        score = pe + 0.1 * re
-        if best is None or score < best[0]:
-            best = (score, q_try, pe, re)
-        if pe < tol_position and re < tol_rotation:
-            break
-        start = q.copy()
-        start[qidx] = rng.uniform(np.maximum(lo, -np.pi), np.minimum(hi, np.pi))
-    assert best is not None
-    _, q_best, pe, re = best
+    task = _PoseTask.over(robot, target, frame, names)
+    q_best, pe, re, total, attempt = _solve_with_restarts(
+        task, np.clip(q, lo_all, hi_all), restarts, seed, max_iterations, tol_position,
+        tol_rotation,
+    )  # fmt: skip
     return IKResult(
         success=bool(pe < tol_position and re < tol_rotation),
         q=robot.apply_couplings(q_best),
@@ -404,12 +420,8 @@ def legs_ik(
     errors: dict[str, float] = {}
     for side, joints in robot.leg_joints.items():
         target = _check_pose(foot_poses[side])
-        fid = robot.frame_id(robot.feet[side])
-        qidx, vidx = robot.q_indices(joints), robot.v_indices(joints)
-        lo, hi = robot.joint_limits
-        q, _, pe, re = _dls_pose(
-            robot, q, target, fid, vidx, (), (lo[qidx], hi[qidx]), qidx, 100, tol, tol
-        )
+        task = _PoseTask.over(robot, target, robot.feet[side], joints)
+        q, _, pe, re = _dls_pose(task, q, 100, tol, tol)
         errors[side] = pe + re
     return q, errors, all(e < 10 * tol for e in errors.values())
 
@@ -467,37 +479,18 @@ def whole_body_ik(
     q = robot.check_q(q_init)
     target = _check_pose(target_pose)
     frame = frame or robot.palm_frame
-    fid = robot.frame_id(frame)
     iz, vz = _root_z_index(robot)
     names = list(robot.arm_joints) + (list(robot.torso_joints) if use_torso else [])
-    qidx, vidx = robot.q_indices(names), robot.v_indices(names)
-    lo_all, hi_all = robot.joint_limits
-    lo, hi = lo_all[qidx], hi_all[qidx]
     z0 = float(q[iz])
     depth_max = max_squat_depth(robot) if use_squat else 0.0
-    zb = (np.array([z0 - depth_max]), np.array([z0]))
     feet = {s: robot.frame_pose(q, f) for s, f in robot.feet.items()}
-    rng = np.random.default_rng(seed)
-    best: tuple[float, FloatArray, float, float] | None = None
-    total, attempt = 0, 0
-    start = q.copy()
-    for attempt in range(1, restarts + 2):  # noqa: B007
-        q_try, it, pe, re = _dls_pose(
-            robot, start, target, fid, vidx, [vz] if use_squat else [], (lo, hi), qidx,
-            max_iterations, tol_position, tol_rotation, zb, [iz] if use_squat else [],
-        )  # fmt: skip
-        total += it
-        score = pe + 0.1 * re
-        if best is None or score < best[0]:
-            best = (score, q_try, pe, re)
-        if pe < tol_position and re < tol_rotation:
-            break
-        start = q.copy()
-        start[qidx] = rng.uniform(np.maximum(lo, -np.pi), np.minimum(hi, np.pi))
-        if use_squat:
-            start[iz] = z0 - rng.uniform(0.0, depth_max)
-    assert best is not None
-    _, q_best, pe, re = best
+    task = _PoseTask.over(robot, target, frame, names)
+    if use_squat:
+        task.extra_q, task.extra_v = np.array([iz]), np.array([vz])
+        task.extra_lo, task.extra_hi = np.array([z0 - depth_max]), np.array([z0])
+    q_best, pe, re, total, attempt = _solve_with_restarts(
+        task, q, restarts, seed, max_iterations, tol_position, tol_rotation
+    )
     q_legs, foot_errors, feet_ok = legs_ik(robot, q_best, feet)
     # the legs do not move the pelvis, so the palm error is unchanged; recheck anyway
     pe, re = _pose_errors(pin.SE3(robot.frame_pose(q_legs, frame)), target)
