@@ -124,6 +124,31 @@ def _certified(m_mat: FloatArray, scale_ratio: FloatArray) -> NDArray[np.bool_]:
     return np.asarray((top > 0) & (ratio * scale_ratio > _CERTIFY))
 
 
+def _batch_values(
+    m_mat: FloatArray, d: FloatArray, scale_ratio: FloatArray
+) -> tuple[NDArray[np.bool_], FloatArray]:
+    """(b,) rank-6 certificates and ``d^T M^-1 d`` (nan where not certified).
+
+    Fast path: one batched inverse; ``1 / trace(M^-1)`` bounds the smallest eigenvalue from
+    below and ``trace(M)`` the largest from above (an inaccurate inverse of a nearly singular M
+    is large, so it never certifies). A batch holding an exactly singular M (LAPACK refuses to
+    invert it) takes the eigenvalue path instead. Either way uncertified grasps are decided by
+    the caller with the SVD of G.
+    """
+    try:
+        inv = np.linalg.inv(m_mat)
+    except np.linalg.LinAlgError:
+        rank6 = _certified(m_mat, scale_ratio)
+        return rank6, _solve_values(m_mat, d, rank6)
+    tr = np.trace(m_mat, axis1=-2, axis2=-1)
+    tr_inv = np.trace(inv, axis1=-2, axis2=-1)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        ratio = 1.0 / np.sqrt(tr * tr_inv)
+        rank6 = np.isfinite(tr_inv) & (tr_inv > 0) & (tr > 0) & (ratio * scale_ratio > _CERTIFY)
+        values = ((inv @ d[..., None])[..., 0] * d).sum(axis=-1)
+    return rank6, np.where(rank6, values, np.nan)
+
+
 def _exact_rank6(g_unit: FloatArray) -> bool:
     s = np.linalg.svd(g_unit, compute_uv=False)
     return bool(s[0] > 0 and s[-1] > RANK_TOL * s[0])
@@ -379,8 +404,7 @@ def _batch(
         fc, margin, statuses, _ = _two(prob, threshold)
         return fc, margin, statuses
     h, m_mat, d, ratio = prob.one(alpha, tangential)
-    rank6 = _certified(m_mat, ratio)
-    values = _solve_values(m_mat, d, rank6)
+    rank6, values = _batch_values(m_mat, d, ratio)
     for k in np.flatnonzero(~rank6).tolist():  # ill-conditioned: decide the rank exactly
         if _exact_rank6(prob.g_unit(k)):
             rank6[k] = True

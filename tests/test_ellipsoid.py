@@ -156,6 +156,26 @@ def test_rank_deficient_grasps_never_pass():
     assert np.all(bq.margin <= 0.0)
 
 
+def test_rank_deficient_never_certified_by_the_fast_batch_path():
+    """Rotated collinear grasps: M is singular only to rounding, so the batched inverse succeeds
+    for most of them; its trace bound must never certify rank 6."""
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(31)
+    statuses = set()
+    for k in range(40):
+        z = rng.uniform(-0.05, 0.05, size=4)
+        line = gb.ContactSet(np.c_[np.zeros(4), np.zeros(4), z], rng.normal(size=(4, 3)), 3.0)
+        rotation = Rotation.random(random_state=k).as_matrix()
+        cs = line.transformed(rotation, rng.normal(size=3) * 0.01)
+        assert grasp_rank(cs) == 5
+        bq = gb.evaluate_batch(gb.ContactBatch([cs]), "ellipsoid")
+        statuses.add(bq.status[0])
+        assert not bq.force_closure[0]
+        assert gb.evaluate(cs, "ellipsoid").status == "rank_deficient"
+    assert statuses == {"rank_deficient"}
+
+
 def test_near_degenerate_grasps_follow_grasp_rank():
     """Rank decided by the SVD of G when the Cholesky certificate is not conclusive."""
     rng = np.random.default_rng(5)
