@@ -92,7 +92,10 @@ def table(
     """
     _positive(height=height, depth=size[0], width=size[1], thickness=thickness, leg=leg)
     if distance < 0 or thickness >= height:
-        raise ModelError(f"table: need distance >= 0 and thickness < height, got {distance}")
+        raise ModelError(
+            "table: need distance >= 0 and thickness < height, got "
+            f"distance={distance}, thickness={thickness}, height={height}"
+        )
     dx, dy = size
     cx = distance + dx / 2
     parts = {"top": _box([cx, 0.0, height - thickness / 2], [dx, dy, thickness])}
