@@ -212,6 +212,13 @@ def render_png(
     return out
 
 
+def _paint(mesh: trimesh.Trimesh, rgba: Sequence[float]) -> trimesh.Trimesh:
+    """Give ``mesh`` one face colour (rgba in [0, 1])."""
+    colors = np.tile((np.asarray(rgba) * 255).astype(np.uint8), (len(mesh.faces), 1))
+    mesh.visual = trimesh.visual.ColorVisuals(mesh, face_colors=colors)
+    return mesh
+
+
 def export_glb(
     robot: Any,
     q: Any,
@@ -232,18 +239,14 @@ def export_glb(
     scene = trimesh.Scene()
     if robot is not None:
         for g in robot.collision_geometries(q, links):
-            m = g.obj.world_mesh()
-            m.visual.face_colors = (np.array(_ROBOT_RGBA) * 255).astype(np.uint8)
-            scene.add_geometry(m, node_name=f"robot/{g.name}")
+            scene.add_geometry(_paint(g.obj.world_mesh(), _ROBOT_RGBA), node_name=f"robot/{g.name}")
     for k, (m, rgba) in enumerate(_scene_meshes(objects)):
-        m.visual.face_colors = (np.array(rgba) * 255).astype(np.uint8)
-        scene.add_geometry(m, node_name=f"object/{k}")
+        scene.add_geometry(_paint(m, rgba), node_name=f"object/{k}")
     p, n, mu = _contacts_world(contacts, contact_pose, friction)
     for i in range(len(p)):
         dot = trimesh.creation.icosphere(subdivisions=1, radius=0.003)
         dot.apply_translation(p[i])
-        dot.visual.face_colors = (np.array(_CONTACT_RGBA) * 255).astype(np.uint8)
-        scene.add_geometry(dot, node_name=f"contact/{i}")
+        scene.add_geometry(_paint(dot, _CONTACT_RGBA), node_name=f"contact/{i}")
         radius = cone_length * float(mu[i])
         cone = trimesh.creation.cone(radius=max(radius, 1e-4), height=cone_length, sections=16)
         # trimesh's cone: base at z = 0, apex at +z; flip so the apex sits at the contact
@@ -253,8 +256,7 @@ def export_glb(
         place = np.eye(4)
         place[:3, 3] = p[i]
         cone.apply_transform(place @ align @ flip)
-        cone.visual.face_colors = [30, 140, 30, 110]
-        scene.add_geometry(cone, node_name=f"cone/{i}")
+        scene.add_geometry(_paint(cone, (0.12, 0.55, 0.12, 0.45)), node_name=f"cone/{i}")
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
     scene.export(str(out), file_type="glb")
