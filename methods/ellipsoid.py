@@ -275,25 +275,34 @@ def _single_one(
 
     The same numbers as :meth:`_Problem.one` (the batch form); here the 6 x 6 system is solved
     by LAPACK directly: Cholesky ``M = L L^T``, ``f = |L^-1 d|^2``; ``|L^-1|_F^2 = trace(M^-1)``
-    and ``|L|_F^2 = trace(M)`` bound the extreme eigenvalues for the rank certificate.
+    and ``|L|_F^2 = trace(M)`` bound the extreme eigenvalues for the rank certificate. Without
+    an external wrench ``d = -fmax G N`` and the factor ``fmax^2`` is applied to the scalar.
     """
     m = cs.positions.shape[0]
     frames = cs.frames
     skew = ((cs.positions - cs.center) @ _SKEW).reshape(m, 3, 3)
     gu = np.concatenate((frames, cs.torque_scale * (skew @ frames)), axis=1)  # (m, 6, 3)
     g_unit = gu.transpose(1, 0, 2).reshape(6, 3 * m)  # columns t1 t2 n of each contact
-    axes = cs.friction.repeat(3) * (tangential * fm)
+    a_t = tangential * fm
     a_n = alpha * fm
+    axes = cs.friction.repeat(3) * a_t
     axes[2::3] = a_n
-    d = g_unit[:, 2::3].sum(axis=1) * -fm  # -fmax G N
+    positive = [a_t * mu for mu in cs.friction.tolist() if mu > 0]
+    positive.append(a_n)
+    d = g_unit[:, 2::3].sum(axis=1)  # G N
+    scale = fm
     if cs.torsional_friction is not None:
         tors = np.zeros((6, m))
         tors[3:] = cs.normals.T * cs.torque_scale
         g_unit = np.hstack([g_unit, tors])
-        axes = np.concatenate([axes, (tangential * fm) * cs.torsional_friction])
-    if wrench is not None:
+        a_tau = a_t * cs.torsional_friction
+        axes = np.concatenate([axes, a_tau])
+        positive += [a for a in a_tau.tolist() if a > 0]
+    if wrench is not None:  # d = w - fmax G N with w = -wrench (torques scaled by gamma)
+        d *= -fm
         d[:3] -= wrench[:3]
         d[3:] -= wrench[3:] * cs.torque_scale
+        scale = 1.0
     h = g_unit * axes
     mat = h @ h.T
     chol, info = lapack.dpotrf(mat, lower=1, clean=1)
@@ -303,13 +312,12 @@ def _single_one(
         chol_flat = chol.ravel(order="K")
         # sigma_min/sigma_max of G >= sqrt(lam_min/lam_max of M) * (smallest/largest semi-axis)
         lam_ratio = 1.0 / (float(inv_flat @ inv_flat) * float(chol_flat @ chol_flat))
-        pos = axes[axes > 0]
-        if info == 0 and math.sqrt(lam_ratio) * pos.min() > _CERTIFY * pos.max():
+        if info == 0 and math.sqrt(lam_ratio) * min(positive) > _CERTIFY * max(positive):
             y = linv @ d
-            return True, float(y @ y)
+            return True, scale * scale * float(y @ y)
     if not _exact_rank6(g_unit * (axes > 0)):
         return False, math.nan
-    return True, _svd_value(h, d)
+    return True, _svd_value(h, d * scale)
 
 
 def _run(
