@@ -226,8 +226,9 @@ def load_styles(hand: str = "hdh", names: list[str] | None = None) -> list[Grasp
 
 # --- derivation from the hand geometry ---------------------------------------------------------
 
-#: (kind, size) -> (reference diameter D [m], contact-plane x, z of the cylinder axis [m],
-#: thumb contact y [m], mass range [kg])
+#: (kind, size) -> (reference diameter D [m], x of the far contacts (fingertip) or of the
+#: cylinder axis (envelope) [m], z of the contact plane (fingertip) or clearance between the
+#: cylinder and the palm (envelope) [m], thumb contact y [m], mass range [kg])
 _SPECS: dict[tuple[str, str], tuple[float, float, float, float, tuple[float, float]]] = {
     ("fingertip3", "small"): (0.035, 0.0875, 0.045, -0.03, (0.0, 0.25)),
     ("fingertip3", "mid"): (0.055, 0.1125, 0.045, -0.03, (0.0, 0.25)),
@@ -235,9 +236,9 @@ _SPECS: dict[tuple[str, str], tuple[float, float, float, float, tuple[float, flo
     ("fingertip4", "small"): (0.035, 0.0875, 0.045, -0.03, (0.0, 0.30)),
     ("fingertip4", "mid"): (0.055, 0.1125, 0.045, -0.03, (0.0, 0.30)),
     ("fingertip4", "large"): (0.075, 0.1375, 0.045, -0.03, (0.0, 0.30)),
-    ("envelope4", "small"): (0.050, 0.07, 0.0, -0.03, (0.20, 1.5)),
-    ("envelope4", "mid"): (0.065, 0.07, 0.0, -0.03, (0.20, 1.5)),
-    ("envelope4", "large"): (0.080, 0.07, 0.0, -0.03, (0.20, 1.5)),
+    ("envelope4", "small"): (0.050, 0.07, 0.006, -0.03, (0.20, 1.5)),
+    ("envelope4", "mid"): (0.065, 0.07, 0.006, -0.03, (0.20, 1.5)),
+    ("envelope4", "large"): (0.080, 0.07, 0.006, -0.03, (0.20, 1.5)),
 }
 _FINGER_Y = {"index": -0.032, "middle": 0.0, "third": 0.032}
 
@@ -254,7 +255,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
     # fingertip: the far-side finger tips touch at x_far, the thumb tip at x_far - D, in the plane
     # z = 0.045; envelope: links around a cylinder resting PALM_CLEARANCE + r off the palm
     cx = x_far - radius if not envelope else x_far
-    cz = z_axis if not envelope else radius + r + 0.018
+    cz = z_axis if not envelope else radius + z_axis  # envelope: z_axis = palm clearance
     palm = robot.palm_frame
     q = robot.q0.copy()
 
@@ -295,7 +296,13 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
             qq[idx] = x
             if envelope:
                 d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
-                return np.r_[d, 0.003 * x]
+                # no other segment of the finger inside the cylinder
+                inside = [
+                    max(0.0, radius + r + 0.002 - seg(qq, links[k], links[k + 1], center))
+                    for k in range(len(links) - 1)
+                    if (k, k + 1) not in pairs and (k - len(links), k + 1 - len(links)) not in pairs
+                ]
+                return np.r_[d, 3.0 * np.array(inside), 0.003 * x]
             return np.r_[palm_point(qq, links[-1]) - target, 0.01 * x]
 
         x0 = np.clip(np.full(len(idx), 0.5), lo[idx], hi[idx])

@@ -499,23 +499,23 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.05356
-      thumb_abd: 0.59285
-      thumb_mcp: 0.32169
-      thumb_ip: 0.28896
-      thumb_dip: 0.28896
-      index_abd: -0.00022
-      index_mcp: 0.80575
-      index_pip: 0.06885
-      index_dip: 0.06885
-      middle_abd: 0.0003
-      middle_mcp: 0.80048
-      middle_pip: 0.32211
-      middle_dip: 0.32211
-      third_abd: -0.00023
-      third_mcp: 0.78852
-      third_pip: 0.05902
-      third_dip: 0.05902
+      thumb_rot: 0.06532
+      thumb_abd: 0.57065
+      thumb_mcp: 0.22641
+      thumb_ip: 0.17918
+      thumb_dip: 0.17918
+      index_abd: 0.00012
+      index_mcp: 0.3372
+      index_pip: 0.81404
+      index_dip: 0.81404
+      middle_abd: 0.00024
+      middle_mcp: 0.40344
+      middle_pip: 0.95599
+      middle_dip: 0.95599
+      third_abd: 0.00012
+      third_mcp: 0.30311
+      third_pip: 0.81207
+      third_dip: 0.81207
     grc:
       max:
         center:
@@ -523,23 +523,23 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.09425
+        - 0.09934
         - 0.3
         - 0.3
       min:
         center:
         - 0.07
         - 0.0
-        - 0.053
+        - 0.031
         edges:
-        - 0.02772
+        - 0.02621
         - 0.064
         - 0.01
       des:
         center:
         - 0.07
         - 0.0
-        - 0.053
+        - 0.031
         edges:
         - 0.05
         - 0.084
@@ -590,23 +590,23 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.05419
-      thumb_abd: 0.55011
-      thumb_mcp: 0.33161
-      thumb_ip: 0.29066
-      thumb_dip: 0.29066
-      index_abd: -6.0e-05
-      index_mcp: 0.77459
-      index_pip: 0.0
-      index_dip: 0.0
-      middle_abd: 0.00025
-      middle_mcp: 0.77754
-      middle_pip: 0.15527
-      middle_dip: 0.15527
-      third_abd: -3.0e-05
-      third_mcp: 0.75654
-      third_pip: 0.0
-      third_dip: 0.0
+      thumb_rot: 0.04212
+      thumb_abd: 0.5127
+      thumb_mcp: 0.23968
+      thumb_ip: 0.21014
+      thumb_dip: 0.21014
+      index_abd: -2.0e-05
+      index_mcp: 0.30991
+      index_pip: 0.66874
+      index_dip: 0.66874
+      middle_abd: 7.0e-05
+      middle_mcp: 0.36127
+      middle_pip: 0.79184
+      middle_dip: 0.79184
+      third_abd: -9.0e-05
+      third_mcp: 0.28165
+      third_pip: 0.66781
+      third_dip: 0.66781
     grc:
       max:
         center:
@@ -614,23 +614,23 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.10836
+        - 0.11793
         - 0.3
         - 0.3
       min:
         center:
         - 0.07
         - 0.0
-        - 0.0605
+        - 0.0385
         edges:
-        - 0.03149
+        - 0.03294
         - 0.064
         - 0.01
       des:
         center:
         - 0.07
         - 0.0
-        - 0.0605
+        - 0.0385
         edges:
         - 0.065
         - 0.084
@@ -681,23 +681,23 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.0539
-      thumb_abd: 0.51119
-      thumb_mcp: 0.33947
-      thumb_ip: 0.29284
-      thumb_dip: 0.29284
-      index_abd: 0.0
-      index_mcp: 0.73854
-      index_pip: 0.0
-      index_dip: 0.0
-      middle_abd: -1.0e-05
-      middle_mcp: 0.76031
-      middle_pip: 0.04024
-      middle_dip: 0.04024
-      third_abd: -0.0002
-      third_mcp: 0.72163
-      third_pip: 0.0
-      third_dip: 0.0
+      thumb_rot: 0.02091
+      thumb_abd: 0.45544
+      thumb_mcp: 0.24618
+      thumb_ip: 0.23493
+      thumb_dip: 0.23493
+      index_abd: 1.0e-05
+      index_mcp: 0.29065
+      index_pip: 0.56196
+      index_dip: 0.56196
+      middle_abd: 6.0e-05
+      middle_mcp: 0.33187
+      middle_pip: 0.67125
+      middle_dip: 0.67125
+      third_abd: 4.0e-05
+      third_mcp: 0.26648
+      third_pip: 0.5613
+      third_dip: 0.5613
     grc:
       max:
         center:
@@ -705,23 +705,23 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.12365
+        - 0.13528
         - 0.3
         - 0.3
       min:
         center:
         - 0.07
         - 0.0
-        - 0.068
+        - 0.046
         edges:
-        - 0.03879
+        - 0.04199
         - 0.064
         - 0.01
       des:
         center:
         - 0.07
         - 0.0
-        - 0.068
+        - 0.046
         edges:
         - 0.08
         - 0.084

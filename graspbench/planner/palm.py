@@ -1,0 +1,223 @@
+"""Nominal palm poses (seed sec. 3.2, Fig. 7).
+
+For a style matched to an OCP box, each free face of the box gives four GRC orientations: the
+GRC's approach face parallel to the box face (approach vector = minus the face's outer normal),
+its opposition axis along ``u``, ``v``, ``-u`` or ``-v`` of the face. An orientation is kept when
+GRCmax can contain the box moving along the approach vector, i.e. the box's two extents across
+the approach fit within GRCmax's (and, a planner choice of ours, are at least GRCmin's, so that
+every finger of the style finds the object). The GRCdes centre is put on the box centre across
+the approach; along it, GRCdes is slid towards the face when the box is deeper than GRCdes. The
+palm pose follows from the GRCdes pose in the palm frame; the arm IK is solved there and the
+candidates are ranked by wrist-joint norm plus ``cost_weight`` times (eq. (3)'s ``l_ij`` plus the
+oriented fit of the box in the GRC, see :class:`PalmCandidate`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from graspbench.planner.ocp import OCP, Face
+from graspbench.planner.selection import StyleMatch
+from graspbench.planner.wholebody import ReachResult, reach, wrist_norm
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class PalmCandidate:
+    """A nominal palm pose for one style on one face of one box.
+
+    Attributes
+    ----------
+    match : the style / box pair (eq. 1-5).
+    face : index (0..5) of the box face the palm approaches.
+    rotation : 0..3, the quarter turn of the GRC about the approach vector.
+    grc_pose : (4, 4) world pose of GRCdes.
+    palm_pose : (4, 4) world pose of the palm frame.
+    fit : |oriented edges of the box - GRCdes edges| [m]: across the approach the box's extents
+        along the GRC's x and y, along it the box's depth (a planner choice of ours that breaks
+        the ties eq. (3) leaves between the faces and turns of one box).
+    reach : the IK answer at the nominal pose (None before the IK is solved).
+    wrist : wrist-joint norm of that IK answer [rad].
+    score : ranking key (smaller first).
+    """
+
+    match: StyleMatch
+    face: int
+    rotation: int
+    grc_pose: FloatArray
+    palm_pose: FloatArray
+    fit: float = 0.0
+    reach: ReachResult | None = None
+    wrist: float = 0.0
+    score: float = 0.0
+
+    @property
+    def name(self) -> str:
+        """Short label: ``style@region/face/rotation``."""
+        return f"{self.match.style.name}@r{self.match.ocp.region}/f{self.face}/q{self.rotation}"
+
+
+def grc_orientations(face: Face) -> list[tuple[int, FloatArray, float, float]]:
+    """The four GRC frames on a face: (k, rotation (3, 3), extent along x, extent along y)."""
+    z = -face.normal
+    out = []
+    for k, (x, ex, ey) in enumerate(
+        (
+            (face.u, face.extent_u, face.extent_v),
+            (face.v, face.extent_v, face.extent_u),
+            (-face.u, face.extent_u, face.extent_v),
+            (-face.v, face.extent_v, face.extent_u),
+        )
+    ):
+        y = np.cross(z, x)
+        out.append((k, np.stack([x, y, z], axis=1), ex, ey))
+    return out
+
+
+def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
+    """Every face x rotation of ``box`` (world frame, free faces only) whose extents fit the GRCs.
+
+    Parameters
+    ----------
+    match : the style / box pair; ``box`` is the same box placed in the world.
+    box : the OCP in the world frame (its ``free`` flags decide the faces offered).
+    """
+    style = match.style
+    gmax, gmin, gdes = style.grc_max.edges, style.grc_min.edges, style.grc_des.edges
+    palm_from_grc = style.grc_des.pose
+    grc_from_palm = np.linalg.inv(palm_from_grc)
+    out = []
+    for face in box.free_faces():
+        slide = max(0.0, 0.5 * (face.depth - gdes[2]))
+        center = box.center + slide * face.normal
+        for k, rot, ex, ey in grc_orientations(face):
+            if not (gmax[0] > ex and gmax[1] > ey):
+                continue  # Fig. 7 (b), (d): GRCmax cannot contain the box
+            if not (ex > gmin[0] and ey > gmin[1]):
+                continue  # the fingers of the style would not all find the box
+            grc = np.eye(4)
+            grc[:3, :3] = rot
+            grc[:3, 3] = center
+            fit = float(np.linalg.norm(np.array([ex, ey, face.depth]) - gdes))
+            out.append(PalmCandidate(match, face.index, k, grc, grc @ grc_from_palm, fit))
+    return out
+
+
+_REACH: dict[str, tuple[str, float]] = {}
+
+
+def arm_reach(robot: Any, samples: int = 400, seed: int = 0) -> tuple[str, float]:
+    """(shoulder frame, largest shoulder-to-wrist distance [m]) over random arm configurations.
+
+    A palm pose whose wrist is farther than that from the shoulder is skipped without an IK.
+    """
+    if robot.name in _REACH:
+        return _REACH[robot.name]
+    jid = robot.model.getJointId(robot.arm_joints[0])
+    shoulder = next(f.name for f in robot.model.frames if f.parentJoint == jid)
+    rng = np.random.default_rng(seed)
+    far = 0.0
+    for _ in range(samples):
+        q = robot.random_configuration(rng, robot.arm_joints)
+        poses = robot.frame_poses(q, [shoulder, robot.hand_base])
+        far = max(
+            far, float(np.linalg.norm(poses[robot.hand_base][:3, 3] - poses[shoulder][:3, 3]))
+        )
+    _REACH[robot.name] = (shoulder, far)
+    return _REACH[robot.name]
+
+
+def palm_candidates(
+    robot: Any,
+    matches: Sequence[StyleMatch],
+    boxes_world: Sequence[OCP],
+    q_init: FloatArray,
+    level: str = "arm",
+    *,
+    cost_weight: float = 10.0,
+    limit: int | None = None,
+    per_style: int | None = None,
+    screen: int = 24,
+    group_miss: float = 0.05,
+) -> list[PalmCandidate]:
+    """Nominal palm poses where the IK at ``level`` solves, best first.
+
+    The nominal poses of all matches are visited by increasing eq. (3) cost; those whose wrist
+    is out of the arm's reach (arm level) are skipped, the IK is solved for at most ``screen``
+    (region, face, rotation) groups (see the code comment), and the solved ones are ranked by
+    wrist-joint norm + ``cost_weight`` * (cost + fit).
+
+    Parameters
+    ----------
+    robot : the robot.
+    matches : style / box pairs from :func:`graspbench.planner.selection.select_styles`.
+    boxes_world : the OCPs in the world frame, indexed by region.
+    q_init : (nq,) initial configuration of the IK.
+    level : fallback level (``arm``, ``waist`` or ``squat``).
+    cost_weight : weight [rad/m] of eq. (3)'s cost (plus the fit) against the wrist norm.
+    limit : keep at most this many candidates.
+    per_style : keep at most this many candidates of each style.
+    screen : solve the IK for at most this many (region, face, rotation) groups.
+    group_miss : skip a group whose first IK misses by more than this [m].
+    """
+    nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
+    nominal.sort(key=lambda c: c.match.cost + c.fit)
+    reach_check = None
+    if not robot.floating and level == "arm":
+        shoulder, far = arm_reach(robot)
+        base_from_palm = np.linalg.solve(
+            robot.frame_pose(robot.q0, robot.palm_frame),
+            robot.frame_pose(robot.q0, robot.hand_base),
+        )
+        origin = robot.frame_pose(q_init, shoulder)[:3, 3]
+        reach_check = (origin, far, base_from_palm)
+    # poses of one (region, face, rotation) differ by a few cm: the first (lowest cost) is
+    # solved from q_init, the others from its solution; a group whose first IK misses by more
+    # than `group_miss` [m] is skipped
+    groups: dict[tuple[int, int, int], ReachResult | None] = {}
+    found = []
+    solved = 0
+    for cand in nominal:
+        if reach_check is not None:
+            origin, far, base_from_palm = reach_check
+            wrist = (cand.palm_pose @ base_from_palm)[:3, 3]
+            if np.linalg.norm(wrist - origin) > far:
+                continue
+        key = (cand.match.ocp.region, cand.face, cand.rotation)
+        if key in groups:
+            head = groups[key]
+            if head is None:
+                continue
+            r = reach(robot, level, head.q, cand.palm_pose, restarts=0, max_iterations=30)
+        else:
+            if solved >= screen:
+                continue
+            solved += 1
+            r = reach(robot, level, q_init, cand.palm_pose, restarts=0, max_iterations=40)
+            groups[key] = r if (r.success or r.position_error < group_miss) else None
+        if not r.success:
+            continue
+        w = wrist_norm(robot, r.q)
+        found.append(
+            PalmCandidate(
+                cand.match, cand.face, cand.rotation, cand.grc_pose, cand.palm_pose, cand.fit,
+                r, w, w + cost_weight * (cand.match.cost + cand.fit),
+            )
+        )  # fmt: skip
+    found.sort(key=lambda c: c.score)
+    if per_style is not None:
+        seen: dict[str, int] = {}
+        kept = []
+        for c in found:
+            n = seen.get(c.match.style.name, 0)
+            if n < per_style:
+                kept.append(c)
+                seen[c.match.style.name] = n + 1
+        found = kept
+    return found if limit is None else found[:limit]

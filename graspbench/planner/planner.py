@@ -1,0 +1,213 @@
+"""The planner's front door: a scenario in, a :class:`PlanResult` out.
+
+Object -> OCP boxes (regions, free faces) -> styles by eq. (1)-(5), ranked by eq. (3) -> palm
+candidates (faces x 4 rotations, IK, wrist norm) -> Algorithm 1 per candidate -> on failure the
+next fallback level (arm, waist, squat) -> the accepted grasp, also checked by the exact ``socp``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import graspbench.methods as methods
+from graspbench.exceptions import GraspbenchError, PlanningError
+from graspbench.planner.algorithm import Scene, algorithm1
+from graspbench.planner.ocp import OCP, mark_touching, split_regions
+from graspbench.planner.palm import palm_candidates
+from graspbench.planner.result import PlanResult
+from graspbench.planner.scenario import load_scenario, method_options
+from graspbench.planner.selection import select_styles
+from graspbench.planner.styles import load_styles
+from graspbench.planner.wholebody import levels_for
+
+_HANDS = {"talos_hdh": "hdh", "floating_hdh": "hdh", "hdh": "hdh"}
+
+
+def build_world(cfg: dict[str, Any]) -> dict[str, Any]:
+    """Robot, object, environment and their collision objects for a scenario."""
+    from graspbench import objects
+    from graspbench.robots import collision, load
+
+    robot = load(cfg["robot"])
+    o = cfg["object"]
+    obj = objects.load(o["name"])
+    mass = float(obj.mass if o.get("mass") is None else o["mass"])
+    e = cfg["environment"]
+    if e["kind"] == "table":
+        env = objects.table(
+            height=float(e["height"]), size=tuple(e["size"]), distance=float(e["distance"])
+        )
+    elif e["kind"] == "fridge":
+        env = objects.fridge(
+            shelf_height=float(e["shelf_height"]),
+            width=float(e["width"]),
+            depth=float(e["depth"]),
+            clearance=float(e["clearance"]),
+            distance=float(e["distance"]),
+        )
+    else:
+        env = None
+    surface = env.surface_height if env is not None else float(e.get("height", 0.0))
+    pose = obj.pose_on(surface, tuple(o["xy"]), float(o["yaw"]))
+    env_objects = collision.from_environment(env) if env is not None else []
+    return {
+        "robot": robot,
+        "object": obj,
+        "mass": mass,
+        "environment": env,
+        "object_pose": pose,
+        "target": collision.from_object(obj, pose),
+        "env_objects": env_objects,
+    }
+
+
+def object_boxes(cfg: dict[str, Any], world: dict[str, Any]) -> tuple[list[OCP], list[OCP]]:
+    """OCP boxes of the object in its own frame and in the world (free faces marked)."""
+    o = cfg["object"]
+    boxes = split_regions(world["object"].mesh, int(o["max_regions"]))
+    placed = [b.transformed(world["object_pose"]) for b in boxes]
+    env = [e.fcl_object for e in world["env_objects"]]
+    world_boxes = mark_touching(placed, env)
+    if o.get("region") is not None:
+        keep = int(o["region"])
+        if not 0 <= keep < len(boxes):
+            raise PlanningError(f"object.region {keep} not in 0..{len(boxes) - 1}")
+        boxes = [b for b in boxes if b.region == keep]
+    return boxes, world_boxes
+
+
+def plan(
+    scenario: str | Path | Mapping[str, Any],
+    overrides: Iterable[str] | Mapping[str, Any] = (),
+    *,
+    method: str | None = None,
+) -> PlanResult:
+    """Plan a grasp for a scenario (a YAML file, a mapping, or a loaded scenario).
+
+    Parameters
+    ----------
+    scenario : path of a scenario YAML file or a mapping of its keys.
+    overrides : ``["key=value", ...]`` (``--set``) or a mapping merged over the scenario.
+    method : the force-closure check (overrides the scenario's ``method``).
+
+    Returns
+    -------
+    PlanResult
+        ``success`` False with a ``message`` when no grasp was found within the bounds.
+    """
+    t_start = time.perf_counter()
+    cfg = load_scenario(scenario, overrides)
+    if method is not None:
+        cfg["method"] = method
+    methods.resolve_options(cfg["method"], method_options(cfg))  # fail early on bad options
+    p = cfg["planner"]
+    timings: dict[str, float] = {}
+    t0 = time.perf_counter()
+    world = build_world(cfg)
+    timings["setup_s"] = time.perf_counter() - t0
+    robot = world["robot"]
+    result = PlanResult(False, "", cfg["name"], cfg["method"], method_options(cfg))
+    result.object_pose = world["object_pose"]
+    t0 = time.perf_counter()
+    boxes, world_boxes = object_boxes(cfg, world)
+    result.regions = len(world_boxes)
+    timings["ocp_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    hand = _HANDS.get(cfg["robot"])
+    if hand is None:
+        raise PlanningError(f"no grasp styles for robot {cfg['robot']!r}; robots: {list(_HANDS)}")
+    styles = load_styles(hand, p["styles"])
+    matches = select_styles(styles, boxes, world["mass"])
+    timings["selection_s"] = time.perf_counter() - t0
+    scene = Scene(
+        robot,
+        world["target"],
+        world["object_pose"],
+        world["env_objects"],
+        cfg,
+        np.random.default_rng(int(p["seed"])),
+        deadline=t_start + float(p["max_time"]),
+    )
+    if not matches:
+        result.message = "no grasp style fits the object (eq. 1-5)"
+        return _finish(result, scene, timings, t_start)
+    q_start = robot.q0.copy()
+    for level in levels_for(robot, p["fallbacks"]):
+        t0 = time.perf_counter()
+        cands = palm_candidates(
+            robot, matches, world_boxes, q_start, level,
+            cost_weight=float(p["cost_weight"]), limit=int(p["candidates"]),
+            per_style=int(p["per_style"]),
+        )  # fmt: skip
+        scene.add_time("palm_s", time.perf_counter() - t0)
+        for cand in cands:
+            result.candidates.append(f"{level}:{cand.name}")
+            scene.count("candidates")
+            grasp, used = algorithm1(scene, cand, level, q_start)
+            result.attempts += used
+            if grasp is None:
+                if time.perf_counter() > scene.deadline:
+                    break
+                continue
+            result.success = True
+            result.message = "grasp found"
+            result.style = cand.match.style.name
+            result.region = cand.match.ocp.region
+            result.face, result.rotation = cand.face, cand.rotation
+            result.fallback = level
+            result.squat = grasp.squat
+            result.palm_pose = grasp.palm_pose
+            result.q = grasp.q
+            result.contacts = grasp.contacts
+            result.found = grasp.found
+            result.force_closure = bool(grasp.quality.force_closure)
+            result.margin = float(grasp.quality.margin)
+            if p["exact_check"]:
+                t1 = time.perf_counter()
+                exact = grasp.quality
+                if cfg["method"] != "socp":
+                    exact = methods.evaluate(grasp.contacts, method="socp")
+                timings["exact_s"] = time.perf_counter() - t1
+                result.exact_force_closure = bool(exact.force_closure)
+                result.exact_margin = float(exact.margin)
+            return _finish(result, scene, timings, t_start)
+        if time.perf_counter() > scene.deadline:
+            result.message = f"gave up after planner.max_time = {p['max_time']} s"
+            return _finish(result, scene, timings, t_start)
+    tried = ", ".join(sorted({c.split(":")[0] for c in result.candidates})) or "none"
+    result.message = (
+        f"no grasp found: {len(result.candidates)} palm candidates (levels with IK: {tried}),"
+        f" {result.attempts} attempts of Algorithm 1"
+    )
+    return _finish(result, scene, timings, t_start)
+
+
+def _finish(
+    result: PlanResult, scene: Scene, timings: dict[str, float], t_start: float
+) -> PlanResult:
+    result.counts = dict(scene.counts)
+    timings.update(scene.timings)
+    timings.setdefault("force_closure_s", 0.0)
+    timings["total_s"] = time.perf_counter() - t_start
+    result.timings = timings
+    robot = scene.robot
+    if result.q is not None:
+        names = [j for j in robot.joint_names if robot.model.nqs[robot.model.getJointId(j)] == 1]
+        result.joint_names = names
+        result.joints = {j: float(result.q[robot.q_index(j)]) for j in names}
+    return result
+
+
+def plan_safely(*args: Any, **kwargs: Any) -> PlanResult:
+    """:func:`plan`, with library errors raised as :class:`PlanningError` (never raw)."""
+    try:
+        return plan(*args, **kwargs)
+    except GraspbenchError:
+        raise
+    except Exception as error:  # a library failed underneath the planner
+        raise PlanningError(f"planning failed: {type(error).__name__}: {error}") from error

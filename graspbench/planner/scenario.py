@@ -1,0 +1,169 @@
+"""Planning scenarios: a YAML file merged over defaults, with ``--set key=value`` overrides.
+
+Keys (all optional except ``object``; dotted paths are what ``--set`` takes)::
+
+    name: can_breast
+    robot: talos_hdh                 # or floating_hdh
+    object: {name: can_200ml, mass: 0.15, xy: [0.45, -0.2], yaw: 0.0, max_regions: 3}
+    environment: {kind: table, height: 1.05, distance: 0.35}   # kind: table | fridge | none
+    method: ellipsoid                # any installed check, reached through graspbench.evaluate
+    options: {ellipsoid: {variant: two, threshold: 0.01}}   # method name -> its options
+    contact: {friction: 0.5, model: point, torsional_friction: null, fmax: 5.0, torque_scale: 5.0}
+    planner: {seed: 0, attempts: 20, ...}                      # see DEFAULTS["planner"]
+    expect: {style: fingertip4, fallback: arm}                 # what the seed reports (tests)
+
+Values given with ``--set`` are parsed as YAML (``--set planner.seed=3``, ``--set method=socp``).
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from graspbench.exceptions import ConfigError
+
+DEFAULTS: dict[str, Any] = {
+    "name": "scenario",
+    "robot": "talos_hdh",
+    "object": {
+        "name": "can_200ml",
+        "mass": None,
+        "xy": [0.45, -0.2],
+        "yaw": 0.0,
+        "max_regions": 3,
+        "region": None,
+    },  # fmt: skip
+    "environment": {
+        "kind": "table",
+        "height": 0.72,
+        "distance": 0.35,
+        "size": [0.6, 1.0],
+        "shelf_height": 0.5,
+        "clearance": 0.30,
+        "depth": 0.45,
+        "width": 0.5,
+    },  # fmt: skip
+    "method": "ellipsoid",
+    # method -> its options; the authors' plugin: two ellipsoids, delta_f 0.01 (DESIGN.md)
+    "options": {"ellipsoid": {"variant": "two", "threshold": 0.01}},
+    "contact": {
+        "friction": 0.5,
+        "model": "point",
+        "torsional_friction": None,
+        "fmax": 5.0,
+        "torque_scale": 5.0,
+    },  # fmt: skip
+    "planner": {
+        "seed": 0,
+        "styles": None,  # all styles of the hand
+        "fallbacks": ["arm", "waist", "squat"],
+        "candidates": 8,  # palm candidates tried per level
+        "per_style": 2,  # at most this many of them per style
+        "attempts": 12,  # outer loop of Algorithm 1 per candidate
+        "arm_samples": 4,  # inner loop: dp_p / dp_s samples until the arm IK solves
+        "finger_samples": 2,  # m of Algorithm 1: dp_i samples per finger
+        "palm_offset": 0.008,  # dp_p: half-width of the uniform box [m] (GRC frame)
+        "finger_offset": 0.004,  # dp_i: half-width [m]
+        "open": 0.35,  # the assigned joint starts this far open [rad]
+        "step": 0.05,  # closing step [rad] (then bisection)
+        "threshold": 0.001,  # contact distance [m]
+        "penetration": 0.001,  # deepest a non-contact hand link may enter the object [m]
+        "cost_weight": 10.0,  # [rad/m] eq. (3) against the wrist norm
+        "exact_check": True,  # also run socp on the accepted grasp
+        "max_time": 20.0,  # [s] give up after this long
+    },
+    "expect": {},
+}
+
+_FREE_KEYS = {"options", "expect"}
+
+
+def method_options(cfg: dict[str, Any], method: str | None = None) -> dict[str, Any]:
+    """The options of ``method`` (default the scenario's) from the ``options`` section."""
+    name = method or cfg["method"]
+    return dict((cfg.get("options") or {}).get(name) or {})
+
+
+def _merge(base: dict[str, Any], over: Mapping[str, Any], path: str, where: str) -> None:
+    for key, value in over.items():
+        full = f"{path}{key}"
+        if key not in base and path.rstrip(".") not in _FREE_KEYS:
+            raise ConfigError(f"{where}: unknown key {full!r}; accepted: {sorted(base)}")
+        if isinstance(base.get(key), dict) and path.rstrip(".") not in _FREE_KEYS:
+            if not isinstance(value, Mapping):
+                raise ConfigError(f"{where}: {full!r} must be a mapping, got {value!r}")
+            _merge(base[key], value, full + ".", where)
+        else:
+            base[key] = value
+
+
+def parse_set(items: Iterable[str]) -> dict[str, Any]:
+    """``["a.b=1", "c=x"]`` -> ``{"a": {"b": 1}, "c": "x"}`` (values parsed as YAML)."""
+    out: dict[str, Any] = {}
+    for item in items:
+        if "=" not in item:
+            raise ConfigError(f"--set {item!r}: expected key=value")
+        key, raw = item.split("=", 1)
+        try:
+            value = yaml.safe_load(raw)
+        except yaml.YAMLError as error:
+            raise ConfigError(f"--set {item!r}: value is not YAML ({error})") from None
+        node = out
+        parts = key.strip().split(".")
+        for p in parts[:-1]:
+            node = node.setdefault(p, {})
+        node[parts[-1]] = value
+    return out
+
+
+def load_scenario(
+    source: str | Path | Mapping[str, Any], overrides: Iterable[str] | Mapping[str, Any] = ()
+) -> dict[str, Any]:
+    """A scenario: defaults, then the file (or mapping), then the overrides.
+
+    Raises
+    ------
+    ConfigError
+        For a missing file, bad YAML, an unknown key (named with its path) or a bad value.
+    """
+    cfg = copy.deepcopy(DEFAULTS)
+    if isinstance(source, Mapping):
+        doc, where = dict(source), "scenario"
+    else:
+        path = Path(source)
+        where = str(path)
+        if not path.is_file():
+            raise ConfigError(f"scenario file {where} does not exist")
+        try:
+            doc = yaml.safe_load(path.read_text()) or {}
+        except yaml.YAMLError as error:
+            raise ConfigError(f"{where}: not valid YAML ({error})") from None
+        if not isinstance(doc, dict):
+            raise ConfigError(f"{where}: expected a mapping at the top level")
+        doc.setdefault("name", path.stem)
+    _merge(cfg, doc, "", where)
+    extra = overrides if isinstance(overrides, Mapping) else parse_set(overrides)
+    _merge(cfg, extra, "", f"{where} (--set)")
+    _validate(cfg, where)
+    return cfg
+
+
+def _validate(cfg: dict[str, Any], where: str) -> None:
+    env = cfg["environment"]["kind"]
+    if env not in ("table", "fridge", "none"):
+        raise ConfigError(f"{where}: environment.kind {env!r} not in ['table', 'fridge', 'none']")
+    if cfg["contact"]["model"] not in ("point", "soft"):
+        raise ConfigError(f"{where}: contact.model {cfg['contact']['model']!r} not point|soft")
+    p = cfg["planner"]
+    for key in ("candidates", "per_style", "attempts", "arm_samples", "finger_samples"):
+        if not isinstance(p[key], int) or p[key] < 1:
+            raise ConfigError(f"{where}: planner.{key} must be an integer >= 1, got {p[key]!r}")
+    for key in ("step", "threshold", "max_time"):
+        if not isinstance(p[key], int | float) or p[key] <= 0:
+            raise ConfigError(f"{where}: planner.{key} must be > 0, got {p[key]!r}")
+    if not isinstance(cfg["method"], str):
+        raise ConfigError(f"{where}: method must be a check name, got {cfg['method']!r}")
