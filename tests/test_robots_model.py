@@ -158,3 +158,12 @@ def test_floating_hand_coordinates_are_the_palm_pose():
     pose = r.frame_pose(q, "palm")
     np.testing.assert_allclose(pose[:3, 3], [0.1, -0.2, 0.3], atol=1e-12)
     np.testing.assert_allclose(pose[:3, 0], [0, 1, 0], atol=1e-12)
+
+
+def test_committed_hdh_urdf_matches_its_generator():
+    from graspbench.robots import hdh_urdf
+
+    text, meshes = hdh_urdf.build()
+    assert hdh_urdf.ASSET_DIR.joinpath("hdh.urdf").read_text() == text
+    for name in meshes:
+        assert hdh_urdf.ASSET_DIR.joinpath("meshes", name).is_file()

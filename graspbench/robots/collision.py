@@ -93,9 +93,15 @@ class CollisionObject:
     geometry: Any = None  # the fcl geometry used for primitive-primitive queries
     _fcl: Any = None
     _fcl_mesh: Any = None
+    _neighbours: dict[int, NDArray[np.int64]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self.pose = check_pose(self.pose)
+        # plain arrays: trimesh's cached properties cost ~10 us per access (hashing)
+        self.face_normals = np.array(self.mesh.face_normals, dtype=float)
+        self.faces = np.array(self.mesh.faces, dtype=np.int64)
+        self.vertices = np.array(self.mesh.vertices, dtype=float)
+        self._plane_tol = 1e-7 + 1e-6 * float(np.ptp(self.vertices, axis=0).max())
         if self.kind == "mesh":
             self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
             self._fcl = self._fcl_mesh
@@ -118,14 +124,23 @@ class CollisionObject:
             self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
         return self._fcl_mesh
 
-    def set_pose(self, pose: Any) -> CollisionObject:
+    def set_pose(self, pose: Any, check: bool = True) -> CollisionObject:
         """Move the object to a world ``pose`` (4, 4); returns self."""
-        self.pose = check_pose(pose)
+        self.pose = check_pose(pose) if check else pose
         tf = _tf(self.pose)
         self._fcl.setTransform(tf)
         if self._fcl_mesh is not None and self._fcl_mesh is not self._fcl:
             self._fcl_mesh.setTransform(tf)
         return self
+
+    def neighbours(self, tri: int) -> NDArray[np.int64]:
+        """Faces sharing a vertex with triangle ``tri`` (itself included)."""
+        out = self._neighbours.get(tri)
+        if out is None:
+            vf = self.mesh.vertex_faces[self.faces[tri]]
+            out = np.unique(vf[vf >= 0]).astype(np.int64)
+            self._neighbours[tri] = out
+        return out
 
     def world_mesh(self) -> trimesh.Trimesh:
         """The surface mesh moved to the world frame."""
@@ -231,7 +246,7 @@ _DREQ = fcl.DistanceRequest(enable_nearest_points=True, enable_signed_distance=T
 
 
 def _face_normal_world(obj: CollisionObject, tri: int) -> FloatArray:
-    n = obj.mesh.face_normals[tri]
+    n = obj.face_normals[tri]
     return np.asarray(obj.pose[:3, :3] @ n, dtype=float)
 
 
@@ -241,18 +256,15 @@ def _best_face(obj: CollisionObject, tri: int, point: FloatArray, towards: Float
     If ``point`` lies on an edge or vertex shared with other faces, the face among them whose
     normal is closest to ``towards`` (world, unit).
     """
-    mesh = obj.mesh
     rot, t = obj.pose[:3, :3], obj.pose[:3, 3]
     local_u = rot.T @ towards
-    if mesh.face_normals[tri] @ local_u > 0.9999:
+    if obj.face_normals[tri] @ local_u > 0.9999:
         return tri
     local_p = rot.T @ (point - t)
-    verts = mesh.faces[tri]
-    cand = np.unique(np.concatenate([mesh.vertex_faces[v] for v in verts]))
-    cand = cand[cand >= 0]
-    normals = mesh.face_normals[cand]
-    offsets = np.einsum("ij,ij->i", normals, mesh.vertices[mesh.faces[cand, 0]])
-    on_plane = np.abs(normals @ local_p - offsets) < 1e-7 + 1e-6 * float(mesh.scale)
+    cand = obj.neighbours(tri)
+    normals = obj.face_normals[cand]
+    offsets = np.einsum("ij,ij->i", normals, obj.vertices[obj.faces[cand, 0]])
+    on_plane = np.abs(normals @ local_p - offsets) < obj._plane_tol
     cand, normals = cand[on_plane], normals[on_plane]
     if len(cand) == 0:  # pragma: no cover - numerical corner
         return tri
@@ -485,7 +497,7 @@ def link_geometries(robot: Any, q: Any, links: Iterable[str] | None = None) -> l
         if wanted is not None and link not in wanted:
             continue
         pose = np.array(data.oMi[joint].homogeneous) @ placement
-        obj.set_pose(pose)
+        obj.set_pose(pose, check=False)  # a product of rigid transforms
         out.append(LinkGeometry(link, name, obj.mesh, pose, obj))
     return out
 
