@@ -7,7 +7,7 @@ The signed epsilon of a convex polytope ``P`` given by points is
 - ``min_f (-b_f)`` over the facet planes ``a_f . x + b_f = 0`` (``|a_f| = 1``, outward) when the
   origin lies strictly inside (the radius of the largest origin-centred ball in ``P``);
 - ``-dist(0, P)`` otherwise, with the distance computed exactly as the minimum-norm point of
-  ``P`` (a small QP, :func:`distance_to_hull`), not as the most violated facet plane (that is only
+  ``P`` (a small SOCP, :func:`distance_to_hull`), not as the most violated facet plane (that is only
   a lower bound of the distance).
 """
 
@@ -140,10 +140,11 @@ def inside_tolerance(points: FloatArray) -> float:
 def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
     """Distance from the origin to ``conv(points)`` and the convex weights of the nearest point.
 
-    Solves the QP ``min |y|^2 / 2  s.t.  y = P^T lam, sum lam = 1, lam >= 0`` with Clarabel, then
-    returns ``|P^T lam|`` for the weights clipped to be non-negative and renormalised, so the
-    reported distance is attained by a point of the hull (an upper bound within solver tolerance
-    of the exact distance, never below it).
+    Solves the second-order cone program ``min s  s.t.  |P^T lam| <= s, sum lam = 1, lam >= 0``
+    with Clarabel (the norm itself, not its square, so small distances keep their accuracy),
+    then returns ``|P^T lam|`` for the weights clipped to be non-negative and renormalised: the
+    reported distance is attained by a point of the hull (never below the exact distance, above
+    it by at most the solver tolerance, about 1e-9).
 
     Parameters
     ----------
@@ -157,36 +158,40 @@ def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
     Raises
     ------
     SolverError
-        If Clarabel does not solve the QP.
+        If Clarabel does not solve the problem.
     """
     import clarabel  # local: only the not-force-closure branch needs it
 
     n_pts, dim = points.shape
     if n_pts == 1:
         return float(np.linalg.norm(points[0])), np.ones(1)
-    nv = n_pts + dim  # x = [lam, y]
-    p = sparse.csc_matrix(
-        (np.ones(dim), (np.arange(n_pts, nv), np.arange(n_pts, nv))), shape=(nv, nv)
-    )
+    nv = n_pts + 1  # x = [lam, s]
     q = np.zeros(nv)
-    # rows: y - P^T lam = 0 (dim), sum lam = 1 (1), -lam <= 0 (N)
-    a = np.zeros((dim + 1 + n_pts, nv))
-    a[:dim, :n_pts] = -points.T
-    a[:dim, n_pts:] = np.eye(dim)
-    a[dim, :n_pts] = 1.0
-    a[dim + 1 :, :n_pts] = -np.eye(n_pts)
-    b = np.zeros(dim + 1 + n_pts)
-    b[dim] = 1.0
-    cones = [clarabel.ZeroConeT(dim + 1), clarabel.NonnegativeConeT(n_pts)]
+    q[-1] = 1.0
+    # rows of b - A x: sum lam = 1 (zero cone), lam >= 0 (N), (s, P^T lam) in SOC (1 + d)
+    a = np.zeros((1 + n_pts + 1 + dim, nv))
+    a[0, :n_pts] = 1.0
+    a[1 : 1 + n_pts, :n_pts] = -np.eye(n_pts)
+    a[1 + n_pts, -1] = -1.0
+    a[2 + n_pts :, :n_pts] = -points.T
+    b = np.zeros(a.shape[0])
+    b[0] = 1.0
+    cones = [
+        clarabel.ZeroConeT(1),
+        clarabel.NonnegativeConeT(n_pts),
+        clarabel.SecondOrderConeT(1 + dim),
+    ]
     settings = clarabel.DefaultSettings()
     settings.verbose = False
-    settings.tol_gap_abs = 1e-12
+    settings.tol_gap_abs = 1e-10
     settings.tol_gap_rel = 1e-10
     settings.tol_feas = 1e-10
-    solver = clarabel.DefaultSolver(p, q, sparse.csc_matrix(a), b, cones, settings)
+    solver = clarabel.DefaultSolver(
+        sparse.csc_matrix((nv, nv)), q, sparse.csc_matrix(a), b, cones, settings
+    )
     sol = solver.solve()
     if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
-        raise SolverError(f"distance QP to the hull of {n_pts} points: Clarabel {sol.status}")
+        raise SolverError(f"distance to the hull of {n_pts} points: Clarabel {sol.status}")
     lam = np.maximum(np.asarray(sol.x[:n_pts], dtype=float), 0.0)
     total = float(lam.sum())
     lam = lam / total if total > 0 else np.full(n_pts, 1.0 / n_pts)

@@ -12,7 +12,7 @@ Margin (signed, wrench units of one newton of total normal force):
 
 - origin strictly inside: ``epsilon = min over facets of the distance from the origin to the
   facet plane`` (status ``optimal``);
-- otherwise ``-dist(origin, hull)``, the exact distance from a min-norm-point QP
+- otherwise ``-dist(origin, hull)``, the exact distance from a min-norm-point SOCP
   (:func:`graspbench.methods._hull.distance_to_hull`), 0 when the origin is on the boundary.
 
 Rank G < 6 never passes (status ``rank_deficient``, no qhull call). A point set that is not

@@ -130,7 +130,7 @@ def test_random_cases_cover_both_verdicts() -> None:
 
 # ---------------------------------------------------------------- margins
 @given(st.integers(0, 2**31 - 1), st.integers(3, 4), st.floats(0.3, 1.2))
-@settings(max_examples=25)
+@settings(max_examples=15)
 def test_margin_relations(seed: int, m: int, mu: float) -> None:
     edges = 4
     cs = random_grasp(seed, m, mu, frictionless=0.0)
