@@ -53,9 +53,14 @@ def sphere_grasps(
 
 @dataclass
 class Timing:
-    """Per-call times of one thing [s]; ``note`` says why there are none (refused, error)."""
+    """Per-call times of one thing [s]; ``note`` says why there are none (refused, error).
+
+    ``times`` is wall time (perf_counter_ns); ``cpu`` the process CPU time of the same calls
+    (process_time_ns), less sensitive to other jobs on a shared machine.
+    """
 
     times: list[float] = field(default_factory=list)
+    cpu: list[float] = field(default_factory=list)
     note: str = ""
 
     @property
@@ -73,6 +78,7 @@ class Timing:
         return {
             "median_us": self.median * 1e6,
             "p90_us": self.p90 * 1e6,
+            "cpu_median_us": (median(self.cpu) if self.cpu else float("nan")) * 1e6,
             "calls": len(self.times),
             "note": self.note,
         }
@@ -90,9 +96,11 @@ def time_calls(
     spent = 0.0
     for _ in range(repeats):
         for item in items:
+            cpu = time.process_time_ns()
             start = time.perf_counter_ns()
             call(item)
             dt = (time.perf_counter_ns() - start) * 1e-9
+            out.cpu.append((time.process_time_ns() - cpu) * 1e-9)
             out.times.append(dt)
             spent += dt
             if spent > budget:
@@ -120,13 +128,21 @@ def ellipsoid_throughput(
 
     batch = ContactBatch(sphere_grasps(m, batch_size, seed + 1))
     evaluate_batch(batch, "ellipsoid")
-    times = []
+    times, cpus = [], []
     for _ in range(max(1, min(repeats, 7))):
+        cpu = time.process_time_ns()
         start = time.perf_counter_ns()
         evaluate_batch(batch, "ellipsoid")
         times.append((time.perf_counter_ns() - start) * 1e-9)
+        cpus.append((time.process_time_ns() - cpu) * 1e-9)
     t = median(times)
-    return {"m": m, "batch": batch_size, "median_s": t, "grasps_per_s": batch_size / t}
+    return {
+        "m": m,
+        "batch": batch_size,
+        "median_s": t,
+        "grasps_per_s": batch_size / t,
+        "cpu_grasps_per_s": batch_size / median(cpus),
+    }
 
 
 # ---------------------------------------------------------------- the SOCP through cvxpy
@@ -313,7 +329,11 @@ def print_report(result: dict[str, Any]) -> None:
 
     console = Console(width=140)
     sizes = result["settings"]["sizes"]
-    table = Table(title="median time per check [us] (warm, evaluate(), seeded grasps on a sphere)")
+    console.print(
+        "[bold]median time per check[/] \\[us]: wall (process cpu), warm evaluate() calls on"
+        " seeded random grasps on a sphere, mu = 0.5"
+    )
+    table = Table()
     table.add_column("method")
     for m in sizes:
         table.add_column(f"m={m}", justify="right")
@@ -322,7 +342,7 @@ def print_report(result: dict[str, Any]) -> None:
         for m in sizes:
             c = cells[str(m)]
             if c["calls"]:
-                row.append(_us(c["median_us"]))
+                row.append(f"{_us(c['median_us'])} ({_us(c['cpu_median_us'])})")
             else:
                 row.append("refused" if c["note"].startswith("refused") else "error")
         table.add_row(name, *row)
@@ -331,12 +351,14 @@ def print_report(result: dict[str, Any]) -> None:
         e = result["ellipsoid_batch"]
         console.print(
             f"ellipsoid batch (m={e['m']}, {e['batch']:,} grasps): "
-            f"{e['grasps_per_s']:,.0f} grasps/s ({e['median_s'] * 1e3:.1f} ms per batch)"
+            f"{e['grasps_per_s']:,.0f} grasps/s wall, {e['cpu_grasps_per_s']:,.0f} per cpu-second"
+            f" ({e['median_s'] * 1e3:.1f} ms per batch)"
         )
     if "socp_vs_cvxpy" in result:
         s = result["socp_vs_cvxpy"]
-        t = Table(title=f"socp, m={s['m']}: Clarabel API vs the same SOCP in cvxpy")
-        for col in ("formulation", "median [us]", "p90 [us]", "x slower than API"):
+        console.print(f"[bold]socp, m={s['m']}[/]: Clarabel API vs the same SOCP in cvxpy")
+        t = Table()
+        for col in ("formulation", "median \\[us]", "p90 \\[us]", "x slower than API"):
             t.add_column(col, justify="right" if col != "formulation" else "left")
         t.add_row("Clarabel API (socp)", _us(s["clarabel_api"]["median_us"]),
                   _us(s["clarabel_api"]["p90_us"]), "1.0")  # fmt: skip
@@ -347,7 +369,10 @@ def print_report(result: dict[str, Any]) -> None:
         console.print(t)
         console.print(f"largest |s* gap| between the formulations: {s['max_s_gap']:.1e}")
     if "l1_hull_vs_qhull" in result:
-        t = Table(title="l1_hull vs qhull (scipy ConvexHull) on the same primitive wrenches [us]")
+        console.print(
+            "[bold]l1_hull vs qhull[/] (scipy ConvexHull) on the same primitive wrenches \\[us]"
+        )
+        t = Table()
         for col in ("m", "grasps", "l1_hull", "qhull", "ratio"):
             t.add_column(col, justify="right")
         for h in result["l1_hull_vs_qhull"]:

@@ -1,0 +1,58 @@
+"""`graspbench bench` runs end to end on a tiny setting (no timing asserts: structure only)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import graspbench as gb
+from graspbench.bench import run_bench, socp_cvxpy_cached, socp_cvxpy_fresh, sphere_grasps
+from graspbench.cli import main
+
+
+def test_sphere_grasps_are_seeded_and_on_the_sphere():
+    a = sphere_grasps(4, 3, seed=2)
+    b = sphere_grasps(4, 3, seed=2)
+    assert all(np.array_equal(x.positions, y.positions) for x, y in zip(a, b, strict=True))
+    assert np.allclose(np.linalg.norm(a[0].positions, axis=1), 0.05)
+
+
+def test_cvxpy_formulations_match_clarabel_api():
+    for cs in sphere_grasps(4, 5, seed=3):
+        s = gb.evaluate(cs, "socp").extras["s_star"]
+        if np.isfinite(s):
+            assert socp_cvxpy_fresh(cs) == pytest.approx(s, abs=1e-6)
+            assert socp_cvxpy_cached(cs) == pytest.approx(s, abs=1e-6)
+
+
+def test_run_bench_structure():
+    out = run_bench(
+        methods=["ellipsoid", "socp"], sizes=[3], grasps=2, repeats=1, budget=0.05, batch_size=50
+    )
+    cell = out["methods"]["ellipsoid"]["3"]
+    assert cell["calls"] >= 1 and cell["median_us"] > 0
+    assert out["ellipsoid_batch"]["batch"] == 50 and out["ellipsoid_batch"]["grasps_per_s"] > 0
+    assert out["socp_vs_cvxpy"]["ratio_new"] > 0
+    assert out["socp_vs_cvxpy"]["max_s_gap"] < 1e-6
+    assert "l1_hull_vs_qhull" not in out
+
+
+def test_bench_command_writes_json(tmp_path, capsys):
+    target = tmp_path / "bench.json"
+    code = main(
+        ["bench", "--methods", "ellipsoid", "--sizes", "3", "--grasps", "2", "--repeats", "1",
+         "--budget", "0.05", "--batch-size", "20", "--json", str(target)]
+    )  # fmt: skip
+    assert code == 0
+    data = json.loads(target.read_text())
+    assert list(data["methods"]) == ["ellipsoid"]
+    assert "ellipsoid" in capsys.readouterr().out
+
+
+def test_bench_command_rejects_unknown_method_and_bad_sizes(capsys):
+    assert main(["bench", "--methods", "nope", "--sizes", "3"]) == 2
+    assert "installed methods" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["bench", "--sizes", "three"])
