@@ -106,6 +106,28 @@ def _cone_rays(p: FloatArray, n: FloatArray, mu: float, length: float, k: int = 
     return p + length * dirs
 
 
+def _clip(mesh: trimesh.Trimesh, center: FloatArray, half: float) -> trimesh.Trimesh | None:
+    """The triangles of ``mesh`` inside the cube ``|x - center| <= half`` (None if none).
+
+    Large triangles crossing the cube are first split to a tenth of its half size, so a table
+    top seen close up keeps its part in view.
+    """
+    lo, hi = mesh.bounds
+    if np.any(lo > center + half) or np.any(hi < center - half):
+        return None
+    if np.all(lo >= center - half) and np.all(hi <= center + half):
+        return mesh
+    verts, faces = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    edge = half / 10
+    if float(mesh.edges_unique_length.max()) > edge:
+        verts, faces = trimesh.remesh.subdivide_to_size(verts, faces, max_edge=edge, max_iter=12)
+    tris = verts[faces]
+    keep = np.all(np.abs(tris - center) <= half * 1.0001, axis=(1, 2))
+    if not keep.any():
+        return None
+    return trimesh.Trimesh(verts, faces[keep], process=False)
+
+
 def _robot_meshes(robot: Any, q: Any, links: Iterable[str] | None) -> list[trimesh.Trimesh]:
     return [g.obj.world_mesh() for g in robot.collision_geometries(q, links)]
 
@@ -170,11 +192,23 @@ def render_png(
     meshes += scene
     p, n, mu = _contacts_world(contacts, contact_pose, friction)
 
+    # framing
+    if focus == "hand" and (hand_points or scene or len(p)):
+        pts = hand_points + [m.vertices for m, c in scene if c is _OBJECT_RGBA] + [p]
+    else:
+        pts = [m.vertices for m, _ in meshes] + [p]
+    allp = np.vstack([x for x in pts if len(x)]) if any(len(x) for x in pts) else np.zeros((1, 3))
+    lo, hi = allp.min(axis=0), allp.max(axis=0)
+    center, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 0.02) * 1.1
     fig = plt.figure(figsize=size)
     ax: Any = fig.add_subplot(projection="3d")
-    for mesh, rgba in meshes:
+    for whole, rgba in meshes:
+        mesh = _clip(whole, center, half)  # matplotlib's 3-D axes do not clip
+        if mesh is None:
+            continue
         tris = mesh.vertices[mesh.faces]
-        shade = 0.55 + 0.45 * np.abs(mesh.face_normals @ np.array([0.3, -0.5, 0.8]) / 1.0)
+        normals = mesh.face_normals
+        shade = 0.55 + 0.45 * np.abs(normals @ np.array([0.3, -0.5, 0.8]))
         colors = np.clip(np.outer(np.clip(shade, 0, 1), rgba[:3]), 0, 1)
         coll = Poly3DCollection(tris, facecolors=np.c_[colors, np.full(len(tris), rgba[3])],
                                 edgecolors="none")  # fmt: skip
@@ -187,14 +221,6 @@ def render_png(
         ax.plot(*np.c_[p[i], p[i] + 1.3 * cone_length * n[i]], color=_CONTACT_RGBA, lw=1.5)
     if len(p):
         ax.scatter(*p.T, color=_CONTACT_RGBA, s=18, depthshade=False)
-    # framing
-    if focus == "hand" and (hand_points or scene or len(p)):
-        pts = hand_points + [m.vertices for m, c in scene if c is _OBJECT_RGBA] + [p]
-    else:
-        pts = [m.vertices for m, _ in meshes] + [p]
-    allp = np.vstack([x for x in pts if len(x)]) if any(len(x) for x in pts) else np.zeros((1, 3))
-    lo, hi = allp.min(axis=0), allp.max(axis=0)
-    center, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 0.02) * 1.1
     ax.set_xlim(center[0] - half, center[0] + half)
     ax.set_ylim(center[1] - half, center[1] + half)
     ax.set_zlim(center[2] - half, center[2] + half)
