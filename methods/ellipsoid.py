@@ -62,16 +62,12 @@ from graspbench.contacts import ContactBatch, ContactSet
 from graspbench.exceptions import OptionError
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_choice, check_float
+from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, Quality
 from graspbench.wrench import RANK_TOL
 
 FloatArray = NDArray[np.float64]
 
-#: ``(r @ _SKEW).reshape(..., 3, 3)`` is the cross-product matrix ``[r]x``.
-_SKEW = np.zeros((3, 9))
-_SKEW[2, 1], _SKEW[1, 2] = -1.0, 1.0
-_SKEW[2, 3], _SKEW[0, 5] = 1.0, -1.0
-_SKEW[1, 6], _SKEW[0, 7] = -1.0, 1.0
 _EYE3 = np.eye(3)
 _EYE6 = np.eye(6)
 #: a rank-6 certificate needs sigma_min / sigma_max of G above RANK_TOL with this safety factor

@@ -30,6 +30,7 @@ from scipy.linalg import lapack
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_float, check_int
+from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import (
     INACCURATE,
     INFEASIBLE,
@@ -46,12 +47,6 @@ _INFEASIBLE = {
     clarabel.SolverStatus.PrimalInfeasible,
     clarabel.SolverStatus.AlmostPrimalInfeasible,
 }
-
-#: ``(r @ _SKEW).reshape(..., 3, 3)`` is the cross-product matrix ``[r]x``.
-_SKEW = np.zeros((3, 9))
-_SKEW[2, 1], _SKEW[1, 2] = -1.0, 1.0
-_SKEW[2, 3], _SKEW[0, 5] = 1.0, -1.0
-_SKEW[1, 6], _SKEW[0, 7] = -1.0, 1.0
 
 
 class _Csc:
