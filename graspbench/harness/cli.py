@@ -1,0 +1,64 @@
+"""``graspbench run CONFIG`` and ``graspbench report RESULTS_DIR``."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+
+def register(sub: Any) -> None:
+    """Add the ``run`` and ``report`` sub-commands."""
+    p = sub.add_parser(
+        "run",
+        help="run (or resume) an experiment: every check on every case, timed, then a report",
+        description="Run an experiment file (for example experiments/fc_compare.yaml). A rerun"
+        " of the same config resumes where it stopped.",
+    )
+    p.add_argument("config", help="experiment YAML file")
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY.PATH=VALUE",
+        help="override a config key (value read as YAML); repeatable, e.g. --set dataset.n=20",
+    )
+    p.add_argument("--rerun", action="store_true", help="recompute every row (no resume)")
+    p.add_argument("--output", default=None, help="results folder (default: output.dir)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_run)
+
+    r = sub.add_parser(
+        "report",
+        help="rewrite report.md and every figure of a results folder from its table",
+    )
+    r.add_argument("results_dir", help="a results folder (holding results.csv)")
+    r.add_argument("--no-figures", action="store_true", help="only the Markdown report")
+    r.set_defaults(func=_report)
+
+
+def _run(args: argparse.Namespace) -> int:
+    from graspbench.harness.runner import run_experiment
+
+    run_experiment(
+        args.config, args.overrides, rerun=args.rerun, output=args.output, progress=not args.quiet
+    )
+    return 0
+
+
+def _report(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from graspbench.exceptions import ConfigError
+    from graspbench.harness.report import print_summary, read_timing, wide_console, write_report
+    from graspbench.harness.results import read_results
+
+    directory = Path(args.results_dir)
+    if not (directory / "results.csv").exists():
+        raise ConfigError(f"{directory}: no results.csv here (run `graspbench run CONFIG` first)")
+    console = wide_console()
+    path = write_report(directory, console=console, figures=not args.no_figures)
+    timing, _ = read_timing(directory)
+    print_summary(read_results(directory), timing, console)
+    console.print(f"report: {path}")
+    return 0

@@ -1,0 +1,380 @@
+"""Metrics, the Markdown report and the end-of-run summary, computed from the results table only.
+
+The metrics are defined in :data:`DEFINITIONS` (also printed at the end of every report). The
+report is built from small sections with one title line per table, so two reports diff cleanly.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from graspbench.harness.config import TimingConfig
+from graspbench.harness.results import ERROR, NO_ANSWER, REFUSED, SKIPPED, read_results
+
+FAILED = (REFUSED, ERROR, "solver_failed")
+DEFINITIONS = """Per method and settings, over the cases where the check answered and the exact
+label is known:
+
+- accuracy: fraction of verdicts equal to the exact (`socp`) verdict;
+- FP rate (false positives): claims force closure where the exact test rejects it (unsafe), over
+  the cases that are not force closure; FN rate: rejects a force-closure grasp (conservative),
+  over the force-closure cases;
+- rho: Spearman rank correlation of the method's margin with the exact margin s* (ties and
+  -inf margins are ranked, not dropped);
+- median and p90: time over the answered cases;
+- sgm ratio: shifted geometric mean of the time, `exp(mean(log(t + shift))) - shift`, with every
+  case that got no answer (refused, error, skipped, solver failed) charged at the time limit,
+  divided by the smallest sgm of the table (qpbenchmark's convention: 1.00 = the fastest);
+- failures: refused (the check declined the size: `ProblemTooLarge`) + error + solver_failed
+  rows; skipped rows (cases above a method's `max_contacts` in the config) are counted apart."""
+FIGURE_DIR = Path(__file__).resolve().parents[2] / "paper_figs"
+
+
+# ----------------------------------------------------------------------------- labels
+def add_labels(frame: pd.DataFrame) -> pd.DataFrame:
+    """Add a ``label`` column: the method name and the options that vary in its sweep."""
+    labels: dict[tuple[str, str], str] = {}
+    for method, group in frame.groupby("method", sort=True):
+        settings = sorted(set(group["settings"]))
+        parsed = {s: json.loads(s) if s else {} for s in settings}
+        keys = sorted({k for opts in parsed.values() for k in opts})
+        varying = [k for k in keys if len({json.dumps(p.get(k)) for p in parsed.values()}) > 1]
+        for s, opts in parsed.items():
+            text = " ".join(f"{k}={_short(opts.get(k))}" for k in varying)
+            labels[(str(method), s)] = f"{method} {text}".strip()
+    out = frame.copy()
+    out["label"] = [labels[(m, s)] for m, s in zip(out["method"], out["settings"], strict=True)]
+    return out
+
+
+def _short(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:g}"
+    return str(value)
+
+
+def run_order(frame: pd.DataFrame) -> list[str]:
+    """Labels in table order: by method, then by settings."""
+    firsts = frame.drop_duplicates("label").sort_values(["method", "settings"])
+    return list(firsts["label"])
+
+
+# ----------------------------------------------------------------------------- metrics
+def _rank_corr(x: np.ndarray, y: np.ndarray) -> float:
+    from scipy.stats import rankdata
+
+    keep = ~(np.isnan(x) | np.isnan(y))
+    x, y = x[keep], y[keep]
+    if len(x) < 3:
+        return float("nan")
+    rx, ry = rankdata(x), rankdata(y)
+    if np.std(rx) == 0 or np.std(ry) == 0:
+        return float("nan")
+    return float(np.corrcoef(rx, ry)[0, 1])
+
+
+def _sgm(times: np.ndarray, shift: float) -> float:
+    return float(np.exp(np.mean(np.log(times + shift))) - shift)
+
+
+def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
+    """Metrics of one method x settings (or one cell of a breakdown); see the module docstring."""
+    status = group["status"]
+    answered = group[~status.isin(NO_ANSWER)]
+    labelled = answered[answered["exact_force_closure"].notna()]
+    fc = labelled["force_closure"].astype(bool).to_numpy()
+    exact = labelled["exact_force_closure"].astype(bool).to_numpy()
+    neg, pos = int((~exact).sum()), int(exact.sum())
+    fp = int((fc & ~exact).sum())
+    fn = int((~fc & exact).sum())
+    t = answered.loc[answered["status"] != "solver_failed", "time_s"].dropna().to_numpy()
+    charged = np.where(
+        group["status"].isin((*NO_ANSWER, "solver_failed")) | group["time_s"].isna(),
+        timing.time_limit,
+        group["time_s"].fillna(timing.time_limit),
+    ).astype(float)
+    out = {
+        "n": len(group),
+        "answered": len(answered),
+        "accuracy": float(np.mean(fc == exact)) if len(labelled) else float("nan"),
+        "fp_rate": fp / neg if neg else float("nan"),
+        "fn_rate": fn / pos if pos else float("nan"),
+        "fp": fp,
+        "fn": fn,
+        "rho": _rank_corr(
+            labelled["margin"].to_numpy(float), labelled["exact_margin"].to_numpy(float)
+        ),
+        "rho_eps_l1": _rank_corr(
+            labelled["margin"].to_numpy(float), labelled["exact_eps_l1"].to_numpy(float)
+        ),
+        "median_s": float(np.median(t)) if len(t) else float("nan"),
+        "p90_s": float(np.quantile(t, 0.9)) if len(t) else float("nan"),
+        "sgm_s": _sgm(charged, timing.shift) if len(charged) else float("nan"),
+        "failures": int(status.isin(FAILED).sum()),
+        "skipped": int((status == SKIPPED).sum()),
+    }
+    return out
+
+
+def summarize(frame: pd.DataFrame, timing: TimingConfig | None = None) -> pd.DataFrame:
+    """One row per method x settings with the metrics of :func:`group_metrics`."""
+    timing = timing or TimingConfig()
+    frame = frame if "label" in frame.columns else add_labels(frame)
+    rows = []
+    for label in run_order(frame):
+        group = frame[frame["label"] == label]
+        rows.append(
+            {
+                "label": label,
+                "method": group["method"].iloc[0],
+                "settings": group["settings"].iloc[0],
+                **group_metrics(group, timing),
+            }
+        )
+    table = pd.DataFrame(rows)
+    if len(table):
+        best = table["sgm_s"].min()
+        table["sgm_ratio"] = table["sgm_s"] / best if best > 0 else float("nan")
+    return table
+
+
+def breakdown(
+    frame: pd.DataFrame, by: str, metric: str, timing: TimingConfig | None = None
+) -> pd.DataFrame:
+    """``metric`` of each method x settings (rows) for each value of column ``by`` (columns)."""
+    timing = timing or TimingConfig()
+    frame = frame if "label" in frame.columns else add_labels(frame)
+    values = sorted(frame[by].dropna().unique())
+    table = {}
+    for label in run_order(frame):
+        group = frame[frame["label"] == label]
+        table[label] = {
+            v: group_metrics(group[group[by] == v], timing)[metric] if (group[by] == v).any()
+            else float("nan")
+            for v in values
+        }  # fmt: skip
+    return pd.DataFrame.from_dict(table, orient="index", columns=values)
+
+
+# ----------------------------------------------------------------------------- formatting
+def _pct(x: float) -> str:
+    return "-" if x != x else f"{100 * x:.1f}%"
+
+
+def _time(x: float) -> str:
+    if x != x:
+        return "-"
+    if x < 1e-3:
+        return f"{x * 1e6:.0f} us"
+    if x < 1:
+        return f"{x * 1e3:.3g} ms"
+    return f"{x:.3g} s"
+
+
+def _num(x: float, digits: int = 3) -> str:
+    return "-" if x != x else f"{x:.{digits}f}"
+
+
+SUMMARY_COLUMNS = ("method", "accuracy", "FP rate", "FN rate", "rho", "median", "p90",
+                   "sgm ratio", "failures")  # fmt: skip
+
+
+def summary_rows(summary: pd.DataFrame) -> list[list[str]]:
+    """The summary as text cells in :data:`SUMMARY_COLUMNS` order."""
+    out = []
+    for r in summary.to_dict("records"):
+        fails = str(r["failures"]) + (f" (+{r['skipped']} skipped)" if r["skipped"] else "")
+        out.append([
+            r["label"], _pct(r["accuracy"]), _pct(r["fp_rate"]), _pct(r["fn_rate"]),
+            _num(r["rho"]), _time(r["median_s"]), _time(r["p90_s"]), _num(r["sgm_ratio"], 2),
+            fails,
+        ])  # fmt: skip
+    return out
+
+
+def markdown_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    """A GitHub Markdown table."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def _breakdown_md(table: pd.DataFrame, by: str, fmt: Any) -> str:
+    header = ["method", *[f"{by}={_short(v)}" if by else str(v) for v in table.columns]]
+    rows = [[label, *(fmt(v) for v in row)] for label, row in zip(table.index, table.to_numpy(),
+                                                                  strict=True)]  # fmt: skip
+    return markdown_table(header, rows)
+
+
+def _section(title: str, body: str, note: str = "") -> str:
+    return f"## {title}\n\n" + (f"{note}\n\n" if note else "") + body + "\n"
+
+
+MU_BINS = (0.0, 0.3, 0.7, np.inf)
+
+
+def mu_groups(mu: pd.Series) -> pd.Series:
+    """The friction coefficients themselves when there are at most 6, else bins of MU_BINS."""
+    rounded = mu.round(6)
+    if rounded.nunique() <= 6:
+        return rounded.map(_short)
+    names = [f"[{lo:g}, {hi:g})" for lo, hi in zip(MU_BINS[:-1], MU_BINS[1:], strict=True)]
+    return pd.Series(pd.cut(mu, MU_BINS, right=False, labels=names).astype(str), index=mu.index)
+
+
+def _dataset_section(frame: pd.DataFrame) -> str:
+    cases = frame.drop_duplicates("case")
+    rows = []
+    for (source, model), g in cases.groupby(["source", "model"], sort=True):
+        known = g["exact_force_closure"].dropna().astype(bool)
+        rows.append([source, model, str(len(g)), f"{int(g['m'].min())}..{int(g['m'].max())}",
+                     _pct(float(known.mean()) if len(known) else float("nan"))])  # fmt: skip
+    inf = int(np.isinf(cases["exact_margin"]).sum())
+    note = (
+        f"{len(cases)} cases. Exact labels from `socp` (verdict and s*); {inf} cases have"
+        " s* = -inf (no internal force with a positive normal sum exists)."
+    )
+    header = ["source", "model", "cases", "m", "force closure (exact)"]
+    return _section("Dataset", markdown_table(header, rows), note)
+
+
+#: (title, column, metric, cell format, column prefix) of each breakdown table
+BREAKDOWNS = (
+    ("Accuracy by number of contacts", "m", "accuracy", _pct, "m"),
+    ("False-positive rate by number of contacts", "m", "fp_rate", _pct, "m"),
+    ("Accuracy by friction coefficient", "mu_group", "accuracy", _pct, "mu"),
+    ("Accuracy by source of the cases", "source", "accuracy", _pct, ""),
+    ("Median time by number of contacts", "m", "median_s", _time, "m"),
+)
+
+
+def read_timing(directory: Path) -> tuple[TimingConfig, str]:
+    """The timing section and the experiment name from ``config.yaml`` of a results folder."""
+    path = directory / "config.yaml"
+    if path.exists():
+        data = yaml.safe_load(path.read_text()) or {}
+        return TimingConfig(**data.get("timing", {})), str(data.get("name", directory.name))
+    return TimingConfig(), directory.name
+
+
+def build_report(frame: pd.DataFrame, timing: TimingConfig, name: str,
+                 figures: Sequence[str] = ()) -> str:  # fmt: skip
+    """The Markdown report of a results table."""
+    frame = add_labels(frame)
+    summary = summarize(frame, timing)
+    parts = [f"# Experiment `{name}`\n"]
+    methods = sorted(frame["method"].unique())
+    parts.append(
+        f"{frame['case'].nunique()} cases x {len(summary)} method settings"
+        f" ({', '.join(methods)}) = {len(frame)} rows. Times: sequential, warm, median of"
+        f" repeated `perf_counter_ns` around `evaluate`; sgm shift {_time(timing.shift)},"
+        f" no-answer rows charged {_time(timing.time_limit)}.\n"
+    )
+    parts.append(_dataset_section(frame))
+    parts.append(_section("Summary", markdown_table(SUMMARY_COLUMNS, summary_rows(summary))))
+    if summary["rho_eps_l1"].notna().any():
+        rows = [[r["label"], _num(r["rho"]), _num(r["rho_eps_l1"])]
+                for r in summary.to_dict("records")]  # fmt: skip
+        parts.append(_section("Margin rank correlation",
+                              markdown_table(["method", "rho vs s*", "rho vs exact eps L1"], rows),
+                              "Spearman rho of each margin with the exact s* and with the exact"
+                              " L1 epsilon of `borst`."))  # fmt: skip
+    frame["mu_group"] = mu_groups(frame["mu"])
+    for title, column, metric, fmt, name in BREAKDOWNS:
+        table = breakdown(frame, column, metric, timing)
+        parts.append(_section(title, _breakdown_md(table, name, fmt)))
+    bad = frame[frame["status"].isin((*FAILED, SKIPPED))]
+    if len(bad):
+        counts = bad.groupby(["label", "status"]).size().reset_index(name="rows")
+        first = bad.drop_duplicates(["label", "status"]).set_index(["label", "status"])["error"]
+        rows = [
+            [r["label"], r["status"], str(r["rows"]), str(first[(r["label"], r["status"])])[:90]]
+            for r in counts.to_dict("records")
+        ]
+        parts.append(_section("Failures", markdown_table(["method", "status", "rows",
+                                                          "first message"], rows)))  # fmt: skip
+    if figures:
+        body = "\n".join(f"![{Path(f).stem}](figures/{Path(f).name})" for f in figures)
+        parts.append(_section("Figures", body))
+    parts.append(_section("Definitions", DEFINITIONS))
+    return "\n".join(parts)
+
+
+def draw_figures(directory: Path, console: Any = None) -> list[Path]:
+    """Run every ``paper_figs/fig_*.py`` script on a results folder; the PNGs written."""
+    written: list[Path] = []
+    if not FIGURE_DIR.is_dir():
+        if console is not None:
+            console.print(f"[yellow]figure scripts not found[/] (looked in {FIGURE_DIR})")
+        return written
+    import matplotlib
+
+    matplotlib.use("Agg")
+    for script in sorted(FIGURE_DIR.glob("fig_*.py")):
+        spec = importlib.util.spec_from_file_location(f"paper_figs_{script.stem}", script)
+        assert spec is not None and spec.loader is not None
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        out = module.main(directory, directory / "figures")
+        if out is not None:
+            written.append(Path(out))
+        elif console is not None:
+            console.print(f"[dim]{script.name}: nothing to draw for these results[/]")
+    return written
+
+
+def write_report(directory: str | Path, console: Any = None, figures: bool = True) -> Path:
+    """(Re)write ``report.md`` (and the figures) of a results folder from its table."""
+    d = Path(directory)
+    frame = read_results(d)
+    timing, name = read_timing(d)
+    pngs = draw_figures(d, console) if figures else sorted((d / "figures").glob("*.png"))
+    path = d / "report.md"
+    path.write_text(build_report(frame, timing, name, [str(p) for p in pngs]))
+    return path
+
+
+def wide_console() -> Any:
+    """A rich console; 130 columns wide when writing to a file or a pipe."""
+    from rich.console import Console
+
+    console = Console()
+    return console if console.is_terminal else Console(width=130)
+
+
+def print_summary(frame: pd.DataFrame, timing: TimingConfig, console: Any) -> None:
+    """Print the summary as a rich table."""
+    from rich.table import Table
+
+    summary = summarize(add_labels(frame), timing)
+    table = Table(title=f"{frame['case'].nunique()} cases: accuracy against socp, and time")
+    for col in SUMMARY_COLUMNS:
+        left = col == "method"
+        table.add_column(col, justify="left" if left else "right", no_wrap=left, min_width=None)
+    for row in summary_rows(summary):
+        table.add_row(*row)
+    console.print(table)
+
+
+__all__ = [
+    "SUMMARY_COLUMNS",
+    "add_labels",
+    "breakdown",
+    "build_report",
+    "draw_figures",
+    "group_metrics",
+    "markdown_table",
+    "print_summary",
+    "read_timing",
+    "wide_console",
+    "summarize",
+    "write_report",
+]

@@ -1,0 +1,219 @@
+"""The results table: one long table keyed by (case, method, settings), written atomically.
+
+``results.csv`` is the source of truth (``results.parquet`` is written beside it from the same
+frame). Every write goes to a temporary file in the same folder, is flushed to disk and then
+``os.replace``-d over the old file, so a run killed at any moment leaves the last complete table;
+a resumed run skips the keys already there, so no row is lost or written twice.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+KEY = ["case", "method", "settings"]
+#: every column, in order (descriptor columns after the measurements)
+COLUMNS = [
+    *KEY,
+    "force_closure",
+    "margin",
+    "status",
+    "error",
+    "time_s",
+    "timed_calls",
+    "exact_force_closure",
+    "exact_margin",
+    "exact_status",
+    "exact_eps_l1",
+    "exact_eps_linf",
+    "m",
+    "mu",
+    "model",
+    "torque_scale",
+    "source",
+    "shape",
+    "descriptors",
+    "case_hash",
+]
+_TEXT = ("case", "method", "settings", "status", "error", "exact_status", "model", "source",
+         "shape", "descriptors", "case_hash")  # fmt: skip
+_BOOL = ("force_closure", "exact_force_closure")
+_FLOAT = ("margin", "time_s", "exact_margin", "exact_eps_l1", "exact_eps_linf", "mu",
+          "torque_scale")  # fmt: skip
+_INT = ("m", "timed_calls")
+
+#: statuses the harness adds to those of :data:`graspbench.quality.STATUSES`
+REFUSED = "refused"  #: the check raised ProblemTooLarge
+ERROR = "error"  #: the check raised; the ``error`` column has the text
+SKIPPED = "skipped"  #: the config excludes the case (``max_contacts``)
+#: rows that carry no answer of the check
+NO_ANSWER = (REFUSED, ERROR, SKIPPED)
+
+
+def normalise(frame: pd.DataFrame) -> pd.DataFrame:
+    """Columns in :data:`COLUMNS` order with fixed dtypes (missing columns filled)."""
+    out = frame.copy()
+    for col in COLUMNS:
+        if col not in out.columns:
+            out[col] = pd.NA
+    for col in _TEXT:
+        out[col] = out[col].astype("string").fillna("").astype(object).astype(str)
+    for col in _BOOL:
+        out[col] = out[col].astype("boolean")
+    for col in _FLOAT:
+        out[col] = pd.to_numeric(out[col], errors="coerce").astype(float)
+    for col in _INT:
+        out[col] = pd.to_numeric(out[col], errors="coerce").astype("Int64")
+    extra = [c for c in out.columns if c not in COLUMNS]
+    return out[COLUMNS + extra]
+
+
+def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:
+    """Rows sorted by the key; one row per key (the last one wins)."""
+    frame = frame.drop_duplicates(subset=KEY, keep="last")
+    return frame.sort_values(KEY, kind="mergesort").reset_index(drop=True)
+
+
+def _replace_atomically(path: Path, write: Any) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        write(tmp)
+        with open(tmp, "rb+") as handle:
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_table(frame: pd.DataFrame, csv_path: Path, parquet: bool = True) -> None:
+    """Write ``frame`` to ``csv_path`` (and ``.parquet`` beside it), each atomically."""
+    _replace_atomically(csv_path, lambda tmp: frame.to_csv(tmp, index=False))
+    if parquet:
+        _replace_atomically(
+            csv_path.with_suffix(".parquet"), lambda tmp: frame.to_parquet(tmp, index=False)
+        )
+
+
+def read_results(path: str | Path) -> pd.DataFrame:
+    """Read a results table (a folder, a ``.csv`` or a ``.parquet``) with its dtypes fixed."""
+    p = Path(path)
+    if p.is_dir():
+        p = p / "results.csv"
+    if p.suffix == ".parquet":
+        frame = pd.read_parquet(p)
+    else:
+        missing = {c: ["", "nan", "NaN", "<NA>"] for c in (*_BOOL, *_FLOAT, *_INT)}
+        frame = pd.read_csv(
+            p, dtype={c: "string" for c in _TEXT}, keep_default_na=False, na_values=missing
+        )
+    return normalise(frame)
+
+
+class ResultsStore:
+    """The results of one experiment folder, checkpointed while rows arrive.
+
+    Parameters
+    ----------
+    directory : the experiment's output folder.
+    parquet : also write ``results.parquet``.
+    every_seconds : [s] write at least this often while rows arrive.
+    every_rows : ... or after this many new rows.
+    """
+
+    def __init__(
+        self,
+        directory: str | Path,
+        *,
+        parquet: bool = True,
+        every_seconds: float = 5.0,
+        every_rows: int = 200,
+    ) -> None:
+        self.directory = Path(directory)
+        self.csv_path = self.directory / "results.csv"
+        self.parquet = parquet
+        self.every_seconds = every_seconds
+        self.every_rows = every_rows
+        self._old = read_results(self.csv_path) if self.csv_path.exists() else normalise(
+            pd.DataFrame(columns=COLUMNS)
+        )  # fmt: skip
+        self._new: list[dict[str, Any]] = []
+        self._unsaved = 0
+        self._last = time.monotonic()
+
+    @property
+    def existing(self) -> pd.DataFrame:
+        """Rows that were on disk when the store was opened."""
+        return self._old
+
+    def keep(self, keys: Iterable[tuple[str, str, str]], hashes: Mapping[str, str]) -> int:
+        """Keep only old rows whose key is in ``keys`` and whose case hash still matches.
+
+        Returns the number of rows dropped.
+        """
+        wanted = set(keys)
+        old = self._old
+        ok = [
+            (c, m, s) in wanted and hashes.get(c) == h
+            for c, m, s, h in zip(old["case"], old["method"], old["settings"], old["case_hash"],
+                                  strict=True)
+        ]  # fmt: skip
+        dropped = len(old) - int(sum(ok))
+        self._old = old[np.asarray(ok, dtype=bool)].reset_index(drop=True)
+        if dropped:
+            self._unsaved += dropped
+        return dropped
+
+    def done_keys(self) -> set[tuple[str, str, str]]:
+        """Keys already in the table."""
+        old = self._old
+        return set(zip(old["case"], old["method"], old["settings"], strict=True))
+
+    def add(self, row: dict[str, Any]) -> None:
+        """Add one row; write a checkpoint when enough rows or seconds have passed."""
+        self._new.append(row)
+        self._unsaved += 1
+        if self._unsaved >= self.every_rows or time.monotonic() - self._last >= self.every_seconds:
+            self.flush()
+
+    def frame(self) -> pd.DataFrame:
+        """The whole table as it stands (old and new rows), sorted."""
+        parts = [self._old]
+        if self._new:
+            parts.append(normalise(pd.DataFrame(self._new)))
+        frame = pd.concat(parts, ignore_index=True) if len(parts) > 1 else parts[0]
+        return sort_rows(normalise(frame))
+
+    def flush(self) -> None:
+        """Write the table now (atomically)."""
+        frame = self.frame()
+        write_table(frame, self.csv_path, self.parquet)
+        self._old = frame
+        self._new = []
+        self._unsaved = 0
+        self._last = time.monotonic()
+
+
+__all__ = [
+    "COLUMNS",
+    "ERROR",
+    "KEY",
+    "NO_ANSWER",
+    "REFUSED",
+    "SKIPPED",
+    "ResultsStore",
+    "normalise",
+    "read_results",
+    "sort_rows",
+    "write_table",
+]

@@ -1,0 +1,375 @@
+"""Run an experiment: dataset -> exact labels -> every method x settings, timed -> results table.
+
+1. The config is read and every (method, settings) expanded (:mod:`graspbench.harness.config`).
+2. The dataset is built (:mod:`graspbench.harness.datasets`).
+3. Each case with rows still to compute is labelled with the exact test (``socp``: verdict and
+   s*) and, where installed, exact-cone epsilon from ``borst`` (L1 and L-inf). Labelling runs on
+   the configured executor; its results do not depend on which one.
+4. Every method x settings runs on every case, sequentially in this process: one untimed warm
+   call, then ``timing.repeats`` calls, each timed with ``perf_counter_ns`` around
+   :func:`graspbench.methods.evaluate` alone; the median is kept. A warm call slower than
+   ``timing.budget`` is not repeated (its time is kept). A check that raises is a row with status
+   ``refused`` (``ProblemTooLarge``) or ``error`` (anything else), not a crash.
+5. Rows are checkpointed atomically (:class:`~graspbench.harness.results.ResultsStore`); a rerun
+   of the same config resumes, skipping keys already in the table (``rerun=True`` recomputes).
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from graspbench.contacts import ContactSet
+from graspbench.exceptions import ConfigError, GraspbenchError, ProblemTooLarge
+from graspbench.harness.config import (
+    ExperimentConfig,
+    MethodRun,
+    effective_config,
+    expand_methods,
+    load_config,
+)
+from graspbench.harness.datasets import Case, build_dataset, describe_case
+from graspbench.harness.executors import map_tasks
+from graspbench.harness.results import (
+    ERROR,
+    REFUSED,
+    SKIPPED,
+    ResultsStore,
+    write_table,
+)
+
+LABEL_COLUMNS = ["exact_force_closure", "exact_margin", "exact_status", "exact_eps_l1",
+                 "exact_eps_linf"]  # fmt: skip
+_DESCRIPTOR_COLUMNS = ("m", "mu", "model", "torque_scale", "source", "shape")
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    """What a run produced.
+
+    Attributes
+    ----------
+    directory : the output folder.
+    frame : the whole results table.
+    new_rows : rows computed by this run (the others were resumed from disk).
+    cases, runs : number of cases and of (method, settings).
+    """
+
+    directory: Path
+    frame: pd.DataFrame
+    new_rows: int
+    cases: int
+    runs: int
+
+
+# ----------------------------------------------------------------------------- labelling
+def label_chunk(
+    task: tuple[list[tuple[str, dict[str, Any]]], dict[str, Any], bool],
+) -> list[dict[str, Any]]:  # noqa: E501
+    """Exact labels of a chunk of cases (runs in a worker; module-level so it pickles).
+
+    Parameters
+    ----------
+    task : ``(cases, socp_options, with_epsilon)`` with cases as ``(id, ContactSet.describe())``.
+
+    Returns
+    -------
+    One dict per case: ``case`` and the :data:`LABEL_COLUMNS`.
+    """
+    from graspbench.methods import evaluate
+
+    cases, options, with_epsilon = task
+    out = []
+    for case_id, data in cases:
+        cs = ContactSet.from_dict(data)
+        row: dict[str, Any] = {"case": case_id}
+        try:
+            q = evaluate(cs, "socp", **options)
+        except GraspbenchError as error:
+            row.update(
+                exact_force_closure=None, exact_margin=np.nan, exact_status=f"error: {error}"
+            )
+        else:
+            known = q.status not in ("solver_failed",)
+            row.update(
+                exact_force_closure=bool(q.force_closure) if known else None,
+                exact_margin=float(q.margin) if known else np.nan,
+                exact_status=q.status,
+            )
+        for norm, col in (("l1", "exact_eps_l1"), ("linf", "exact_eps_linf")):
+            row[col] = np.nan
+            if with_epsilon:
+                try:
+                    row[col] = float(evaluate(cs, "borst", norm=norm).margin)
+                except GraspbenchError:
+                    pass
+        out.append(row)
+    return out
+
+
+def _wants_epsilon(config: ExperimentConfig) -> bool:
+    from graspbench.methods import available_methods
+
+    flag = config.ground_truth.exact_epsilon
+    installed = "borst" in available_methods()
+    if flag is True and not installed:
+        raise ConfigError(
+            "ground_truth.exact_epsilon: true needs the 'borst' method, which is not installed;"
+            " accepted values: true, false, 'auto'"
+        )
+    return installed if flag == "auto" else bool(flag)
+
+
+def label_cases(
+    cases: Sequence[Case], config: ExperimentConfig, directory: Path, progress: Any = None
+) -> dict[str, dict[str, Any]]:
+    """Exact labels of ``cases``, cached in ``labels.csv`` of the output folder.
+
+    Returns a mapping case id -> label columns.
+    """
+    with_epsilon = _wants_epsilon(config)
+    path = directory / "labels.csv"
+    cached: dict[str, dict[str, Any]] = {}
+    if path.exists():
+        old = pd.read_csv(path, dtype={"case": str, "case_hash": str, "exact_status": str})
+        for rec in old.to_dict("records"):
+            cached[str(rec["case"])] = rec
+    labels: dict[str, dict[str, Any]] = {}
+    todo = []
+    for case in cases:
+        rec = cached.get(case.id)
+        if (
+            rec is not None
+            and rec.get("case_hash") == case.fingerprint
+            and bool(rec.get("with_epsilon")) == with_epsilon
+        ):
+            labels[case.id] = {k: rec[k] for k in LABEL_COLUMNS}
+        else:
+            todo.append(case)
+    if todo:
+        chunk = config.executor.chunk
+        options = dict(config.ground_truth.options)
+        tasks = [
+            ([(c.id, c.contacts.describe()) for c in todo[i : i + chunk]], options, with_epsilon)
+            for i in range(0, len(todo), chunk)
+        ]
+        task_id = None
+        if progress is not None:
+            task_id = progress.add_task(f"labelling ({config.executor.kind})", total=len(todo))
+        for result in map_tasks(label_chunk, tasks, config.executor):
+            for row in result:
+                labels[row["case"]] = {k: row[k] for k in LABEL_COLUMNS}
+            if progress is not None:
+                progress.advance(task_id, len(result))
+        hashes = {c.id: c.fingerprint for c in cases}
+        table = pd.DataFrame(
+            [
+                {"case": cid, "case_hash": hashes.get(cid, ""), "with_epsilon": with_epsilon, **lab}
+                for cid, lab in sorted(labels.items())
+            ]
+        )
+        write_table(table, path, parquet=False)
+    return labels
+
+
+# ----------------------------------------------------------------------------- timing
+def no_answer(status: str, error: str) -> dict[str, Any]:
+    """The measurement columns of a row where the check gave no answer."""
+    return {"status": status, "error": error, "force_closure": None, "margin": np.nan,
+            "time_s": np.nan, "timed_calls": 0}  # fmt: skip
+
+
+def time_check(cs: ContactSet, run: MethodRun, repeats: int, budget: float) -> dict[str, Any]:
+    """Run one check on one case: verdict, margin, status, median time [s], timed calls."""
+    from graspbench.methods import evaluate
+
+    try:
+        start = time.perf_counter_ns()
+        q = evaluate(cs, run.method, **run.options)
+        warm = (time.perf_counter_ns() - start) * 1e-9
+        if warm > budget:
+            times = [warm]
+        else:
+            times = []
+            for _ in range(repeats):
+                start = time.perf_counter_ns()
+                evaluate(cs, run.method, **run.options)
+                times.append((time.perf_counter_ns() - start) * 1e-9)
+    except ProblemTooLarge as error:
+        return no_answer(REFUSED, str(error))
+    except Exception as error:  # any failure of a check is a row, not a crash of the run
+        return no_answer(ERROR, f"{type(error).__name__}: {error}")
+    return {
+        "status": q.status,
+        "error": "",
+        "force_closure": bool(q.force_closure),
+        "margin": float(q.margin),
+        "time_s": float(statistics.median(times)),
+        "timed_calls": len(times),
+    }
+
+
+def _case_columns(case: Case) -> dict[str, Any]:
+    info = {**describe_case(case.contacts), **case.descriptors}
+    extra = {k: v for k, v in info.items() if k not in _DESCRIPTOR_COLUMNS}
+    row = {k: info.get(k, "") for k in _DESCRIPTOR_COLUMNS}
+    row["descriptors"] = json.dumps(extra, sort_keys=True, default=str) if extra else ""
+    row["case_hash"] = case.fingerprint
+    return row
+
+
+def _progress(console: Any, enabled: bool) -> Any:
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        ProgressColumn,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+    from rich.text import Text
+
+    class RateColumn(ProgressColumn):
+        def render(self, task: Any) -> Text:
+            speed = task.finished_speed or task.speed
+            return Text("   - rows/s" if speed is None else f"{speed:7.1f} rows/s")
+
+    return Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        RateColumn(),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+        console=console,
+        disable=not enabled,
+    )
+
+
+def write_effective_config(
+    config: ExperimentConfig, runs: Sequence[MethodRun], source: Path, directory: Path
+) -> None:
+    """Write ``config.yaml``: the config as run (defaults filled, methods expanded)."""
+    from graspbench import __version__
+    from graspbench.methods import available_methods
+
+    header = (
+        f"# effective config of {source} (graspbench {__version__});"
+        f" installed methods: {', '.join(available_methods())}\n"
+    )
+    text = header + yaml.safe_dump(effective_config(config, runs), sort_keys=False)
+    directory.mkdir(parents=True, exist_ok=True)
+    tmp = directory / ".config.yaml.tmp"
+    tmp.write_text(text)
+    tmp.replace(directory / "config.yaml")
+
+
+def run_experiment(
+    path: str | Path,
+    overrides: Sequence[str] = (),
+    *,
+    rerun: bool = False,
+    output: str | Path | None = None,
+    console: Any = None,
+    progress: bool = True,
+    report: bool = True,
+) -> RunOutcome:
+    """Run (or resume) the experiment in file ``path``; see the module docstring.
+
+    Parameters
+    ----------
+    path : the experiment YAML file.
+    overrides : ``key.path=value`` strings (``--set``).
+    rerun : recompute every row instead of resuming.
+    output : output folder (default the config's ``output.dir``).
+    console : a :class:`rich.console.Console` for the progress bar and the summary.
+    progress : show the progress bar.
+    report : write report.md (and the figures when ``output.figures``) at the end.
+    """
+    from graspbench.harness.report import print_summary, wide_console, write_report
+
+    console = console or wide_console()
+    config, base_dir = load_config(path, overrides)
+    runs = expand_methods(config, str(path))
+    directory = Path(output) if output is not None else Path(config.output.dir)
+    cases = build_dataset(config.dataset, config.seed, base_dir)
+    write_effective_config(config, runs, Path(path), directory)
+
+    keys = [(c.id, r.method, r.settings) for r in runs for c in cases]
+    store = ResultsStore(
+        directory,
+        parquet=config.output.parquet,
+        every_seconds=config.output.checkpoint_seconds,
+        every_rows=config.output.checkpoint_rows,
+    )
+    hashes = {c.id: c.fingerprint for c in cases}
+    dropped = store.keep([] if rerun else keys, hashes)
+    done = store.done_keys()
+    pending = {
+        (r.method, r.settings): [c for c in cases if (c.id, r.method, r.settings) not in done]
+        for r in runs
+    }
+    todo_cases = {c.id: c for lst in pending.values() for c in lst}
+    total = sum(len(v) for v in pending.values())
+    console.print(
+        f"[bold]{config.name}[/]: {len(cases)} cases x {len(runs)} method settings ="
+        f" {len(keys)} rows; {len(keys) - total} already done"
+        + (f", {dropped} stale rows dropped" if dropped and not rerun else "")
+    )
+    new_rows = 0
+    with _progress(console, progress) as bar:
+        labels = label_cases(list(todo_cases.values()), config, directory, bar)
+        task = bar.add_task("checks", total=total)
+        try:
+            for run in runs:
+                name = f"{run.method}"
+                bar.update(task, description=f"checks: {name:<14}")
+                for case in pending[(run.method, run.settings)]:
+                    if run.max_contacts is not None and case.contacts.m > run.max_contacts:
+                        why = f"m = {case.contacts.m} > max_contacts = {run.max_contacts}"
+                        result = no_answer(SKIPPED, why)
+                    else:
+                        result = time_check(
+                            case.contacts, run, config.timing.repeats, config.timing.budget
+                        )
+                    row = {
+                        "case": case.id,
+                        "method": run.method,
+                        "settings": run.settings,
+                        **result,
+                        **labels[case.id],
+                        **_case_columns(case),
+                    }
+                    store.add(row)
+                    new_rows += 1
+                    bar.advance(task)
+        finally:
+            store.flush()
+    frame = store.frame()
+    if report:
+        write_report(directory, console=console, figures=config.output.figures)
+        print_summary(frame, config.timing, console)
+    console.print(f"results: {directory}/results.csv ({len(frame)} rows, {new_rows} new)")
+    return RunOutcome(directory, frame, new_rows, len(cases), len(runs))
+
+
+__all__ = [
+    "LABEL_COLUMNS",
+    "RunOutcome",
+    "label_cases",
+    "label_chunk",
+    "run_experiment",
+    "time_check",
+    "write_effective_config",
+]

@@ -1,0 +1,51 @@
+"""Helpers shared by the figure scripts: read a results table, label it, save a PNG."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from graspbench.harness.report import add_labels, read_timing, summarize  # noqa: E402
+from graspbench.harness.results import read_results  # noqa: E402
+
+
+def load(results_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame, str]:
+    """The labelled results table, its summary and the experiment name."""
+    frame = add_labels(read_results(results_dir))
+    timing, name = read_timing(Path(results_dir))
+    return frame, summarize(frame, timing), name
+
+
+def save(fig: plt.Figure, out_dir: Path, stem: str) -> Path:
+    """Write ``out_dir/stem.png`` (150 dpi) and close the figure."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / f"{stem}.png"
+    fig.savefig(path, dpi=150, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def colours(labels: list[str]) -> dict[str, tuple[float, ...]]:
+    """One colour per method name (labels of one method share it)."""
+    methods = sorted({label.split(" ")[0] for label in labels})
+    cmap = plt.get_cmap("tab10")
+    by_method = {m: cmap(i % 10) for i, m in enumerate(methods)}
+    return {label: by_method[label.split(" ")[0]] for label in labels}
+
+
+def cli(main: Callable[[Path, Path | None], Path | None], doc: str | None) -> None:
+    """``python paper_figs/fig_x.py RESULTS_DIR [--out DIR]``."""
+    parser = argparse.ArgumentParser(description=doc)
+    parser.add_argument("results_dir", type=Path, help="a results folder (results.csv)")
+    parser.add_argument("--out", type=Path, default=None, help="default RESULTS_DIR/figures")
+    args = parser.parse_args()
+    path = main(args.results_dir, args.out)
+    print(path if path is not None else "nothing to draw for these results")

@@ -1,0 +1,51 @@
+"""Accuracy and median time of the polyhedral checks versus the cone edges k."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _common import cli, colours, load, save  # noqa: E402
+
+
+def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
+    _, summary, name = load(results_dir)
+    summary = summary.copy()
+    summary["edges"] = [json.loads(s).get("edges") for s in summary["settings"]]
+    swept = summary[summary["edges"].notna()]
+    methods = [m for m, g in swept.groupby("method") if g["edges"].nunique() > 1]
+    if not methods:
+        return None
+    col = colours(methods)
+    fig, (ax_acc, ax_t) = plt.subplots(1, 2, figsize=(10, 4.2))
+    for method in methods:
+        g = swept[swept["method"] == method].sort_values("edges")
+        ax_acc.plot(g["edges"], g["accuracy"] * 100, marker="o", color=col[method], label=method)
+        ax_t.plot(g["edges"], g["median_s"] * 1e3, marker="o", color=col[method], label=method)
+    exact = summary[summary["method"] == "socp"]
+    if not exact.empty:
+        ax_t.axhline(
+            float(exact["median_s"].iloc[0]) * 1e3,
+            color="black",
+            ls=":",
+            lw=1,
+            label="socp (exact cones)",
+        )
+    ax_acc.set_xlabel("cone edges k")
+    ax_acc.set_ylabel("accuracy against socp [%]")
+    ax_t.set_xlabel("cone edges k")
+    ax_t.set_ylabel("median time per check [ms] (log scale)")
+    ax_t.set_yscale("log")
+    for ax in (ax_acc, ax_t):
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"{name}: inscribed polyhedral cones, accuracy and time versus edges", fontsize=10)
+    return save(fig, out_dir or Path(results_dir) / "figures", "accuracy_vs_edges")
+
+
+if __name__ == "__main__":
+    cli(main, __doc__)

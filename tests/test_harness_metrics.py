@@ -1,0 +1,106 @@
+"""Metrics of the report and properties of the generated datasets."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from graspbench.harness.config import BoundaryDataset, RandomDataset, TimingConfig
+from graspbench.harness.datasets import boundary_cases, random_cases, sample_surface
+from graspbench.harness.report import add_labels, build_report, summarize
+from graspbench.harness.results import normalise
+from graspbench.methods import evaluate
+
+
+def _frame() -> pd.DataFrame:
+    exact = [True, True, False, False, False]
+    s_star = [0.5, 0.1, -0.2, float("-inf"), -1.0]
+    rows = []
+    for i, (e, s) in enumerate(zip(exact, s_star, strict=True)):
+        base = {"case": f"c{i}", "exact_force_closure": e, "exact_margin": s, "m": 3 + i % 2,
+                "mu": 0.5, "model": "point", "source": "primitive"}  # fmt: skip
+        rows.append({**base, "method": "fast", "settings": '{"k":4}', "status": "optimal",
+                     "force_closure": [True, False, True, False, False][i],
+                     "margin": [2.0, -0.1, 0.3, -5.0, -3.0][i], "time_s": 1e-4})  # fmt: skip
+        rows.append({**base, "method": "fast", "settings": '{"k":8}', "status": "optimal",
+                     "force_closure": e, "margin": s, "time_s": 2e-4})  # fmt: skip
+        refused = i == 4
+        rows.append({**base, "method": "slow", "settings": "{}",
+                     "status": "refused" if refused else "optimal",
+                     "force_closure": None if refused else e, "margin": np.nan if refused else s,
+                     "time_s": np.nan if refused else 1e-2})  # fmt: skip
+    return normalise(pd.DataFrame(rows))
+
+
+def test_accuracy_fp_fn_and_failures() -> None:
+    timing = TimingConfig(time_limit=1.0, shift=1e-5)
+    table = summarize(_frame(), timing).set_index("label")
+    assert list(table.index) == ["fast k=4", "fast k=8", "slow"]
+    k4 = table.loc["fast k=4"]
+    assert k4["accuracy"] == pytest.approx(3 / 5)
+    assert k4["fp_rate"] == pytest.approx(1 / 3) and k4["fp"] == 1  # unsafe: c2
+    assert k4["fn_rate"] == pytest.approx(1 / 2) and k4["fn"] == 1
+    slow = table.loc["slow"]
+    assert slow["answered"] == 4 and slow["failures"] == 1 and slow["accuracy"] == 1.0
+    assert table.loc["fast k=8", "rho"] == pytest.approx(1.0)  # -inf ranks lowest
+    # shifted geometric mean: the refused row is charged at the time limit
+    expected = math.exp((4 * math.log(1e-2 + 1e-5) + math.log(1.0 + 1e-5)) / 5) - 1e-5
+    assert slow["sgm_s"] == pytest.approx(expected)
+    assert table.loc["fast k=4", "sgm_ratio"] == pytest.approx(1.0)
+    assert slow["sgm_ratio"] == pytest.approx(expected / 1e-4, rel=1e-3)
+
+
+def test_report_has_one_title_per_table() -> None:
+    text = build_report(_frame(), TimingConfig(), "unit")
+    assert text.count("## Summary") == 1 and "## Failures" in text
+    assert "| slow | refused | 1 |" in text
+    assert "| fast k=4 | 60.0% | 33.3% | 50.0% |" in text
+
+
+def test_labels_show_only_the_swept_options() -> None:
+    labels = add_labels(_frame())["label"].unique().tolist()
+    assert labels == ["fast k=4", "fast k=8", "slow"]
+
+
+@pytest.mark.parametrize("shape", ["sphere", "box", "cylinder", "capsule", "torus", "annulus",
+                                   "icosphere", "cone"])  # fmt: skip
+def test_surface_samples_have_unit_inward_normals(shape: str) -> None:
+    p, n = sample_surface(shape, 400, 0.05, np.random.default_rng(0))
+    assert p.shape == n.shape == (400, 3)
+    assert np.allclose(np.linalg.norm(n, axis=1), 1.0)
+    # a step along the inward normal lands inside the shape: closer to the centroid on average
+    inside = np.linalg.norm(p + 1e-3 * n, axis=1) < np.linalg.norm(p, axis=1)
+    assert inside.mean() > 0.7
+    if shape == "sphere":
+        assert np.allclose(np.linalg.norm(p, axis=1), 0.05)
+        assert np.allclose(n, -p / 0.05)
+
+
+def test_random_cases_are_reproducible_and_prefix_stable() -> None:
+    a = random_cases(RandomDataset(kind="random", n=5), seed=3)
+    b = random_cases(RandomDataset(kind="random", n=8), seed=3)
+    assert [c.fingerprint for c in a] == [c.fingerprint for c in b[:5]]
+    c = random_cases(RandomDataset(kind="random", n=5), seed=4)
+    assert a[0].fingerprint != c[0].fingerprint
+
+
+def test_boundary_cases_straddle_the_exact_boundary() -> None:
+    cases = boundary_cases(BoundaryDataset(kind="boundary", n=3, deltas=[0.02]), seed=1)
+    assert len(cases) == 6
+    for case in cases:
+        mu_star = case.descriptors["mu_star"]
+        above = case.descriptors["side"] == "above"
+        assert float(case.contacts.friction[0]) == pytest.approx(
+            mu_star * (1.02 if above else 0.98)
+        )
+        assert evaluate(case.contacts, "socp").force_closure is above
+
+
+def test_report_cli_needs_a_results_table(tmp_path: Path) -> None:
+    from graspbench.cli import main
+
+    assert main(["report", str(tmp_path)]) == 2

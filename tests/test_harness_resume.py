@@ -1,0 +1,56 @@
+"""A run killed midway (SIGKILL) resumes with every key exactly once."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+
+def test_sigkill_midway_then_resume(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    config = {
+        "name": "killme",
+        "seed": 11,
+        "dataset": {"kind": "random", "n": 80, "m": [3, 4, 5]},
+        "methods": [{"name": "socp", "tol": [1e-8, 1e-7]}],
+        "timing": {"repeats": 30},  # slow enough to be killed in the middle
+        "ground_truth": {"exact_epsilon": False},
+        "output": {"dir": str(out), "checkpoint_rows": 10, "checkpoint_seconds": 0.2,
+                   "figures": False},
+    }  # fmt: skip
+    cfg = tmp_path / "kill.yaml"
+    cfg.write_text(yaml.safe_dump(config))
+    cmd = [sys.executable, "-m", "graspbench.cli", "run", str(cfg), "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    csv = out / "results.csv"
+    partial = 0
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and proc.poll() is None:
+        if csv.exists():
+            partial = len(pd.read_csv(csv))
+            if partial >= 30:
+                break
+        time.sleep(0.05)
+    assert proc.poll() is None, "the run finished before it could be killed"
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    killed = pd.read_csv(csv)
+    assert 30 <= len(killed) < 160
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert f"{len(killed)} already done" in done.stdout
+    frame = pd.read_csv(csv)
+    keys = list(zip(frame["case"], frame["method"], frame["settings"], strict=True))
+    assert len(keys) == 160 and len(set(keys)) == 160
+    assert keys == sorted(keys)
+    # the rows written before the kill are kept as they were
+    merged = killed.merge(frame, on=["case", "method", "settings"], suffixes=("_a", "_b"))
+    assert len(merged) == len(killed)
+    assert (merged["time_s_a"] == merged["time_s_b"]).all()
