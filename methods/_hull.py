@@ -6,9 +6,10 @@ The signed epsilon of a convex polytope ``P`` given by points is
 
 - ``min_f (-b_f)`` over the facet planes ``a_f . x + b_f = 0`` (``|a_f| = 1``, outward) when the
   origin lies strictly inside (the radius of the largest origin-centred ball in ``P``);
-- ``-dist(0, P)`` otherwise, with the distance computed exactly as the minimum-norm point of
-  ``P`` (a small SOCP, :func:`distance_to_hull`), not as the most violated facet plane (that is only
-  a lower bound of the distance).
+- ``-dist(0, P)`` otherwise, with the distance computed exactly: the most violated facet plane
+  when the foot of the perpendicular on it lies in its facet (:func:`facet_distance`; the plane
+  distance alone is only a lower bound), else the minimum-norm point of ``P`` (a small SOCP,
+  :func:`distance_to_hull`).
 """
 
 from __future__ import annotations
@@ -103,11 +104,11 @@ def affine_rank(points: FloatArray) -> int:
     return matrix_rank(points[1:] - points[0])
 
 
-def facet_equations(points: FloatArray) -> FloatArray | None:
-    """Facet planes (F, d + 1) of ``conv(points)`` from qhull, rows ``[a_f, b_f]``.
+def convex_hull(points: FloatArray) -> ConvexHull | None:
+    """The qhull hull of ``points`` (N, d), or None when qhull finds them flat.
 
-    ``a_f`` is the outward unit normal and ``a_f . x + b_f <= 0`` inside. Returns None when qhull
-    finds the points flat (not full-dimensional) despite the caller's rank test.
+    Its ``equations`` (F, d + 1) are rows ``[a_f, b_f]``, ``a_f`` the outward unit normal and
+    ``a_f . x + b_f <= 0`` inside; ``simplices`` (F, d) the vertices of each (triangulated) facet.
 
     Raises
     ------
@@ -115,7 +116,7 @@ def facet_equations(points: FloatArray) -> FloatArray | None:
         On any other qhull failure (the QhullError is the ``__cause__``).
     """
     try:
-        hull = ConvexHull(points, qhull_options=QHULL_OPTIONS)
+        return ConvexHull(points, qhull_options=QHULL_OPTIONS)
     except QhullError as error:
         text = str(error)
         if any(code in text for code in _FLAT_CODES) or "flat" in text:
@@ -124,12 +125,35 @@ def facet_equations(points: FloatArray) -> FloatArray | None:
             f"qhull failed on {points.shape[0]} points in {points.shape[1]}-D: "
             f"{text.splitlines()[0] if text else type(error).__name__}"
         ) from error
-    return np.asarray(hull.equations, dtype=float)
 
 
-def inside_epsilon(equations: FloatArray) -> float:
+def facet_distance(points: FloatArray, hull: ConvexHull) -> float | None:
+    """Exact distance from an outside origin to the hull when a facet attains it, else None.
+
+    Every facet plane bounds the hull, so ``dist >= max_f b_f``. If the foot ``-b_f a_f`` of
+    the perpendicular from the origin on a facet plane with the largest ``b_f`` lies in that
+    (simplicial) facet, it is a point of the hull at distance ``b_f``: the distance is exactly
+    ``b_f``. Otherwise (the nearest point is on a lower-dimensional face) None is returned and
+    the caller solves :func:`distance_to_hull`.
+    """
+    eq = hull.equations
+    b = eq[:, -1]
+    b_max = float(np.max(b))
+    scale = max(1.0, float(np.max(np.abs(points))))
+    for f in np.flatnonzero(b >= b_max - 1e-12 * scale):
+        foot = -b[f] * eq[f, :-1]
+        verts = points[hull.simplices[f]]  # (d, d) vertices of the facet
+        system = np.vstack([verts.T, np.ones((1, verts.shape[0]))])
+        target = np.append(foot, 1.0)
+        weights = np.linalg.lstsq(system, target, rcond=None)[0]
+        if np.min(weights) >= -1e-12 and np.max(np.abs(system @ weights - target)) <= 1e-12 * scale:
+            return max(b_max, 0.0)
+    return None
+
+
+def inside_epsilon(hull: ConvexHull) -> float:
     """``min_f (-b_f)``: the distance from the origin to the nearest facet plane (signed)."""
-    return float(-np.max(equations[:, -1]))
+    return float(-np.max(hull.equations[:, -1]))
 
 
 def inside_tolerance(points: FloatArray) -> float:
@@ -168,13 +192,25 @@ def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
     nv = n_pts + 1  # x = [lam, s]
     q = np.zeros(nv)
     q[-1] = 1.0
-    # rows of b - A x: sum lam = 1 (zero cone), lam >= 0 (N), (s, P^T lam) in SOC (1 + d)
-    a = np.zeros((1 + n_pts + 1 + dim, nv))
-    a[0, :n_pts] = 1.0
-    a[1 : 1 + n_pts, :n_pts] = -np.eye(n_pts)
-    a[1 + n_pts, -1] = -1.0
-    a[2 + n_pts :, :n_pts] = -points.T
-    b = np.zeros(a.shape[0])
+    # rows of b - A x: sum lam = 1 (zero cone), lam >= 0 (N), (s, P^T lam) in SOC (1 + d);
+    # A written column by column in CSC form (a dense-to-sparse conversion costs more than the
+    # solve): column j of lam has 1 at row 0, -1 at row 1 + j, -P[j] at rows 2 + N ...
+    per = 2 + dim
+    rows = np.empty((n_pts, per), dtype=np.int64)
+    rows[:, 0] = 0
+    rows[:, 1] = 1 + np.arange(n_pts)
+    rows[:, 2:] = 2 + n_pts + np.arange(dim)
+    vals = np.empty((n_pts, per))
+    vals[:, 0] = 1.0
+    vals[:, 1] = -1.0
+    vals[:, 2:] = -points
+    indptr = np.append(np.arange(0, per * n_pts + 1, per), per * n_pts + 1)
+    n_rows = 2 + n_pts + dim
+    a = sparse.csc_matrix(
+        (np.append(vals.ravel(), -1.0), np.append(rows.ravel(), 1 + n_pts), indptr),
+        shape=(n_rows, nv),
+    )
+    b = np.zeros(n_rows)
     b[0] = 1.0
     cones = [
         clarabel.ZeroConeT(1),
@@ -186,9 +222,7 @@ def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
     settings.tol_gap_abs = 1e-10
     settings.tol_gap_rel = 1e-10
     settings.tol_feas = 1e-10
-    solver = clarabel.DefaultSolver(
-        sparse.csc_matrix((nv, nv)), q, sparse.csc_matrix(a), b, cones, settings
-    )
+    solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, a, b, cones, settings)
     sol = solver.solve()
     if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
         raise SolverError(f"distance to the hull of {n_pts} points: Clarabel {sol.status}")
@@ -205,8 +239,9 @@ __all__ = [
     "check_edges",
     "primitive_points",
     "wrench_rank",
+    "convex_hull",
     "distance_to_hull",
-    "facet_equations",
+    "facet_distance",
     "inside_epsilon",
     "inside_tolerance",
 ]

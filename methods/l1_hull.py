@@ -12,8 +12,13 @@ Margin (signed, wrench units of one newton of total normal force):
 
 - origin strictly inside: ``epsilon = min over facets of the distance from the origin to the
   facet plane`` (status ``optimal``);
-- otherwise ``-dist(origin, hull)``, the exact distance from a min-norm-point SOCP
-  (:func:`graspbench.methods._hull.distance_to_hull`), 0 when the origin is on the boundary.
+- otherwise ``-dist(origin, hull)``, the exact distance (0 when the origin is on the boundary):
+  the most violated facet plane's distance when the foot of the perpendicular lies in that facet
+  (:func:`graspbench.methods._hull.facet_distance`), else a min-norm-point SOCP
+  (:func:`graspbench.methods._hull.distance_to_hull`). ``extras["distance_from"]`` says which.
+
+A cheap certificate skips qhull when it can: if every primitive wrench has a positive dot product
+with their centroid, the origin is outside and only the distance is computed.
 
 Rank G < 6 never passes (status ``rank_deficient``, no qhull call). A point set that is not
 full-dimensional although G has rank 6 (fewer than 7 points, all on one affine hyperplane) is
@@ -33,8 +38,9 @@ from graspbench.methods import MethodSpec
 from graspbench.methods._hull import (
     affine_rank,
     check_edges,
+    convex_hull,
     distance_to_hull,
-    facet_equations,
+    facet_distance,
     inside_epsilon,
     inside_tolerance,
     primitive_points,
@@ -45,7 +51,7 @@ from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, Quality
 
 def _outside(points: np.ndarray, status: str, extras: dict[str, Any]) -> Quality:
     dist, _ = distance_to_hull(points)
-    extras["distance"] = dist
+    extras.update(distance=dist, distance_from="socp")
     return Quality(False, -dist, status=status, extras=extras)
 
 
@@ -58,14 +64,23 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
         return _outside(points, RANK_DEFICIENT, extras)
     if points.shape[0] < 7 or affine_rank(points) < 6:
         return _outside(points, DEGENERATE, extras)
-    equations = facet_equations(points)
-    if equations is None:
+    centroid = points.mean(axis=0)
+    if float(np.min(points @ centroid)) > 0.0:
+        # every point strictly on the centroid's side of a plane through 0: the origin is
+        # outside, so qhull is not needed for the (distance) answer
+        return _outside(points, OPTIMAL, extras)
+    hull = convex_hull(points)
+    if hull is None:
         return _outside(points, DEGENERATE, extras)
-    eps = inside_epsilon(equations)
-    extras["facets"] = int(equations.shape[0])
+    eps = inside_epsilon(hull)
+    extras["facets"] = int(hull.equations.shape[0])
     if eps > inside_tolerance(points):
         return Quality(True, eps, status=OPTIMAL, extras=extras)
-    return _outside(points, OPTIMAL, extras)
+    dist = facet_distance(points, hull)
+    if dist is None:
+        return _outside(points, OPTIMAL, extras)
+    extras.update(distance=dist, distance_from="facet")
+    return Quality(False, -dist, status=OPTIMAL, extras=extras)
 
 
 SPEC = MethodSpec(

@@ -33,7 +33,7 @@ from graspbench.exceptions import ProblemTooLarge
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_int
 from graspbench.methods._hull import (
-    facet_equations,
+    convex_hull,
     inside_epsilon,
     inside_tolerance,
     wrench_rank,
@@ -69,11 +69,11 @@ def run(cs: ContactSet, *, edges: int = 8, max_points: int = MAX_POINTS) -> Qual
             " edges, or use l1_hull / borst"
         )
     points = minkowski_points(per)
-    equations = facet_equations(points)
-    if equations is None:
+    hull = convex_hull(points)
+    if hull is None:
         return Quality(False, 0.0, status=DEGENERATE, extras=extras)
-    eps = inside_epsilon(equations)
-    extras["facets"] = int(equations.shape[0])
+    eps = inside_epsilon(hull)
+    extras["facets"] = int(hull.equations.shape[0])
     if eps > inside_tolerance(points):
         return Quality(True, eps, status=OPTIMAL, extras=extras)
     return Quality(False, 0.0, status=OPTIMAL, extras=extras)

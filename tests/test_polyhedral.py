@@ -223,3 +223,23 @@ def test_lp_force_is_an_internal_force_inside_the_cones(
     assert res.equilibrium < 1e-8
     assert res.cone < 1e-9  # inscribed cones lie inside the exact ones
     assert res.normal_sum == pytest.approx(1.0, abs=1e-9)
+
+
+def test_facet_distance_shortcut_matches_the_socp_distance() -> None:
+    from graspbench.methods._hull import convex_hull, distance_to_hull, facet_distance
+
+    used = 0
+    for seed in range(60):
+        points, _ = stacked_primitive_wrenches(random_grasp(seed, 3 + seed % 3, 0.6), 6)
+        hull = convex_hull(points)
+        assert hull is not None
+        if np.max(hull.equations[:, -1]) <= 0.0:
+            continue  # origin inside
+        shortcut = facet_distance(points, hull)
+        exact, weights = distance_to_hull(points)
+        assert weights.min() >= 0.0 and weights.sum() == pytest.approx(1.0)
+        assert exact >= np.max(hull.equations[:, -1]) - 1e-9  # the plane is a lower bound
+        if shortcut is not None:
+            used += 1
+            assert shortcut == pytest.approx(exact, abs=1e-8)
+    assert used >= 5  # the shortcut is exercised
