@@ -89,30 +89,34 @@ def _collision():
     return collision
 
 
-def _probe(scene: Scene, q: FloatArray, link: str, guard: list[str]) -> tuple[bool, Any]:
-    """(another ``guard`` link touches the object, distance of ``link`` or None if penetrating).
+def _probe(
+    scene: Scene, q: FloatArray, links: list[str], guard: list[str], tol: float = 0.0
+) -> tuple[bool, Any, str]:
+    """One forward-kinematics pass over the links of a finger.
 
-    One forward-kinematics pass for all the links of a finger.
+    Returns (a ``guard`` link enters the object deeper than ``tol`` [m], the distance result of
+    the nearest of ``links`` or None when one of them penetrates, that link's name).
     """
     col = _collision()
-    best = None
+    best, which = None, links[0]
     blocked = False
     hit = False
-    for g in col.link_geometries(scene.robot, q, sorted(set(guard) | {link})):
-        if g.link != link:
-            blocked = blocked or col.collide(g.obj, scene.target)
+    for g in col.link_geometries(scene.robot, q, sorted(set(guard) | set(links))):
+        if g.link not in links:
+            if not blocked and col.collide(g.obj, scene.target):
+                blocked = tol <= 0.0 or col.distance(g.obj, scene.target).distance < -tol
             continue
         if hit or col.collide(g.obj, scene.target):
             hit = True
             continue
         d = col.distance(g.obj, scene.target)
         if best is None or d.distance < best.distance:
-            best = d
-    return blocked, (None if hit else best)
+            best, which = d, g.link
+    return blocked, (None if hit else best), which
 
 
 def _link_object(scene: Scene, q: FloatArray, link: str) -> Any:
-    return _probe(scene, q, link, [])[1]
+    return _probe(scene, q, [link], [])[1]
 
 
 def _links_touch_object(scene: Scene, q: FloatArray, links: list[str]) -> bool:
@@ -155,15 +159,13 @@ def moving_links(robot: Any, level: str) -> list[str]:
     return out
 
 
-def guarded_links(robot: Any, style: GraspStyle, finger: str) -> list[str]:
-    """Links of a finger that must not touch the object.
-
-    Those are neither a contact link of the style nor next to one in the chain (a link between
-    two contacts may touch as well).
-    """
+def guarded_between(robot: Any, style: GraspStyle, finger: str) -> list[str]:
+    """Links of a finger strictly between two of its contact links (the envelope's middle)."""
     chain = robot.links[finger]
-    contact = {chain.index(c.link) for c in style.contacts if c.finger == finger}
-    return [lk for k, lk in enumerate(chain) if all(abs(k - j) > 1 for j in contact)]
+    contact = sorted(chain.index(c.link) for c in style.contacts if c.finger == finger)
+    if len(contact) < 2:
+        return []
+    return [lk for k, lk in enumerate(chain) if contact[0] < k < contact[-1] and k not in contact]
 
 
 def _penetrates(scene: Scene, q: FloatArray, links: list[str], depth: float) -> bool:
@@ -186,15 +188,20 @@ def _close_contact(
     c: StyleContact,
     guard: list[str],
     later: StyleContact | None = None,
-) -> tuple[FloatArray, Any] | None:
+    alternates: list[str] | None = None,
+) -> tuple[FloatArray, Any, str] | None:
     """Close the assigned joint of ``c`` until its link is within ``threshold`` of the object.
 
     The joint starts ``open`` [rad] before its value in ``q``; a step that penetrates is bisected.
     ``later`` is the finger's next contact (the distal link of an envelope finger): when it
     touches first, its joint is opened by steps until it is free and the closing goes on.
-    Returns the configuration and the distance result, or None when the joint limit is reached,
-    a ``guard`` link hits the object first, or the link already touches when open.
+    ``alternates`` are links that may take the contact instead when they touch first (the
+    middle link of an envelope finger, between its two contacts).
+    Returns the configuration, the distance result and the touching link, or None when the
+    joint limit is reached, a ``guard`` link hits the object first, or the link already touches
+    when open.
     """
+    capable = [c.link, *(alternates or [])]
     p = scene.cfg["planner"]
     robot = scene.robot
     i = robot.q_index(c.joint)
@@ -202,6 +209,7 @@ def _close_contact(
     s = c.direction
     limit = hi[i] if s > 0 else lo[i]
     step, threshold = float(p["step"]), float(p["threshold"])
+    tol = float(p["penetration"])
     base = q.copy()
 
     def at(value: float) -> FloatArray:
@@ -214,7 +222,7 @@ def _close_contact(
         assert later is not None
         k = robot.q_index(later.joint)
         for _ in range(40):
-            d = _probe(scene, at(value), later.link, [])[1]
+            d = _probe(scene, at(value), [later.link], [])[1]
             if d is not None and d.distance >= threshold:
                 return True
             nxt = base[k] - later.direction * step
@@ -224,7 +232,7 @@ def _close_contact(
         return False
 
     value = float(np.clip(q[i] - s * float(p["open"]), lo[i], hi[i]))
-    blocked, d = _probe(scene, at(value), c.link, guard)
+    blocked, d, which = _probe(scene, at(value), capable, guard, tol)
     if blocked or d is None:
         return None  # the finger already touches the object when open
     while True:
@@ -234,13 +242,13 @@ def _close_contact(
             nxt = limit
         if later is not None and not make_room(nxt):
             return None
-        blocked, d = _probe(scene, at(nxt), c.link, guard)
+        blocked, d, which = _probe(scene, at(nxt), capable, guard, tol)
         if d is None:  # penetrated: bisect between the last free value and this one
             free, hit = value, nxt
             for _ in range(7):
                 scene.count("closing_steps")
                 mid = 0.5 * (free + hit)
-                blocked_m, dm = _probe(scene, at(mid), c.link, guard)
+                blocked_m, dm, which = _probe(scene, at(mid), capable, guard, tol)
                 if dm is None:
                     hit = mid
                     continue
@@ -248,12 +256,12 @@ def _close_contact(
                     return None
                 free = mid
                 if dm.distance < threshold:
-                    return at(mid), dm
+                    return at(mid), dm, which
             return None
         if blocked:
             return None  # a guarded link hit the object first
         if d.distance < threshold:
-            return at(nxt), d
+            return at(nxt), d, which
         if nxt == limit:
             return None
         value = nxt
@@ -273,7 +281,6 @@ def _place_finger(
     p = scene.cfg["planner"]
     robot = scene.robot
     mine = [c for c in style.contacts if c.finger == finger]
-    guard = guarded_links(robot, style, finger)
     tip = robot.tips[finger]
     for j in range(int(p["finger_samples"])):
         scene.count("finger_samples")
@@ -289,11 +296,19 @@ def _place_finger(
         found = []
         for n, c in enumerate(mine):
             later = mine[n + 1] if n + 1 < len(mine) else None
-            out = _close_contact(scene, qf, c, guard, later)
+            alternates = []
+            if style.kind.startswith("envelope"):
+                used = {x.link for x, _ in found}
+                alternates = [
+                    lk for lk in guarded_between(robot, style, finger) if lk not in used | {c.link}
+                ]
+            skip = {c.link, *(alternates), later.link if later else ""}
+            guard = [lk for lk in robot.links[finger] if lk not in skip]
+            out = _close_contact(scene, qf, c, guard, later, alternates)
             if out is None:
                 break
-            qf, d = out
-            found.append((c, d))
+            qf, d, which = out
+            found.append((StyleContact(c.finger, which, c.joint, c.direction), d))
         else:
             return qf, found
     return None
@@ -340,6 +355,7 @@ def algorithm1(
     env_links = moving_links(robot, level)  # the others stand where they stood
     grc_rot = cand.grc_pose[:3, :3]
     non_contact = [lk for lk in _hand_links(robot) if lk not in {c.link for c in style.contacts}]
+    half = np.broadcast_to(np.asarray(p["palm_offset"], dtype=float), (3,))
     attempts = 0
     for attempt in range(int(p["attempts"])):
         if time.perf_counter() > scene.deadline:
@@ -348,7 +364,7 @@ def algorithm1(
         solved = None
         for s in range(int(p["arm_samples"])):
             first = attempt == 0 and s == 0
-            dp_p = np.zeros(3) if first else scene.rng.uniform(-1, 1, 3) * float(p["palm_offset"])
+            dp_p = np.zeros(3) if first else scene.rng.uniform(-1, 1, 3) * half
             target = cand.palm_pose.copy()
             target[:3, 3] -= grc_rot @ dp_p  # the OCP moves by dp_p w.r.t. the GRC
             scene.count("ik_calls")

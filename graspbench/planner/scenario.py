@@ -66,7 +66,9 @@ DEFAULTS: dict[str, Any] = {
         "attempts": 12,  # outer loop of Algorithm 1 per candidate
         "arm_samples": 4,  # inner loop: dp_p / dp_s samples until the arm IK solves
         "finger_samples": 2,  # m of Algorithm 1: dp_i samples per finger
-        "palm_offset": 0.008,  # dp_p: half-width of the uniform box [m] (GRC frame)
+        # dp_p: half-widths [m] of its uniform box along the GRC's x (opposition), y (spread)
+        # and z (approach)
+        "palm_offset": [0.006, 0.015, 0.003],
         "finger_offset": 0.004,  # dp_i: half-width [m]
         "open": 0.35,  # the assigned joint starts this far open [rad]
         "step": 0.05,  # closing step [rad] (then bisection)

@@ -19,8 +19,8 @@ measured by forward kinematics:
 - ``x`` (the thumb-finger opposition): ``D`` at the reference posture; ``max`` / ``min`` add the
   change of the thumb-to-fingertip distance along ``x`` when the assigned joints are opened by
   :data:`OPEN` / closed by :data:`CLOSE` [rad];
-- ``y`` (spread): ``des`` spans the finger contacts plus two link radii, ``min`` spans the finger
-  contacts (each finger must find the object), ``max`` is :data:`OPEN_SIDE` (nothing limits it);
+- ``y`` (spread): ``des`` and ``min`` span the finger contacts plus two link radii (every finger
+  must find the object), ``max`` is :data:`OPEN_SIDE` (nothing limits it);
 - ``z`` (along the approach): ``des = D``; ``min`` 1 cm; ``max`` from the palm surface out to
   :data:`OPEN_SIDE` (the box is open on the side away from the palm).
 """
@@ -265,10 +265,12 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         return t[:3, 3]
 
     def seg(qq: FloatArray, a: str, b: str, c: FloatArray) -> float:
-        pa, pb = palm_point(qq, a), palm_point(qq, b)
+        """Distance from the segment a-b to the cylinder axis (the palm-y line through c)."""
+        pa, pb = palm_point(qq, a)[[0, 2]], palm_point(qq, b)[[0, 2]]
         ab = pb - pa
-        t = np.clip((c - pa) @ ab / (ab @ ab), 0.0, 1.0)
-        return float(np.linalg.norm(pa + t * ab - c))
+        c2 = c[[0, 2]]
+        t = np.clip((c2 - pa) @ ab / max(ab @ ab, 1e-12), 0.0, 1.0)
+        return float(np.linalg.norm(pa + t * ab - c2))
 
     contacts: list[StyleContact] = []
     for finger in fingers:
@@ -291,10 +293,11 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
             center: FloatArray = center,
             pairs: Any = pairs,
             target: FloatArray = target,
+            wrap: bool = envelope and finger != "thumb",
         ) -> Any:
             qq = base.copy()
             qq[idx] = x
-            if envelope:
+            if wrap:
                 d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
                 # no other segment of the finger inside the cylinder
                 inside = [
@@ -303,6 +306,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
                     if (k, k + 1) not in pairs and (k - len(links), k + 1 - len(links)) not in pairs
                 ]
                 return np.r_[d, 3.0 * np.array(inside), 0.003 * x]
+            # fingertips, and the envelope's thumb: the tip on the far side of the cylinder
             return np.r_[palm_point(qq, links[-1]) - target, 0.01 * x]
 
         x0 = np.clip(np.full(len(idx), 0.5), lo[idx], hi[idx])
@@ -368,7 +372,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
     zmax = PALM_CLEARANCE + OPEN_SIDE / 2
     grc_max = GRC(np.array([cx, 0.0, zmax]), np.eye(3), np.array([ex_max, OPEN_SIDE, OPEN_SIDE]))
     grc_min = GRC(
-        np.array([cx, des.center[1], cz]), np.eye(3), np.array([ex_min, max(spread, 0.01), 0.01])
+        np.array([cx, des.center[1], cz]), np.eye(3), np.array([ex_min, spread + 2 * r, 0.01])
     )
     posture = {j: float(q[robot.q_index(j)]) for j in robot.hand_joints}
     return GraspStyle(

@@ -57,7 +57,7 @@ styles:
         - 0.045
         edges:
         - 0.005
-        - 0.032
+        - 0.052
         - 0.01
       des:
         center:
@@ -131,7 +131,7 @@ styles:
         - 0.045
         edges:
         - 0.01809
-        - 0.032
+        - 0.052
         - 0.01
       des:
         center:
@@ -205,7 +205,7 @@ styles:
         - 0.045
         edges:
         - 0.03781
-        - 0.032
+        - 0.052
         - 0.01
       des:
         center:
@@ -284,7 +284,7 @@ styles:
         - 0.045
         edges:
         - 0.005
-        - 0.064
+        - 0.084
         - 0.01
       des:
         center:
@@ -363,7 +363,7 @@ styles:
         - 0.045
         edges:
         - 0.01806
-        - 0.064
+        - 0.084
         - 0.01
       des:
         center:
@@ -442,7 +442,7 @@ styles:
         - 0.045
         edges:
         - 0.03788
-        - 0.064
+        - 0.084
         - 0.01
       des:
         center:
@@ -473,7 +473,7 @@ styles:
     - finger: thumb
       link: thumb_distal
       joint: thumb_mcp
-      direction: 1.0
+      direction: -1.0
     - finger: index
       link: index_proximal
       joint: index_mcp
@@ -499,20 +499,20 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.06532
-      thumb_abd: 0.57065
-      thumb_mcp: 0.22641
-      thumb_ip: 0.17918
-      thumb_dip: 0.17918
-      index_abd: 0.00012
+      thumb_rot: -0.3
+      thumb_abd: 0.68509
+      thumb_mcp: 0.44835
+      thumb_ip: 0.806
+      thumb_dip: 0.806
+      index_abd: -0.0003
       index_mcp: 0.3372
       index_pip: 0.81404
       index_dip: 0.81404
-      middle_abd: 0.00024
+      middle_abd: 0.0
       middle_mcp: 0.40344
       middle_pip: 0.95599
       middle_dip: 0.95599
-      third_abd: 0.00012
+      third_abd: 0.0001
       third_mcp: 0.30311
       third_pip: 0.81207
       third_dip: 0.81207
@@ -523,7 +523,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.09934
+        - 0.09612
         - 0.3
         - 0.3
       min:
@@ -532,8 +532,8 @@ styles:
         - 0.0
         - 0.031
         edges:
-        - 0.02621
-        - 0.064
+        - 0.02967
+        - 0.084
         - 0.01
       des:
         center:
@@ -564,7 +564,7 @@ styles:
     - finger: thumb
       link: thumb_distal
       joint: thumb_mcp
-      direction: 1.0
+      direction: -1.0
     - finger: index
       link: index_proximal
       joint: index_mcp
@@ -590,20 +590,20 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.04212
-      thumb_abd: 0.5127
-      thumb_mcp: 0.23968
-      thumb_ip: 0.21014
-      thumb_dip: 0.21014
+      thumb_rot: -0.28544
+      thumb_abd: 0.65381
+      thumb_mcp: 0.62746
+      thumb_ip: 0.75778
+      thumb_dip: 0.75778
       index_abd: -2.0e-05
       index_mcp: 0.30991
       index_pip: 0.66874
       index_dip: 0.66874
-      middle_abd: 7.0e-05
+      middle_abd: 0.0006
       middle_mcp: 0.36127
       middle_pip: 0.79184
       middle_dip: 0.79184
-      third_abd: -9.0e-05
+      third_abd: 0.00022
       third_mcp: 0.28165
       third_pip: 0.66781
       third_dip: 0.66781
@@ -614,7 +614,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11793
+        - 0.11565
         - 0.3
         - 0.3
       min:
@@ -623,8 +623,8 @@ styles:
         - 0.0
         - 0.0385
         edges:
-        - 0.03294
-        - 0.064
+        - 0.03553
+        - 0.084
         - 0.01
       des:
         center:
@@ -655,7 +655,7 @@ styles:
     - finger: thumb
       link: thumb_distal
       joint: thumb_mcp
-      direction: 1.0
+      direction: -1.0
     - finger: index
       link: index_proximal
       joint: index_mcp
@@ -681,20 +681,20 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.02091
-      thumb_abd: 0.45544
-      thumb_mcp: 0.24618
-      thumb_ip: 0.23493
-      thumb_dip: 0.23493
-      index_abd: 1.0e-05
+      thumb_rot: -0.20911
+      thumb_abd: 0.68365
+      thumb_mcp: 0.75434
+      thumb_ip: 0.70822
+      thumb_dip: 0.70822
+      index_abd: 2.0e-05
       index_mcp: 0.29065
       index_pip: 0.56196
       index_dip: 0.56196
-      middle_abd: 6.0e-05
+      middle_abd: 7.0e-05
       middle_mcp: 0.33187
       middle_pip: 0.67125
       middle_dip: 0.67125
-      third_abd: 4.0e-05
+      third_abd: 0.00048
       third_mcp: 0.26648
       third_pip: 0.5613
       third_dip: 0.5613
@@ -705,7 +705,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.13528
+        - 0.13379
         - 0.3
         - 0.3
       min:
@@ -714,8 +714,8 @@ styles:
         - 0.0
         - 0.046
         edges:
-        - 0.04199
-        - 0.064
+        - 0.0435
+        - 0.084
         - 0.01
       des:
         center:
