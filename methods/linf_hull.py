@@ -9,8 +9,11 @@ per contact: ``prod_i (k_i + 1)`` points (``(edges + 1)^m`` for point contacts),
 (Barber, Dobkin & Huhdanpaa 1996, via ``scipy.spatial``). No further pruning is done: every
 ``P_i`` point and 0 are vertices of ``Q_i``, and the exact test of which sums are vertices (a
 common normal cone) costs an LP per point, more than qhull spends discarding them. The count
-grows as O(k^m); above ``max_points`` the check raises :class:`graspbench.ProblemTooLarge`
-(measured on a 2-core machine: 6,561 points (m = 4, k = 8) take about 5 s and 300 MB).
+grows as O(k^m); above ``max_points`` the check raises :class:`graspbench.ProblemTooLarge`.
+Measured on the project's 2-core machine (one random grasp each, peak RSS of the process):
+6,561 points (m = 4, k = 8): 469k facets, 5.2 s idle / 15.5 s at load 5, 480 MB; 10,000 points
+(m = 4, k = 9): 683k facets, 27 s at load 5, 640 MB. The default limit 7,000 admits m = 4 with
+the default 8 edges (and m = 5 with 4 edges, m = 6 with 3) and refuses what costs more.
 
 Margin: the origin is always in the set (all forces zero), so it is never outside:
 
@@ -41,8 +44,8 @@ from graspbench.methods._hull import (
 from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, Quality
 from graspbench.wrench import primitive_wrenches
 
-#: default limit on the number of Minkowski-sum points (about 8 s and 0.5 GB at the limit)
-MAX_POINTS = 10_000
+#: default limit on the number of Minkowski-sum points (about 5 s and 0.5 GB at the limit)
+MAX_POINTS = 7_000
 
 
 def minkowski_points(per_contact: list[np.ndarray]) -> np.ndarray:

@@ -201,7 +201,7 @@ def test_linf_hull_too_large_names_count_and_option() -> None:
     with pytest.raises(gb.ProblemTooLarge) as info:
         gb.evaluate(cs, method="linf_hull")
     text = str(info.value)
-    assert "531,441 points" in text and "max_points=10,000" in text and "edges=8" in text
+    assert "531,441 points" in text and "max_points=7,000" in text and "edges=8" in text
     with pytest.raises(gb.ProblemTooLarge, match="4,096 points"):
         gb.evaluate(cs, method="linf_hull", edges=3, max_points=4000)
     # a rank-deficient grasp gets its verdict whatever its size
