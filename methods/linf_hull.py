@@ -11,9 +11,10 @@ per contact: ``prod_i (k_i + 1)`` points (``(edges + 1)^m`` for point contacts),
 common normal cone) costs an LP per point, more than qhull spends discarding them. The count
 grows as O(k^m); above ``max_points`` the check raises :class:`graspbench.ProblemTooLarge`.
 Measured on the project's 2-core machine (one random grasp each, peak RSS of the process):
-6,561 points (m = 4, k = 8): 469k facets, 5.2 s idle / 15.5 s at load 5, 480 MB; 10,000 points
-(m = 4, k = 9): 683k facets, 27 s at load 5, 640 MB. The default limit 7,000 admits m = 4 with
-the default 8 edges (and m = 5 with 4 edges, m = 6 with 3) and refuses what costs more.
+6,561 points (m = 4, k = 8): 430-470k facets, 5.2 s at load 0.8 / 15.5 s at load 5, 480 MB;
+10,000 points (m = 4, k = 9): 683k facets, 27 s at load 5, 640 MB. The default limit 7,000
+admits m = 4 with the default 8 edges (and m = 5 with 4 edges, m = 6 with 3) and refuses what
+costs more.
 
 Margin: the origin is always in the set (all forces zero), so it is never outside:
 
