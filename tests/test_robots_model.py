@@ -37,6 +37,13 @@ def test_models_have_fingers_links_and_palm(name):
     linked = {r.model.frames[g.parentFrame].name for g in r.geometry.geometryObjects}
     for links in r.links.values():
         assert set(links) <= linked  # every touching link has collision geometry
+    hand_joint_ids = {r.model.getJointId(j) for j in r.hand_joints}
+    on_fingers = {
+        r.model.frames[g.parentFrame].name
+        for g in r.geometry.geometryObjects
+        if g.parentJoint in hand_joint_ids
+    }
+    assert on_fingers == {lk for v in r.links.values() for lk in v}  # and nothing is missed
 
 
 def test_hdh_joint_counts_and_couplings(hdh):

@@ -377,8 +377,9 @@ def _allegro_parts() -> dict[str, Any]:
     groups = {"index": 0, "middle": 4, "third": 8, "thumb": 12}
     order = ("thumb", "index", "middle", "third")
     fingers = {f: [f"joint_{groups[f] + k}.0" for k in range(4)] for f in order}
-    links = {f: [f"link_{groups[f] + k}.0" for k in (1, 2, 3)] for f in order}
     tips = {f: f"link_{groups[f] + 3}.0_tip" for f in order}
+    # the fingertip spheres hang on the tip frames, so the tips are touching links too
+    links = {f: [f"link_{groups[f] + k}.0" for k in range(4)] + [tips[f]] for f in order}
     return {
         "fingers": fingers,
         "links": links,
