@@ -12,7 +12,7 @@ import importlib
 import pkgutil
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
 import numpy as np
@@ -29,6 +29,20 @@ from graspbench.exceptions import (
 from graspbench.quality import Quality
 
 FAMILIES = ("exact", "polyhedral", "approximate")
+
+# evaluate() builds its result field by field (1 us less than dataclasses.replace) only while
+# Quality has exactly these fields; any other Quality falls back to replace.
+_FAST_REPLACE = tuple(f.name for f in fields(Quality)) == (
+    "force_closure",
+    "margin",
+    "method",
+    "options",
+    "status",
+    "solve_time",
+    "extras",
+    "force",
+    "contacts",
+)
 
 
 @dataclass(frozen=True)
@@ -187,6 +201,18 @@ def evaluate(contacts: ContactSet, method: str, **options: Any) -> Quality:
     except Exception as error:  # a library failed: translate, keep the cause
         raise SolverError(f"method {method!r} failed: {type(error).__name__}: {error}") from error
     elapsed = (time.perf_counter_ns() - start) * 1e-9
+    if _FAST_REPLACE and type(q) is Quality:  # as ``replace`` below, without introspection
+        return Quality(
+            force_closure=q.force_closure,
+            margin=q.margin,
+            method=method,
+            options=opts,
+            status=q.status,
+            solve_time=elapsed,
+            extras=q.extras,
+            force=q.force,
+            contacts=cs,
+        )
     return replace(q, method=method, options=opts, solve_time=elapsed, contacts=cs)
 
 
