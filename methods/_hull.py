@@ -14,6 +14,7 @@ The signed epsilon of a convex polytope ``P`` given by points is
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
@@ -59,6 +60,14 @@ def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
+@functools.lru_cache(maxsize=64)
+def unit_ring(edges: int) -> FloatArray:
+    """(k, 4) generators ``(1, cos th_j, sin th_j, 0)`` of the unit-friction ring (read-only)."""
+    ring = local_cone_points(1.0, 0.0, edges, False)
+    ring.setflags(write=False)
+    return ring
+
+
 def _uniform_point_contacts(cs: ContactSet) -> bool:
     """True for point contacts that all have friction: the vectorised fast paths apply."""
     return cs.model == "point" and bool(np.all(cs.friction > 0.0))
@@ -72,7 +81,7 @@ def primitive_points(cs: ContactSet, edges: int) -> FloatArray:
     """
     if not _uniform_point_contacts(cs):
         return stacked_primitive_wrenches(cs, edges)[0]
-    ring = local_cone_points(1.0, 0.0, edges, False)  # (k, 4): (1, cos th, sin th, 0)
+    ring = unit_ring(edges)  # (k, 4): (1, cos th, sin th, 0)
     frames = cs.frames  # (m, 3, 3): columns t1, t2, n
     mu = cs.friction[:, None, None]
     forces = frames[:, None, :, 2] + mu * (
@@ -238,6 +247,7 @@ __all__ = [
     "affine_rank",
     "check_edges",
     "primitive_points",
+    "unit_ring",
     "wrench_rank",
     "convex_hull",
     "distance_to_hull",

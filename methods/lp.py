@@ -12,7 +12,9 @@ is solved with the substitution ``lam_j = t + mu_j``, ``mu_j >= 0`` (7 rows, N +
     maximise t  s.t.  t sum_j w_j + sum_j mu_j w_j = 0,  N t + sum_j mu_j = 1,  mu >= 0, t free
 
 through highspy's own API (Huangfu & Hall, *Parallelizing the dual revised simplex method*,
-2018), presolve off (it costs more than it saves on 7 rows). ``t* <= 1 / N`` always.
+2018), one thread, presolve and scaling off (they cost more than they save on 7 well-scaled
+rows).
+``t* <= 1 / N`` always.
 
 Margin: ``t*`` (dimensionless weight), force closure iff rank G = 6 and ``t* > 1e-10``. Values in
 ``(0, 1e-10]`` are read as 0 (the origin on the boundary). If no affine combination of the
@@ -37,7 +39,7 @@ import numpy as np
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
-from graspbench.methods._hull import check_edges, primitive_points, wrench_rank
+from graspbench.methods._hull import check_edges, primitive_points, unit_ring, wrench_rank
 from graspbench.quality import (
     INFEASIBLE,
     OPTIMAL,
@@ -84,36 +86,51 @@ def _highs() -> highspy.Highs:
             h = highspy.Highs()
         h.silent()
         h.setOptionValue("presolve", "off")
+        # one thread: waking HiGHS's worker pool costs 3-4x the whole solve of 7 rows
+        h.setOptionValue("threads", 1)
+        # unit normal forces and gamma-scaled torques: already well scaled (about 10 % faster)
+        h.setOptionValue("simplex_scale_strategy", 0)
         _local.highs = h
     return h
 
 
+def _template(n_pts: int) -> highspy.HighsLp:
+    """The LP's fixed part for N primitives (bounds, cost, sparsity), kept per thread."""
+    cache: dict[int, highspy.HighsLp] = _local.__dict__.setdefault("templates", {})
+    lp = cache.get(n_pts)
+    if lp is None:
+        lp = highspy.HighsLp()
+        lp.num_col_ = n_pts + 1
+        lp.num_row_ = 7
+        cost = np.zeros(n_pts + 1)
+        cost[-1] = 1.0
+        lower = np.zeros(n_pts + 1)
+        lower[-1] = -highspy.kHighsInf
+        lp.col_cost_ = cost
+        lp.col_lower_ = lower
+        lp.col_upper_ = np.full(n_pts + 1, highspy.kHighsInf)
+        rhs = np.zeros(7)
+        rhs[6] = 1.0
+        lp.row_lower_ = rhs
+        lp.row_upper_ = rhs
+        lp.sense_ = highspy.ObjSense.kMaximize
+        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+        lp.a_matrix_.start_ = np.arange(0, 7 * (n_pts + 2), 7, dtype=np.int32)
+        lp.a_matrix_.index_ = np.tile(np.arange(7, dtype=np.int32), n_pts + 1)
+        cache[n_pts] = lp
+    return lp
+
+
 def _lp(points: np.ndarray) -> highspy.HighsLp:
+    """The LP of the module docstring: columns ``mu_1 .. mu_N, t``, rows (w; 1) and (sum w; N)."""
     n_pts = points.shape[0]
-    a = np.empty((7, n_pts + 1))
-    a[:6, :n_pts] = points.T
-    a[6, :n_pts] = 1.0
-    a[:6, n_pts] = points.sum(axis=0)
-    a[6, n_pts] = float(n_pts)
-    lp = highspy.HighsLp()
-    lp.num_col_ = n_pts + 1
-    lp.num_row_ = 7
-    cost = np.zeros(n_pts + 1)
-    cost[-1] = 1.0
-    lower = np.zeros(n_pts + 1)
-    lower[-1] = -highspy.kHighsInf
-    lp.col_cost_ = cost
-    lp.col_lower_ = lower
-    lp.col_upper_ = np.full(n_pts + 1, highspy.kHighsInf)
-    rhs = np.zeros(7)
-    rhs[6] = 1.0
-    lp.row_lower_ = rhs
-    lp.row_upper_ = rhs
-    lp.sense_ = highspy.ObjSense.kMaximize
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    lp.a_matrix_.start_ = np.arange(0, 7 * (n_pts + 2), 7, dtype=np.int32)
-    lp.a_matrix_.index_ = np.tile(np.arange(7, dtype=np.int32), n_pts + 1)
-    lp.a_matrix_.value_ = a.T.ravel()
+    cols = np.empty((n_pts + 1, 7))
+    cols[:n_pts, :6] = points
+    cols[:n_pts, 6] = 1.0
+    cols[n_pts, :6] = points.sum(axis=0)
+    cols[n_pts, 6] = float(n_pts)
+    lp = _template(n_pts)
+    lp.a_matrix_.value_ = cols.ravel()
     return lp
 
 
@@ -136,7 +153,7 @@ def _local_generators(cs: ContactSet, edges: int) -> list[np.ndarray]:
 def internal_force(cs: ContactSet, edges: int, weights: np.ndarray) -> np.ndarray:
     """(n,) local force coordinates of ``sum_j weights_j w_j`` (weights over primitives)."""
     if cs.model == "point" and bool(np.all(cs.friction > 0.0)):
-        ring = local_cone_points(1.0, 0.0, edges, False)[:, :3]  # (k, 3): (1, cos, sin)
+        ring = unit_ring(edges)[:, :3]  # (k, 3): (1, cos, sin)
         per = weights.reshape(cs.m, edges) @ ring  # (m, 3): (sum lam, sum lam cos, sum lam sin)
         per[:, 1:] *= cs.friction[:, None]
         return per.ravel()
