@@ -233,3 +233,23 @@ def test_solver_that_stops_reports_failure(monkeypatch):
 def test_bad_options(options, needle):
     with pytest.raises(gb.OptionError, match=needle):
         gb.evaluate(ring(3), "socp", **options)
+
+
+def test_falls_back_to_scipy_matrices_when_clarabel_wants_them(monkeypatch):
+    real = socp.clarabel.DefaultSolver
+    calls = []
+
+    def picky(p, q, a, b, cones, settings):
+        calls.append(type(a).__name__)
+        if not hasattr(a, "tocsc"):
+            raise AttributeError("'_Csc' object has no attribute 'tocsc'")
+        return real(p, q, a, b, cones, settings)
+
+    monkeypatch.setattr(socp, "_light_csc", [True])
+    monkeypatch.setattr(socp.clarabel, "DefaultSolver", picky)
+    q = gb.evaluate(ring(3, 0.5), "socp")
+    assert q.margin == pytest.approx(0.5, abs=1e-7)
+    assert calls == ["_Csc", "csc_matrix"]
+    assert socp._light_csc == [False]
+    gb.evaluate(ring(3, 0.5), "socp")
+    assert calls[-1] == "csc_matrix"
