@@ -20,6 +20,7 @@ Regenerate with ``python -m graspbench.robots.hdh_urdf`` (a test checks the comm
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -57,7 +58,11 @@ class _Finger:
 
 _ABD = (0.0, 0.0, 1.0)
 _FLEX = (0.0, -1.0, 0.0)  # positive angle curls towards +z (the palm side)
-_ROLL = (1.0, 0.0, 0.0)
+_THUMB_YAW = -0.80
+#: opposition axis of the thumb: the hand's -x axis written in the thumb's base frame (which is
+#: yawed by _THUMB_YAW); a positive angle lifts the thumb out of the palm plane in front of the
+#: palm, turning its flexion towards the fingers
+_OPPOSE = (-round(math.cos(_THUMB_YAW), 6), round(math.sin(_THUMB_YAW), 6), 0.0)
 
 
 def _long_finger(name: str, y: float, x: float, lengths: tuple[float, float, float]) -> _Finger:
@@ -80,20 +85,20 @@ def _long_finger(name: str, y: float, x: float, lengths: tuple[float, float, flo
 FINGERS: tuple[_Finger, ...] = (
     _Finger(
         name="thumb",
-        origin=(0.030, -0.035, 0.0),
-        yaw=-0.80,
+        origin=(0.045, -0.040, 0.0),
+        yaw=_THUMB_YAW,
         roll=0.0,
         joints=(
-            _Joint("thumb_rot", _ROLL, -0.30, 1.60),  # opposition: turns the flexion plane
+            _Joint("thumb_rot", _OPPOSE, -0.20, 1.70),  # opposition
             _Joint("thumb_abd", _ABD, -0.50, 0.80),
             _Joint("thumb_mcp", _FLEX, -0.20, 1.20),
             _Joint("thumb_ip", _FLEX, 0.0, 1.40),
             _Joint("thumb_dip", _FLEX, 0.0, 1.40),  # coupled: q_dip = q_ip
         ),
         links=(
-            ("metacarpal", 0.040),
-            ("proximal", 0.032),
-            ("middle", 0.026),
+            ("metacarpal", 0.045),
+            ("proximal", 0.036),
+            ("middle", 0.028),
             ("distal", 0.026),
         ),
         n_base_joints=2,
