@@ -134,3 +134,19 @@ def test_whole_body_ik_with_torso_and_without_squat():
 def test_max_squat_depth_is_limited_by_the_legs():
     r = robots.load("talos_hdh")
     assert 0.2 < ik.max_squat_depth(r) < 0.6
+
+
+def test_hdh_thumb_opposes_the_flexed_fingers():
+    r = robots.load("hdh")
+    q = r.q0.copy()
+    for f in ("index", "middle"):
+        q[r.q_index(f"{f}_mcp")], q[r.q_index(f"{f}_pip")] = 0.9, 0.6
+    q = r.apply_couplings(q)
+    palm = r.frame_pose(q, r.palm_frame)
+    for f in ("index", "middle"):
+        tip = r.frame_pose(q, r.tips[f])[:3, 3]
+        pinch = tip - 0.03 * palm[:3, 1]  # 3 cm towards the thumb side: a 3 cm object
+        res = ik.finger_ik(r, q, "thumb", None, pinch)
+        assert res.success, f
+        thumb_tip = r.frame_pose(res.q, r.tips["thumb"])[:3, 3]
+        assert (thumb_tip - palm[:3, 3]) @ palm[:3, 2] > 0.03  # in front of the palm
