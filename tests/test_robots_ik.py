@@ -145,7 +145,7 @@ def test_hdh_thumb_opposes_the_flexed_fingers():
     palm = r.frame_pose(q, r.palm_frame)
     for f in ("index", "middle"):
         tip = r.frame_pose(q, r.tips[f])[:3, 3]
-        pinch = tip - 0.03 * palm[:3, 1]  # 3 cm towards the thumb side: a 3 cm object
+        pinch = tip - 0.03 * palm[:3, 1] - 0.02 * palm[:3, 2]  # a 3 cm object at the pads
         res = ik.finger_ik(r, q, "thumb", None, pinch)
         assert res.success, f
         thumb_tip = r.frame_pose(res.q, r.tips["thumb"])[:3, 3]
