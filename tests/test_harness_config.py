@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import json
+import sys
+import types
 from pathlib import Path
 from typing import Any
 
 import pytest
 import yaml
 
-from graspbench import ConfigError
+from graspbench import ConfigError, ContactSet
 from graspbench.harness.config import (
     apply_override,
     canonical_settings,
@@ -139,12 +141,26 @@ def test_file_dataset_errors_name_index_and_field(tmp_path: Path) -> None:
         build_dataset(cfg.dataset, 0, tmp_path)
 
 
-def test_planner_dataset_without_planner_is_a_clear_error() -> None:
-    try:
-        import graspbench.planner.dataset  # noqa: F401
-    except ImportError:
-        cfg = validate_config(_base(dataset={"kind": "planner"}))
-        with pytest.raises(ConfigError, match="planner dataset is not available"):
-            build_dataset(cfg.dataset, 0, Path("."))
-    else:
-        pytest.skip("the planner dataset is installed")
+def test_planner_dataset_without_planner_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "graspbench.planner.dataset", None)  # import fails
+    cfg = validate_config(_base(dataset={"kind": "planner"}))
+    with pytest.raises(ConfigError, match="planner dataset is not available"):
+        build_dataset(cfg.dataset, 0, Path("."))
+
+
+def test_planner_dataset_takes_the_planner_cases(monkeypatch: pytest.MonkeyPatch) -> None:
+    fake = types.ModuleType("graspbench.planner.dataset")
+    seen: dict[str, Any] = {}
+
+    def planner_cases(params: dict[str, Any], seed: int) -> list[tuple[str, ContactSet, dict]]:
+        seen.update(params=params, seed=seed)
+        cs = ContactSet([[0.0, 0, 0.05], [0, 0, -0.05]], [[0, 0, -1], [0, 0, 1]], friction=0.5)
+        return [("can-0", cs, {"scenario": "can", "style": "pinch"})]
+
+    fake.planner_cases = planner_cases  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "graspbench.planner.dataset", fake)
+    cfg = validate_config(_base(seed=9, dataset={"kind": "planner", "params": {"poses": 2}}))
+    (case,) = build_dataset(cfg.dataset, cfg.seed, Path("."))
+    assert seen == {"params": {"poses": 2}, "seed": 9}
+    assert case.id == "can-0" and case.descriptors["source"] == "planner"
+    assert case.descriptors["style"] == "pinch" and case.contacts.m == 2

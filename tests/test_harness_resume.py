@@ -54,3 +54,19 @@ def test_sigkill_midway_then_resume(tmp_path: Path) -> None:
     merged = killed.merge(frame, on=["case", "method", "settings"], suffixes=("_a", "_b"))
     assert len(merged) == len(killed)
     assert (merged["time_s_a"] == merged["time_s_b"]).all()
+
+
+def test_crash_guard_retries_once_then_records_a_crash(tmp_path: Path) -> None:
+    from graspbench.harness.runner import CrashGuard
+
+    key = ("c1", "l1_hull", "{}")
+    first = CrashGuard(tmp_path / "g.json")
+    assert first.enter(key) == 1  # ... and the process dies here
+    second = CrashGuard(tmp_path / "g.json")
+    assert second.enter(("c0", "l1_hull", "{}")) == 1  # rows after the last checkpoint first
+    assert second.enter(key) == 2  # ... and the process dies here again
+    third = CrashGuard(tmp_path / "g.json")
+    assert third.enter(key) == 3  # the runner records "crashed" and moves on
+    assert third.enter(key) == 1  # (once past it, the key is like any other)
+    third.clear()
+    assert not (tmp_path / "g.json").exists()

@@ -10,7 +10,10 @@ An experiment file has the top-level keys ``name``, ``seed``, ``dataset``, ``met
     output: results/mine
 
 A list under a method option expands into a sweep (the product over every listed option);
-``methods: all`` means every installed check with its defaults. Every error is a
+``methods: all`` means every installed check with its defaults, and an entry ``{name: all}`` in
+a list means every installed check not named elsewhere in the list. A method entry may also say
+``optional: true`` (skip it when not installed) and ``max_contacts: N`` (cases with more contacts
+are recorded as ``skipped``). Every error is a
 :class:`~graspbench.exceptions.ConfigError` naming the file, the key path, the bad value and the
 accepted values. ``--set key.path=value`` (:func:`apply_override`) changes any key before the
 file is validated; the value is read as YAML.
@@ -273,7 +276,18 @@ def expand_methods(config: ExperimentConfig, source: str = "<config>") -> list[M
     if config.methods == "all":
         entries = [{"name": name} for name in installed]
     else:
-        entries = config.methods
+        entries = []
+        named = {e.get("name") for e in config.methods if isinstance(e, dict)}
+        for entry in config.methods:
+            if isinstance(entry, dict) and entry.get("name") == "all":
+                if set(entry) - {"name"}:
+                    raise ConfigError(
+                        f"{source}: methods: the entry {{name: all}} takes no options"
+                        f" (got {sorted(set(entry) - {'name'})})"
+                    )
+                entries += [{"name": n} for n in installed if n not in named]
+            else:
+                entries.append(entry)
     runs: list[MethodRun] = []
     seen: set[tuple[str, str]] = set()
     for index, entry in enumerate(entries):

@@ -16,9 +16,10 @@ from __future__ import annotations
 import multiprocessing
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
-from graspbench.exceptions import ConfigError
+from graspbench.exceptions import ConfigError, SolverError
 from graspbench.harness.config import ExecutorConfig
 
 
@@ -34,6 +35,12 @@ def _processes(func: Callable[[Any], Any], tasks: Sequence[Any], workers: int) -
         try:
             for future in as_completed(futures):
                 yield future.result()
+        except BrokenProcessPool as error:
+            raise SolverError(
+                "a worker process died while labelling (a check ended its process: a native"
+                " library exited or crashed); run with executor.kind=local to find the case,"
+                " or ground_truth.exact_epsilon=false to skip the borst labels"
+            ) from error
         except BaseException:
             for future in futures:
                 future.cancel()

@@ -17,9 +17,17 @@ import pandas as pd
 import yaml
 
 from graspbench.harness.config import TimingConfig
-from graspbench.harness.results import ERROR, NO_ANSWER, REFUSED, SKIPPED, read_results
+from graspbench.harness.results import (
+    CRASHED,
+    ERROR,
+    NO_ANSWER,
+    REFUSED,
+    SKIPPED,
+    UNSUPPORTED,
+    read_results,
+)
 
-FAILED = (REFUSED, ERROR, "solver_failed")
+FAILED = (REFUSED, UNSUPPORTED, ERROR, CRASHED, "solver_failed")
 DEFINITIONS = """Per method and settings, over the cases where the check answered and the exact
 label is known:
 
@@ -31,10 +39,13 @@ label is known:
   -inf margins are ranked, not dropped);
 - median and p90: time over the answered cases;
 - sgm ratio: shifted geometric mean of the time, `exp(mean(log(t + shift))) - shift`, with every
-  case that got no answer (refused, error, skipped, solver failed) charged at the time limit,
-  divided by the smallest sgm of the table (qpbenchmark's convention: 1.00 = the fastest);
-- failures: refused (the check declined the size: `ProblemTooLarge`) + error + solver_failed
-  rows; skipped rows (cases above a method's `max_contacts` in the config) are counted apart."""
+  case without an answer (refused, unsupported, error, crashed, skipped, solver failed) charged
+  at the time limit, divided by the smallest sgm of the table (qpbenchmark's convention: 1.00 =
+  the fastest);
+- failures: refused (the check declined the size: `ProblemTooLarge`) + unsupported (the check
+  does not take this case, e.g. a contact model) + error + crashed (the process died twice in
+  this check on this case) + solver_failed rows; skipped rows (cases above a method's
+  `max_contacts` in the config) are counted apart."""
 FIGURE_DIR = Path(__file__).resolve().parents[2] / "paper_figs"
 
 

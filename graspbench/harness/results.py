@@ -53,8 +53,10 @@ _INT = ("m", "timed_calls")
 REFUSED = "refused"  #: the check raised ProblemTooLarge
 ERROR = "error"  #: the check raised; the ``error`` column has the text
 SKIPPED = "skipped"  #: the config excludes the case (``max_contacts``)
+CRASHED = "crashed"  #: the process died twice while running this check on this case
+UNSUPPORTED = "unsupported"  #: the check does not take this case (OptionError at run time)
 #: rows that carry no answer of the check
-NO_ANSWER = (REFUSED, ERROR, SKIPPED)
+NO_ANSWER = (REFUSED, UNSUPPORTED, ERROR, SKIPPED, CRASHED)
 
 
 def normalise(frame: pd.DataFrame) -> pd.DataFrame:
@@ -206,11 +208,13 @@ class ResultsStore:
 
 __all__ = [
     "COLUMNS",
+    "CRASHED",
     "ERROR",
     "KEY",
     "NO_ANSWER",
     "REFUSED",
     "SKIPPED",
+    "UNSUPPORTED",
     "ResultsStore",
     "normalise",
     "read_results",

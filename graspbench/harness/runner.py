@@ -9,7 +9,10 @@
    call, then ``timing.repeats`` calls, each timed with ``perf_counter_ns`` around
    :func:`graspbench.methods.evaluate` alone; the median is kept. A warm call slower than
    ``timing.budget`` is not repeated (its time is kept). A check that raises is a row with status
-   ``refused`` (``ProblemTooLarge``) or ``error`` (anything else), not a crash.
+   ``refused`` (``ProblemTooLarge``), ``unsupported`` (an ``OptionError`` or ``ContactSetError`` for
+   this case: the options themselves were checked when the config was read) or ``error``
+   (anything else), not a crash. A check that kills the process is retried once on resume, then
+   recorded as ``crashed`` (:class:`CrashGuard`).
 5. Rows are checkpointed atomically (:class:`~graspbench.harness.results.ResultsStore`); a rerun
    of the same config resumes, skipping keys already in the table (``rerun=True`` recomputes).
 """
@@ -29,7 +32,13 @@ import pandas as pd
 import yaml
 
 from graspbench.contacts import ContactSet
-from graspbench.exceptions import ConfigError, GraspbenchError, ProblemTooLarge
+from graspbench.exceptions import (
+    ConfigError,
+    ContactSetError,
+    GraspbenchError,
+    OptionError,
+    ProblemTooLarge,
+)
 from graspbench.harness.config import (
     ExperimentConfig,
     MethodRun,
@@ -40,9 +49,11 @@ from graspbench.harness.config import (
 from graspbench.harness.datasets import Case, build_dataset, describe_case
 from graspbench.harness.executors import map_tasks
 from graspbench.harness.results import (
+    CRASHED,
     ERROR,
     REFUSED,
     SKIPPED,
+    UNSUPPORTED,
     ResultsStore,
     write_table,
 )
@@ -182,6 +193,40 @@ def label_cases(
 
 
 # ----------------------------------------------------------------------------- timing
+class CrashGuard:
+    """Remembers which check is running, so a check that kills the process is not rerun forever.
+
+    Before each check the key is written to a small file; a normal end (or Ctrl-C) removes it.
+    A run that finds the file knows the previous process died inside that check: it retries
+    once (the death may have been a kill from outside), and the second death makes the row
+    ``crashed``.
+    """
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.previous: tuple[list[str], int] | None = None
+        if path.exists():
+            try:
+                data = json.loads(path.read_text())
+                self.previous = (list(data["key"]), int(data["attempts"]))
+            except (ValueError, KeyError, TypeError):
+                self.previous = None
+
+    def enter(self, key: tuple[str, str, str]) -> int:
+        """Record that ``key`` is about to run; returns its attempt number (1 = first)."""
+        attempts = 1
+        if self.previous is not None and self.previous[0] == list(key):
+            attempts = self.previous[1] + 1
+            self.previous = None
+        if attempts <= 2:
+            self.path.write_text(json.dumps({"key": list(key), "attempts": attempts}))
+        return attempts
+
+    def clear(self) -> None:
+        """The run ended normally: nothing is in flight."""
+        self.path.unlink(missing_ok=True)
+
+
 def no_answer(status: str, error: str) -> dict[str, Any]:
     """The measurement columns of a row where the check gave no answer."""
     return {"status": status, "error": error, "force_closure": None, "margin": np.nan,
@@ -206,6 +251,8 @@ def time_check(cs: ContactSet, run: MethodRun, repeats: int, budget: float) -> d
                 times.append((time.perf_counter_ns() - start) * 1e-9)
     except ProblemTooLarge as error:
         return no_answer(REFUSED, str(error))
+    except (OptionError, ContactSetError) as error:  # options were checked: this case is the cause
+        return no_answer(UNSUPPORTED, f"{type(error).__name__}: {error}")
     except Exception as error:  # any failure of a check is a row, not a crash of the run
         return no_answer(ERROR, f"{type(error).__name__}: {error}")
     return {
@@ -328,6 +375,7 @@ def run_experiment(
         + (f", {dropped} stale rows dropped" if dropped and not rerun else "")
     )
     new_rows = 0
+    guard = CrashGuard(directory / ".inflight.json")
     with _progress(console, progress) as bar:
         labels = label_cases(list(todo_cases.values()), config, directory, bar)
         task = bar.add_task("checks", total=total)
@@ -336,9 +384,12 @@ def run_experiment(
                 name = f"{run.method}"
                 bar.update(task, description=f"checks: {name:<14}")
                 for case in pending[(run.method, run.settings)]:
+                    key = (case.id, run.method, run.settings)
                     if run.max_contacts is not None and case.contacts.m > run.max_contacts:
                         why = f"m = {case.contacts.m} > max_contacts = {run.max_contacts}"
                         result = no_answer(SKIPPED, why)
+                    elif guard.enter(key) > 2:
+                        result = no_answer(CRASHED, "the process died twice in this check")
                     else:
                         result = time_check(
                             case.contacts, run, config.timing.repeats, config.timing.budget
@@ -354,6 +405,10 @@ def run_experiment(
                     store.add(row)
                     new_rows += 1
                     bar.advance(task)
+            guard.clear()
+        except KeyboardInterrupt:
+            guard.clear()
+            raise
         finally:
             store.flush()
     frame = store.frame()
