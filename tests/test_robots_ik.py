@@ -150,3 +150,17 @@ def test_hdh_thumb_opposes_the_flexed_fingers():
         assert res.success, f
         thumb_tip = r.frame_pose(res.q, r.tips["thumb"])[:3, 3]
         assert (thumb_tip - palm[:3, 3]) @ palm[:3, 2] > 0.03  # in front of the palm
+
+
+def test_whole_body_ik_reaches_random_targets_made_by_squatting_and_bending():
+    r = robots.load("talos_hdh")
+    rng = np.random.default_rng(3)
+    iz = r.model.idx_qs[r.model.getJointId("root_joint")] + 2
+    n, reached = 20, 0
+    for _ in range(n):
+        q = r.random_configuration(rng, r.arm_joints + r.torso_joints)
+        q[iz] -= rng.uniform(0.05, ik.max_squat_depth(r))
+        res = ik.whole_body_ik(r, r.q0, r.frame_pose(q, r.palm_frame))
+        assert r.within_limits(res.q)
+        reached += bool(res.success and res.position_error < 1e-3 and res.rotation_error < 0.01)
+    assert reached / n >= 0.95
