@@ -19,6 +19,20 @@ U^T`` is ever formed, so a frictionless contact (a_t = 0) is a flat ellipsoid al
 ``G A^-1 G^T = H H^T`` with ``H`` the grasp matrix over the contact frames with its columns scaled
 by the semi-axes, and ``f = |L^-1 d|^2`` with ``L`` its Cholesky factor.
 
+Options (``evaluate(cs, "ellipsoid", **options)``; the batch form takes the same):
+
+- ``alpha`` (0.5): normal semi-axis over fmax; ``tangential`` (1/sqrt(2)): c_t;
+- ``fmax`` [N] (None: the contact set's ``fmax``): the ellipsoid centres and scale;
+- ``threshold`` (0.0): delta_f, so that by default the margin is positive iff ``w`` lies strictly
+  inside the wrench ellipsoid (the plugin uses 0.01, a safety margin);
+- ``wrench`` (None = zero): (6,) external wrench on the object, force [N] and torque [N m] about
+  ``center`` (torque rows are scaled by gamma here), e.g. gravity ``(0, 0, -m_obj g, 0, 0, 0)``;
+- ``variant`` ("one"): "two" for the authors' plugin (below); ``min_contacts`` (None: 3) only
+  with variant two.
+
+``extras``: ``f_value`` (f(w); nan when rank deficient) and ``rank6`` for variant one, the best
+``combination`` (1 or 2 per contact) for variant two.
+
 Facts worth knowing (measured in the tests, not assumed):
 
 - The ellipsoid lies inside the exact cone iff ``alpha^2 + c_t^2 <= 1`` (0.75 for the defaults),
