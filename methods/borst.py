@@ -1,0 +1,445 @@
+"""Exact-cone epsilon (L1 and L-inf) by incremental expansion with analytic support functions.
+
+Borst, Fischer & Hirzinger, *A fast and robust grasp planner for arbitrary 3D objects*, ICRA 1999:
+instead of building the whole grasp wrench space W, grow an inner polytope of wrenches that lie in
+W by repeatedly asking for the wrench that reaches furthest in the direction of the current
+weakest facet (the facet nearest the origin), and stop when that facet can no longer be pushed
+out. Here the support queries are answered analytically (``DESIGN.md``): for a unit direction u,
+
+- contact i: ``h_i(u) = max u . w`` over its exact wrench set at unit normal force
+  (:func:`graspbench.wrench.contact_support`), attained at the wrench of
+  :func:`contact_support_wrenches` (point contact: force ``n + mu v_t / |v_t|``);
+- L1 set ``conv(U_i W_i)``: ``h(u) = max_i h_i(u)``, support point that of the best contact;
+- L-inf set ``sum_i conv({0} U W_i)``: ``h(u) = sum_i max(0, h_i(u))``, support point the sum of
+  the support points of the contacts with ``h_i > 0``,
+
+so epsilon is computed for the EXACT quadratic cones, with no discretisation. Option ``edges``
+(int) answers the same queries over the inscribed polyhedral cones instead (then the L-inf
+epsilon is the exact epsilon of the Minkowski-sum hull of ``linf_hull``, without building it).
+
+Bounds. Every support point lies in W, so the inner polytope Q = conv(support points) is inside
+W and its smallest facet distance is a LOWER bound of epsilon (while the origin is inside Q);
+every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. The expansion
+stops when ``upper - lower <= tol * upper`` (option ``tol``) or after ``max_iter`` rounds
+(status ``inaccurate``). The margin is the lower bound, in wrench units (N; torques scaled by
+gamma).
+
+Signed outside. When some query gives ``h(u) <= 0`` the origin is not interior to W; then the
+method computes ``-dist(0, W)`` (which equals ``min_|u|=1 h(u)``, now <= 0) by a
+Gilbert-Johnson-Keerthi style iteration on the same support oracle: the nearest point x of the
+inner polytope gives ``-|x| <= -dist`` (the margin, a lower bound again), the queried ``h(u)`` the
+upper bound. The grasp is force closure iff rank G = 6 and the margin > 0; a rank-deficient
+grasp (flat W) goes straight to the distance iteration, so its margin is <= 0.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import clarabel
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import sparse
+from scipy.spatial import ConvexHull, QhullError
+
+from graspbench.contacts import ContactSet
+from graspbench.exceptions import SolverError
+from graspbench.methods import MethodSpec
+from graspbench.methods._common import check_choice, check_float, check_int
+from graspbench.quality import DEGENERATE, INACCURATE, OPTIMAL, RANK_DEFICIENT, Quality
+from graspbench.wrench import grasp_rank, primitive_wrenches
+
+FloatArray = NDArray[np.float64]
+
+NORMS = ("l1", "linf")
+#: facets expanded per round (their normals are queried together; one qhull update per round)
+BATCH = 2
+_N_RANDOM = 0
+#: qhull options of the fallback rebuild of the inner hull (joggled input never fails on the many
+#: coplanar support points of polyhedral cones; incremental qhull with "Q12" can exit the process)
+QHULL_FALLBACK = "QJ"
+#: distance [wrench units] below which the origin counts as touching the inner polytope
+CONTAINS_TOL = 1e-9
+#: absolute gap [wrench units] at which both phases stop (the nearest-point SOCP's accuracy)
+ABS_TOL = 1e-8
+
+
+def contact_support_wrenches(
+    cs: ContactSet, directions: ArrayLike
+) -> tuple[FloatArray, FloatArray]:
+    """Support values and maximising wrenches of each contact's exact wrench set.
+
+    For ``u = (u_f, u_t)`` and ``v_i = u_f + gamma (u_t x r_i)`` (``r_i = p_i - c``), the force
+    ``f = n + f_t`` (unit normal force) maximising ``u . w_i`` has ``f_t = mu^2 v_t / q`` and,
+    for a soft finger, torsion ``tau = gamma mu_t^2 (u_t . n) / q``, with
+    ``q = sqrt(mu^2 |v_t|^2 + (gamma mu_t u_t . n)^2)``; for a point contact this is
+    ``f = n + mu v_t / |v_t|``. (When q = 0 every admissible force is optimal: f = n.)
+
+    Parameters
+    ----------
+    cs : the contacts.
+    directions : (d, 6) directions (need not be unit).
+
+    Returns
+    -------
+    h : (d, m) support values ``h_i(u)`` (as :func:`graspbench.wrench.contact_support`).
+    w : (d, m, 6) the maximising wrenches ``[f; gamma (r x f + tau n)]``.
+    """
+    u = np.atleast_2d(np.asarray(directions, dtype=float))
+    uf, ut = u[:, :3], u[:, 3:]
+    g = cs.torque_scale
+    r = cs.lever_arms
+    t1, t2, n = cs.frames[:, :, 0], cs.frames[:, :, 1], cs.frames[:, :, 2]
+    v = uf[:, None, :] + g * np.cross(ut[:, None, :], r[None, :, :])
+    vn = np.einsum("dij,ij->di", v, n)
+    # tangential part in frame coordinates, so that the force stays exactly in the tangent
+    # plane even when v_t is rounding noise (v parallel to n: every force is optimal then)
+    a1 = np.einsum("dij,ij->di", v, t1)
+    a2 = np.einsum("dij,ij->di", v, t2)
+    mu = cs.friction[None, :]
+    un = ut @ n.T
+    mut = np.zeros_like(mu) if cs.torsional_friction is None else cs.torsional_friction[None, :]
+    q = np.sqrt(mu**2 * (a1**2 + a2**2) + (g * mut * un) ** 2)
+    safe = np.where(q > 0.0, q, 1.0)
+    c = np.where(q > 0.0, mu**2 / safe, 0.0)
+    ft = (c * a1)[:, :, None] * t1[None, :, :] + (c * a2)[:, :, None] * t2[None, :, :]
+    tau = np.where(q > 0.0, g * mut**2 * un / safe, 0.0)
+    f = n[None, :, :] + ft
+    torque = g * (np.cross(r[None, :, :], f) + tau[:, :, None] * n[None, :, :])
+    h = vn + q
+    return h, np.concatenate([f, torque], axis=2)
+
+
+class SupportOracle:
+    """Support function ``h(u)`` and a support point ``s(u)`` of the L1 or L-inf wrench space.
+
+    Parameters
+    ----------
+    cs : the contacts.
+    norm : ``"l1"`` or ``"linf"``.
+    edges : None for the exact cones, or k for the inscribed polyhedral cones.
+    """
+
+    def __init__(self, cs: ContactSet, norm: str, edges: int | None) -> None:
+        self.cs = cs
+        self.norm = norm
+        self.edges = edges
+        self._prims = None if edges is None else primitive_wrenches(cs, edges)
+        self.queries = 0
+
+    def contact_queries(self, u: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """(d, m) contact support values and (d, m, 6) their support wrenches."""
+        if self._prims is None:
+            return contact_support_wrenches(self.cs, u)
+        hs, ws = [], []
+        for prim in self._prims:
+            vals = u @ prim.T
+            best = np.argmax(vals, axis=1)
+            hs.append(vals[np.arange(len(u)), best])
+            ws.append(prim[best])
+        return np.stack(hs, axis=1), np.stack(ws, axis=1)
+
+    def __call__(self, directions: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """Support values (d,) and support points (d, 6) of the set for (d, 6) directions."""
+        u = np.atleast_2d(np.asarray(directions, dtype=float))
+        self.queries += len(u)
+        h, w = self.contact_queries(u)
+        if self.norm == "l1":
+            best = np.argmax(h, axis=1)
+            idx = np.arange(len(u))
+            return h[idx, best], w[idx, best]
+        active = h > 0.0
+        return np.sum(np.where(active, h, 0.0), axis=1), np.einsum("dm,dmk->dk", active, w)
+
+
+def _initial_directions() -> FloatArray:
+    rng = np.random.default_rng(0)
+    extra = rng.normal(size=(_N_RANDOM, 6))
+    extra /= np.linalg.norm(extra, axis=1, keepdims=True)
+    return np.vstack([np.eye(6), -np.eye(6), extra])
+
+
+_DIRECTIONS = _initial_directions()
+
+
+def _settings() -> Any:
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    settings.tol_gap_abs = 1e-11
+    settings.tol_gap_rel = 1e-10
+    settings.tol_feas = 1e-11
+    settings.presolve_enable = False
+    return settings
+
+
+def nearest_point(points: FloatArray) -> tuple[float, FloatArray, FloatArray]:
+    """Point of ``conv(points)`` nearest the origin, by an SOCP (Clarabel).
+
+    ``min t  s.t.  |x| <= t,  x = points^T lambda,  lambda >= 0,  sum lambda = 1`` (the norm
+    itself, not its square, so that small distances keep their accuracy).
+
+    Parameters
+    ----------
+    points : (N, 6).
+
+    Returns
+    -------
+    dist : |x| [wrench units].
+    x : (6,) the nearest point (recomputed as ``points^T lambda`` from clipped, normalised
+        weights, so it lies in the hull).
+    lam : (N,) its convex weights.
+    """
+    n_pts, dim = points.shape
+    nv = n_pts + dim + 1  # [lambda, x, t]
+    a_eq = np.zeros((dim + 1, nv))
+    a_eq[:dim, :n_pts] = points.T
+    a_eq[:dim, n_pts : n_pts + dim] = -np.eye(dim)
+    a_eq[dim, :n_pts] = 1.0
+    a_pos = np.zeros((n_pts, nv))
+    a_pos[:, :n_pts] = -np.eye(n_pts)
+    a_soc = np.zeros((dim + 1, nv))
+    a_soc[0, -1] = -1.0
+    a_soc[1:, n_pts : n_pts + dim] = -np.eye(dim)
+    a = sparse.csc_matrix(np.vstack([a_eq, a_pos, a_soc]))
+    b = np.concatenate([np.zeros(dim), [1.0], np.zeros(n_pts + dim + 1)])
+    cones = [
+        clarabel.ZeroConeT(dim + 1),
+        clarabel.NonnegativeConeT(n_pts),
+        clarabel.SecondOrderConeT(dim + 1),
+    ]
+    q = np.zeros(nv)
+    q[-1] = 1.0
+    try:
+        solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, a, b, cones, _settings())
+        sol = solver.solve()
+    except Exception as error:  # pragma: no cover - Clarabel raising is unexpected
+        raise SolverError(f"borst: nearest-point SOCP failed: {error}") from error
+    if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
+        raise SolverError(f"borst: nearest-point SOCP ended with status {sol.status}")
+    lam = np.maximum(np.asarray(sol.x[:n_pts], dtype=float), 0.0)
+    lam /= lam.sum()
+    x = points.T @ lam
+    return float(np.linalg.norm(x)), x, lam
+
+
+def _distance_phase(
+    oracle: SupportOracle,
+    points: FloatArray,
+    upper: float,
+    tol: float,
+    max_iter: int,
+    certify_only: bool = False,
+) -> tuple[float, float, int, bool, FloatArray]:
+    """GJK-style bounds on ``-dist(0, W)``.
+
+    Returns (lower, upper, rounds, converged, points): ``lower = -|x|`` with x the nearest point
+    of the inner polytope, ``upper`` the least support value queried; ``points`` the support
+    points kept (those that carry x, and the last one). Stops at a gap of
+    ``tol * |x| + ABS_TOL``, or (``certify_only``) as soon as ``upper < 0`` proves the origin
+    outside.
+    """
+    lower = float("-inf")
+    for it in range(1, max_iter + 1):
+        dist, x, lam = nearest_point(points)
+        lower = -dist
+        if dist <= CONTAINS_TOL:
+            return lower, max(upper, lower), it, True, points
+        h, s = oracle(-x / dist)
+        upper = min(upper, float(h[0]))
+        if upper - lower <= tol * dist + ABS_TOL or (certify_only and upper < 0.0):
+            return lower, upper, it, True, points
+        keep = lam > 1e-12  # GJK: drop the points that do not carry the nearest point
+        points = np.vstack([points[keep], s])
+    return lower, upper, max_iter, False, points
+
+
+class _InnerHull:
+    """The inner polytope's hull: incremental qhull, rebuilt (joggled if need be) on errors."""
+
+    def __init__(self, points: FloatArray) -> None:
+        self.points = np.asarray(points, dtype=float)
+        self.rebuilds = 0
+        self._build()
+
+    def _build(self) -> None:
+        try:
+            self._hull = ConvexHull(self.points, incremental=True)
+            self._incremental = True
+        except QhullError:
+            # may raise QhullError again (a flat point set): the caller handles it
+            self._hull = ConvexHull(self.points, qhull_options=QHULL_FALLBACK)
+            self._incremental = False
+
+    @property
+    def equations(self) -> FloatArray:
+        """(F, 7) facets ``a . x + c <= 0`` with unit outward normals a."""
+        return np.asarray(self._hull.equations)
+
+    def add(self, new: FloatArray) -> None:
+        """Add (k, 6) points beyond the current hull."""
+        self.points = np.vstack([self.points, new])
+        if self._incremental:
+            try:
+                self._hull.add_points(new)
+                return
+            except QhullError:
+                pass
+        self._hull.close()
+        self.rebuilds += 1
+        self._build()
+
+    def close(self) -> None:
+        """Release qhull's memory."""
+        self._hull.close()
+
+
+def _expand(
+    oracle: SupportOracle, pts: FloatArray, upper: float, tol: float, max_iter: int
+) -> dict[str, Any]:
+    """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets."""
+    out: dict[str, Any] = {"converged": False, "rounds": 0}
+    try:
+        hull = _InnerHull(pts)
+    except (QhullError, ValueError) as error:
+        out.update(lower=float("-inf"), upper=upper, points=pts, qhull=str(error).splitlines()[0])
+        return out
+    lower = float("-inf")
+    try:
+        while out["rounds"] < max_iter:
+            eq = hull.equations
+            offsets = -eq[:, -1]
+            order = np.argsort(offsets)[:BATCH]
+            lower = float(offsets[order[0]])
+            if lower > 0.0 and upper - lower <= tol * upper + ABS_TOL:
+                out["converged"] = True
+                break
+            out["rounds"] += 1
+            h, s = oracle(eq[order, :-1])
+            upper = min(upper, float(h.min()))
+            if upper <= 0.0:
+                break  # a direction in which W does not pass the origin: not interior
+            beyond = h > offsets[order] + 1e-12 * max(1.0, upper)
+            if not beyond.any():  # the nearest facets are facets of W: lower == upper
+                out["converged"] = lower > 0.0
+                break
+            hull.add(np.unique(s[beyond], axis=0))
+    except QhullError as error:
+        out["qhull"] = str(error).splitlines()[0]  # keep the bounds reached so far
+    finally:
+        pts = hull.points
+        hull.close()
+    out.update(lower=lower, upper=upper, points=pts, rebuilds=hull.rebuilds)
+    return out
+
+
+def borst_epsilon(
+    cs: ContactSet,
+    norm: str = "l1",
+    edges: int | None = None,
+    tol: float = 1e-3,
+    max_iter: int = 500,
+    full_rank: bool = True,
+) -> dict[str, Any]:
+    """Lower and upper bounds of the signed epsilon of ``cs``'s L1 or L-inf wrench space.
+
+    Parameters
+    ----------
+    cs : the contacts.
+    norm : ``"l1"`` or ``"linf"``.
+    edges : None (exact cones) or the number of edges of the inscribed polyhedral cones.
+    tol : relative gap ``(upper - lower) / |bound|`` at which to stop (plus an absolute
+        ``ABS_TOL``).
+    max_iter : the most rounds per phase (an expansion round queries up to ``BATCH``
+        directions, a distance round one).
+    full_rank : False when rank G < 6 (W is flat: only the distance iteration runs).
+
+    Returns
+    -------
+    dict with ``lower``, ``upper`` (signed epsilon bounds, wrench units), ``inside`` (the
+    origin was certified interior), ``converged``, ``rounds``, ``queries``, ``n_points``.
+    """
+    oracle = SupportOracle(cs, norm, edges)
+    h0, pts = oracle(_DIRECTIONS)
+    upper = float(h0.min())
+    rounds = 0
+    res: dict[str, Any] = {}
+    inside = False
+    if full_rank and upper > 0.0:
+        res = _expand(oracle, pts, upper, tol, max_iter)
+        rounds += res["rounds"]
+        inside = res["lower"] > 0.0
+    if not inside:
+        # Is the origin in W1 at all? A GJK distance iteration on the L1 set decides
+        # (W1 is inside W-inf, and the origin is interior to one iff to the other).
+        o1 = oracle if norm == "l1" else SupportOracle(cs, "l1", edges)
+        h1, p1 = o1(_DIRECTIONS)
+        low1, up1, r1, conv1, p1 = _distance_phase(
+            o1, p1, float(h1.min()), tol, max_iter, certify_only=norm == "linf"
+        )
+        rounds += r1
+        if norm == "linf":
+            oracle.queries += o1.queries
+        touching = -low1 <= CONTAINS_TOL
+        if touching and full_rank:
+            # the origin is (within CONTAINS_TOL) in W1: expand the hull around it
+            start = np.vstack([pts, p1])
+            res = _expand(oracle, start, min(upper, float(res.get("upper", upper))), tol, max_iter)
+            rounds += res["rounds"]
+            inside = res["lower"] > 0.0
+        if not inside:
+            if norm == "l1":
+                res = {"lower": low1, "upper": up1, "converged": conv1 or touching, "points": p1}
+            else:  # 0 is in W-inf, so epsilon_inf = 0 when the origin is not interior
+                res = {"lower": 0.0, "upper": 0.0, "converged": conv1 or touching, "points": p1}
+    return {
+        "lower": float(res["lower"]),
+        "upper": float(res["upper"]),
+        "inside": inside,
+        "converged": bool(res["converged"]),
+        "rounds": rounds,
+        "queries": oracle.queries,
+        "n_points": len(res["points"]),
+        "hull_rebuilds": int(res.get("rebuilds", 0)),
+        **({"qhull": res["qhull"]} if "qhull" in res else {}),
+    }
+
+
+def run(
+    cs: ContactSet,
+    *,
+    norm: str = "l1",
+    tol: float = 1e-3,
+    max_iter: int = 500,
+    edges: int | None = None,
+) -> Quality:
+    """Epsilon of ``cs`` by Borst et al.'s expansion; see the module docstring."""
+    rank = grasp_rank(cs)
+    res = borst_epsilon(cs, norm, edges, tol, max_iter, full_rank=rank == 6)
+    extras = {"rank": rank, **res}
+    if rank < 6:
+        return Quality(False, min(res["lower"], 0.0), status=RANK_DEFICIENT, extras=extras)
+    status = OPTIMAL if res["converged"] else INACCURATE
+    margin = float(res["lower"])
+    if not res["inside"] and margin > 0.0:  # pragma: no cover - the distance bound is <= 0
+        status, margin = DEGENERATE, 0.0
+    return Quality(margin > 0.0, margin, status=status, extras=extras)
+
+
+def _check(options: dict[str, Any]) -> None:
+    check_choice(options, "norm", NORMS)
+    check_float(options, "tol", minimum=0.0, strict=True)
+    check_int(options, "max_iter", 1)
+    if options["edges"] is not None:
+        check_int(options, "edges", 3)
+
+
+SPEC = MethodSpec(
+    name="borst",
+    family="exact",
+    cones="quadratic",
+    margin="lower bound of signed epsilon (L1 or L-inf) of the exact-cone wrench space",
+    reference="Borst, Fischer & Hirzinger 1999 (ICRA), with analytic support functions",
+    run=run,
+    options={"norm": "l1", "tol": 1e-3, "max_iter": 500, "edges": None},
+    check_options=_check,
+)
