@@ -160,8 +160,9 @@ def _batch_values(
 
 
 def _exact_rank6(g_unit: FloatArray) -> bool:
+    """Rank 6 as :func:`graspbench.wrench.matrix_rank` decides it (fewer than 6 columns: no)."""
     s = np.linalg.svd(g_unit, compute_uv=False)
-    return bool(s[0] > 0 and s[-1] > RANK_TOL * s[0])
+    return bool(s.size >= 6 and s[0] > 0 and s[5] > RANK_TOL * s[0])
 
 
 def _svd_value(h: FloatArray, d: FloatArray) -> float:

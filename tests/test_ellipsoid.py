@@ -136,6 +136,17 @@ def test_antipodal_pair_is_rank_deficient():
         assert q.margin == 0.0
 
 
+@pytest.mark.parametrize("soft", [False, True])
+def test_one_contact_is_rank_deficient(soft):
+    kw = {"model": "soft", "torsional_friction": 0.01} if soft else {}
+    cs = gb.ContactSet([[0.0, 0.0, 0.05]], [[0.0, 0.0, -1.0]], 0.5, **kw)
+    q = gb.evaluate(cs, "ellipsoid")
+    assert (q.force_closure, q.status, q.margin) == (False, "rank_deficient", 0.0)
+    bq = gb.evaluate_batch(gb.ContactBatch([cs, cs]), "ellipsoid")
+    assert bq.status == ("rank_deficient", "rank_deficient")
+    assert not bq.force_closure.any()
+
+
 def test_rank_deficient_grasps_never_pass():
     """Contacts on one line (rank <= 5) with large friction: never FC, single or batch."""
     rng = np.random.default_rng(3)
