@@ -147,3 +147,25 @@ def test_collision_geometries_follow_the_links():
     geoms = {g.link: g for g in r.collision_geometries(q)}
     np.testing.assert_allclose(geoms["index_distal"].pose, r.frame_pose(q, "index_distal"))
     assert geoms["index_distal"].obj.world_mesh().bounds.shape == (2, 3)
+
+
+def test_a_link_wholly_inside_an_object_is_in_collision():
+    # fcl measures mesh-mesh distance between surfaces: containment must still read negative
+    inner = col.from_mesh(trimesh.creation.icosphere(2, 0.01), _pose((0.01, 0.0, 0.0)))
+    outer = col.from_mesh(trimesh.creation.box([0.1, 0.1, 0.1]))
+    for a, b in ((inner, outer), (outer, inner)):
+        res = col.distance(a, b)
+        assert res.in_collision
+        # deepest vertex of the sphere inside the box: 0.05 - 0.01 - (0.01 - 0.01 / sqrt 3)
+        assert -0.06 <= res.distance <= -0.03
+    vase = objects.load("vase")
+    res = col.distance(inner, col.from_object(vase))  # non-convex object: trimesh fallback
+    assert res.distance < -0.02
+
+
+def test_convex_penetration_depth_is_exact_for_a_vertex():
+    block = col.from_mesh(trimesh.creation.box([0.1, 0.1, 0.1]))
+    tip = col.from_mesh(trimesh.creation.box([0.02, 0.02, 0.02]), _pose((0.0, 0.0, 0.057)))
+    res = col.distance(tip, block)
+    assert res.distance == pytest.approx(-(0.05 - 0.047), abs=1e-9)
+    np.testing.assert_allclose(res.normal_b, [0, 0, 1], atol=1e-9)

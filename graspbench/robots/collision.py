@@ -14,9 +14,12 @@ the nearest points and the OUTWARD surface normal of the second object at its ne
   box, cylinder), it is the analytic normal at ``point_b`` (fcl's GJK places nearest points
   of curved primitives to ~1e-5 m, so such normals are good to ~1e-3 rad).
 - Separated: ``distance > 0``. Touching or penetrating: ``distance = -depth <= 0``; for two
-  primitives the depth is fcl's exact signed distance; with a mesh it is the deepest vertex of
-  one body inside the other (``trimesh.proximity.signed_distance``), an approximation at the
-  resolution of the meshes (fcl alone reads 0 for penetrating meshes).
+  primitives the depth is fcl's exact signed distance; with a mesh it is the depth of the
+  deepest vertex of one body inside the other (fcl alone reads 0 for penetrating meshes): a
+  convex body (every finger link, boxes, cans) uses its face planes (exact, well under 1 ms),
+  a non-convex one ``trimesh.proximity.signed_distance`` (tens of ms; use :func:`collide` for
+  a yes/no answer in 5 us). A body wholly inside another (which fcl, measuring between
+  surfaces, reads as apart) is detected and reported as penetrating.
 
 Frames: every point and normal is in the world frame [m].
 
@@ -102,6 +105,11 @@ class CollisionObject:
         self.faces = np.array(self.mesh.faces, dtype=np.int64)
         self.vertices = np.array(self.mesh.vertices, dtype=float)
         self._plane_tol = 1e-7 + 1e-6 * float(np.ptp(self.vertices, axis=0).max())
+        self._face_offsets = np.einsum(
+            "ij,ij->i", self.face_normals, self.vertices[self.faces[:, 0]]
+        )
+        #: convex surface: penetration depths use its face planes (exact and fast)
+        self.convex = bool(self.mesh.is_convex)
         if self.kind == "mesh":
             self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
             self._fcl = self._fcl_mesh
@@ -301,10 +309,34 @@ def distance(a: CollisionObject, b: CollisionObject) -> DistanceResult:
             normal = _primitive_normal(b, pb, pa)
         if normal is None:  # pragma: no cover - distance > 0 with equal points
             normal = _face_normal_world(b, max(tri, 0))
+        if not primitive_pair and _contained(a, b, pa, pb, normal, int(res.b1)):
+            return _mesh_penetration(a, b)
         return DistanceResult(d, pa, pb, normal, tri if b.kind == "mesh" else -1)
     if primitive_pair:
         return _primitive_penetration(a, b, d, pa, pb)
     return _mesh_penetration(a, b)
+
+
+def _contained(
+    a: CollisionObject, b: CollisionObject, pa: FloatArray, pb: FloatArray, normal_b, tri_a: int
+) -> bool:
+    """True if one body lies inside the other although their surfaces are apart.
+
+    fcl measures mesh-mesh distance between surfaces, so a link wholly inside an object reads
+    as separated. Then ``a``'s nearest point lies behind ``b``'s nearest face (or the reverse).
+    """
+    gap = pa - pb
+    if float(normal_b @ gap) < 0.0:
+        return True
+    back = _unit(pb - pa)
+    if back is None:  # pragma: no cover
+        return False
+    normal_a: FloatArray | None = None
+    if a.kind == "mesh" and tri_a >= 0:
+        normal_a = _face_normal_world(a, _best_face(a, tri_a, pa, back))
+    else:
+        normal_a = _primitive_normal(a, pa, pb)
+    return normal_a is not None and float(normal_a @ back) < 0.0
 
 
 def _primitive_normal(b: CollisionObject, pb: FloatArray, pa: FloatArray) -> FloatArray | None:
@@ -352,30 +384,45 @@ def _primitive_penetration(
     return DistanceResult(min(d, 0.0), pa, pb, gap if gap is not None else np.zeros(3), -1)
 
 
+def _deepest_inside(points: FloatArray, body: CollisionObject) -> tuple[float, int, FloatArray]:
+    """Deepest of world ``points`` inside ``body``: (depth [m], point index, outward normal).
+
+    A convex body (every finger link, boxes, cans) uses its face planes: exact and fast. Other
+    bodies use ``trimesh.proximity.signed_distance`` on the points inside their bounding box
+    (milliseconds). Depth <= 0 means no point is inside.
+    """
+    rot, t = body.pose[:3, :3], body.pose[:3, 3]
+    local = (points - t) @ rot
+    if body.convex:
+        signed = local @ body.face_normals.T - body._face_offsets  # (n, faces): > 0 outside
+        worst = signed.max(axis=1)
+        k = int(np.argmin(worst))
+        return float(-worst[k]), k, rot @ body.face_normals[int(np.argmax(signed[k]))]
+    lo, hi = body.vertices.min(axis=0), body.vertices.max(axis=0)
+    near = np.flatnonzero(np.all((local >= lo) & (local <= hi), axis=1))
+    if len(near) == 0:
+        return 0.0, -1, np.zeros(3)
+    sd = trimesh.proximity.signed_distance(body.mesh, local[near])  # > 0 inside
+    j = int(np.argmax(sd))
+    if sd[j] <= 0:
+        return float(sd[j]), -1, np.zeros(3)
+    _, _, tri = trimesh.proximity.closest_point(body.mesh, local[near[j] : near[j] + 1])
+    return float(sd[j]), int(near[j]), rot @ body.face_normals[int(tri[0])]
+
+
 def _mesh_penetration(a: CollisionObject, b: CollisionObject) -> DistanceResult:
     """Depth of the deepest vertex of one body inside the other (both meshes)."""
-    wa, wb = a.world_mesh(), b.world_mesh()
     best: tuple[float, Any, Any, Any, int] = (0.0, None, None, None, -1)  # depth, pa, pb, nb, tri
-    if wb.is_watertight:
-        sd = trimesh.proximity.signed_distance(wb, wa.vertices)  # > 0 inside b
-        k = int(np.argmax(sd))
-        if sd[k] > best[0]:
-            closest, _, tri = trimesh.proximity.closest_point(wb, wa.vertices[k : k + 1])
-            best = (float(sd[k]), wa.vertices[k], closest[0], wb.face_normals[tri[0]], int(tri[0]))
-    if wa.is_watertight:
-        sd = trimesh.proximity.signed_distance(wa, wb.vertices)  # b's vertices inside a
-        k = int(np.argmax(sd))
-        if sd[k] > best[0]:
-            closest, _, _ = trimesh.proximity.closest_point(wa, wb.vertices[k : k + 1])
-            _, _, tri_b = trimesh.proximity.closest_point(wb, wb.vertices[k : k + 1])
-            out_of_a = _unit(wb.vertices[k] - closest[0])
-            best = (
-                float(sd[k]),
-                closest[0],
-                wb.vertices[k],
-                out_of_a if out_of_a is not None else wb.face_normals[tri_b[0]],
-                int(tri_b[0]),
-            )
+    va = a.vertices @ a.pose[:3, :3].T + a.pose[:3, 3]
+    vb = b.vertices @ b.pose[:3, :3].T + b.pose[:3, 3]
+    depth, k, nb = _deepest_inside(va, b)  # a's vertices inside b
+    if depth > best[0]:
+        tri = int(np.argmax(b.face_normals @ (b.pose[:3, :3].T @ nb)))
+        best = (depth, va[k], va[k] + depth * nb, nb, tri)
+    depth, k, na = _deepest_inside(vb, a)  # b's vertices inside a
+    if depth > best[0]:
+        tri = int(np.argmax(b.face_normals @ (b.pose[:3, :3].T @ -na)))
+        best = (depth, vb[k] + depth * na, vb[k], -na, tri)
     depth, pa, pb, nb, tri = best
     if pa is None:  # touching within tolerance, no vertex inside: report contact at 0
         req = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
