@@ -24,7 +24,8 @@ Rank G < 6 never passes (status ``rank_deficient``, no qhull call). A point set 
 full-dimensional although G has rank 6 (fewer than 7 points, all on one affine hyperplane) is
 ``degenerate``: not force closure, margin ``-dist``. qhull is never reached with a flat set, and a
 flat set that qhull detects itself gives the same verdict; any other qhull error is re-raised as
-:class:`graspbench.SolverError`.
+:class:`graspbench.SolverError`. If the distance solve fails on a grasp already known not to be
+force closure, the verdict stands with margin 0 and status ``solver_failed``.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from graspbench.contacts import ContactSet
+from graspbench.exceptions import SolverError
 from graspbench.methods import MethodSpec
 from graspbench.methods._hull import (
     affine_rank,
@@ -46,11 +48,16 @@ from graspbench.methods._hull import (
     primitive_points,
     wrench_rank,
 )
-from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, Quality
+from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, SOLVER_FAILED, Quality
 
 
 def _outside(points: np.ndarray, status: str, extras: dict[str, Any]) -> Quality:
-    dist, _ = distance_to_hull(points)
+    """Not force closure (already decided): the margin is minus the distance to the hull."""
+    try:
+        dist, _ = distance_to_hull(points)
+    except SolverError as error:  # the verdict stands; only the margin's size is unknown
+        extras["solver_status"] = str(error)
+        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
     extras.update(distance=dist, distance_from="socp")
     return Quality(False, -dist, status=status, extras=extras)
 

@@ -248,6 +248,21 @@ def test_flat_qhull_error_is_a_degenerate_verdict(
     assert q.margin <= 0.0
 
 
+def test_failed_distance_solve_keeps_the_verdict(monkeypatch: pytest.MonkeyPatch) -> None:
+    import graspbench.methods.l1_hull as l1
+
+    def fail(points: object) -> None:
+        raise gb.SolverError("distance to the hull of 24 points: Clarabel MaxIterations")
+
+    monkeypatch.setattr(l1, "distance_to_hull", fail)
+    # every finger pushes towards -x: the origin is outside the hull
+    outside = gb.ContactSet(P3, [[-1.0, 0.0, 0.0], [-1.0, 0.3, 0.0], [-1.0, -0.2, 0.1]])
+    q = gb.evaluate(outside, method="l1_hull")
+    assert (q.force_closure, q.margin, q.status) == (False, 0.0, "solver_failed")
+    assert "MaxIterations" in q.extras["solver_status"]
+    assert gb.evaluate(_fc_grasp(), method="l1_hull").force_closure  # inside: no distance
+
+
 # ---------------------------------------------------------------- odd contact sets
 def _odd_sets() -> dict[str, gb.ContactSet]:
     th = 2 * np.pi * np.arange(3) / 3
