@@ -191,7 +191,7 @@ def test_bad_max_points() -> None:
 
 def test_evaluate_rejects_non_contact_sets() -> None:
     with pytest.raises(gb.ContactSetError, match="expected a graspbench.ContactSet, got list"):
-        gb.evaluate(P3, method="l1_hull")  # type: ignore[arg-type]
+        gb.evaluate(P3, method="l1_hull")
 
 
 def test_linf_hull_too_large_names_count_and_option() -> None:
