@@ -53,10 +53,10 @@ FloatArray = NDArray[np.float64]
 
 NORMS = ("l1", "linf")
 #: facets expanded per round (their normals are queried together; one qhull update per round)
-BATCH = 2
+BATCH = 8
 _N_RANDOM = 0
-#: qhull options of the fallback rebuild of the inner hull (joggled input never fails on the many
-#: coplanar support points of polyhedral cones; incremental qhull with "Q12" can exit the process)
+#: qhull options of the fallback rebuild of the inner hull (joggled input does not fail on the
+#: many coplanar support points of polyhedral cones)
 QHULL_FALLBACK = "QJ"
 #: distance [wrench units] below which the origin counts as touching the inner polytope
 CONTAINS_TOL = 1e-9
@@ -254,7 +254,12 @@ def _distance_phase(
 
 
 class _InnerHull:
-    """The inner polytope's hull: incremental qhull, rebuilt (joggled if need be) on errors."""
+    """The inner polytope's hull, rebuilt by qhull from all points after each round.
+
+    scipy's incremental mode (``add_points``) is not used: on some point sequences qhull hits a
+    topology error there that terminates the whole process instead of raising. A rebuild raises
+    :class:`scipy.spatial.QhullError` at worst; it is then retried with joggled input ("QJ").
+    """
 
     def __init__(self, points: FloatArray) -> None:
         self.points = np.asarray(points, dtype=float)
@@ -263,34 +268,20 @@ class _InnerHull:
 
     def _build(self) -> None:
         try:
-            self._hull = ConvexHull(self.points, incremental=True)
-            self._incremental = True
+            hull = ConvexHull(self.points)
         except QhullError:
-            # may raise QhullError again (a flat point set): the caller handles it
-            self._hull = ConvexHull(self.points, qhull_options=QHULL_FALLBACK)
-            self._incremental = False
-
-    @property
-    def equations(self) -> FloatArray:
-        """(F, 7) facets ``a . x + c <= 0`` with unit outward normals a."""
-        return np.asarray(self._hull.equations)
+            self.rebuilds += 1
+            hull = ConvexHull(self.points, qhull_options=QHULL_FALLBACK)  # may raise: caller
+        self.equations = np.asarray(hull.equations)
+        hull.close()
 
     def add(self, new: FloatArray) -> None:
         """Add (k, 6) points beyond the current hull."""
         self.points = np.vstack([self.points, new])
-        if self._incremental:
-            try:
-                self._hull.add_points(new)
-                return
-            except QhullError:
-                pass
-        self._hull.close()
-        self.rebuilds += 1
         self._build()
 
     def close(self) -> None:
-        """Release qhull's memory."""
-        self._hull.close()
+        """Nothing to release (each qhull is closed after its facets are read)."""
 
 
 def _expand(
