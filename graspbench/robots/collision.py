@@ -108,6 +108,9 @@ class CollisionObject:
         self._face_offsets = np.einsum(
             "ij,ij->i", self.face_normals, self.vertices[self.faces[:, 0]]
         )
+        lo, hi = self.vertices.min(axis=0), self.vertices.max(axis=0)
+        self._corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                                  for z in (lo[2], hi[2])])  # fmt: skip
         #: convex surface: penetration depths use its face planes (exact and fast)
         self.convex = bool(self.mesh.is_convex)
         if self.kind == "mesh":
@@ -149,6 +152,11 @@ class CollisionObject:
             out = np.unique(vf[vf >= 0]).astype(np.int64)
             self._neighbours[tri] = out
         return out
+
+    def world_bounds(self) -> FloatArray:
+        """World axis-aligned bounds of the object, shape (2, 3) [m] (from its local box)."""
+        w = self._corners @ self.pose[:3, :3].T + self.pose[:3, 3]
+        return np.array([w.min(axis=0), w.max(axis=0)])
 
     def world_mesh(self) -> trimesh.Trimesh:
         """The surface mesh moved to the world frame."""
@@ -328,6 +336,9 @@ def _contained(
     gap = pa - pb
     if float(normal_b @ gap) < 0.0:
         return True
+    ba, bb = a.world_bounds(), b.world_bounds()
+    if np.any(bb[0] < ba[0]) or np.any(bb[1] > ba[1]):
+        return False  # b does not fit inside a's box
     back = _unit(pb - pa)
     if back is None:  # pragma: no cover
         return False
