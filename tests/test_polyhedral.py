@@ -243,3 +243,30 @@ def test_facet_distance_shortcut_matches_the_socp_distance() -> None:
             used += 1
             assert shortcut == pytest.approx(exact, abs=1e-8)
     assert used >= 5  # the shortcut is exercised
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_hull_facets_are_support_planes_of_the_wrench_spaces(seed: int) -> None:
+    """Every qhull facet ``a.x + b = 0`` must touch the set: its support value h(a) = -b.
+
+    L1: h(u) = max_j u.w_j; L-inf: h(u) = sum_i max(0, max_{j in i} u.w_ij), both computed here
+    from the primitive wrenches alone (not from the Minkowski points that linf_hull builds).
+    """
+    from graspbench.methods._hull import convex_hull
+    from graspbench.methods.linf_hull import minkowski_points
+    from graspbench.wrench import primitive_wrenches
+
+    cs = random_grasp(seed, 3, 0.7)
+    per = primitive_wrenches(cs, 4)
+    stacked = np.vstack(per)
+    for points, support in (
+        (stacked, lambda u: np.max(u @ stacked.T, axis=1)),
+        (
+            minkowski_points(per),
+            lambda u: sum(np.maximum(0.0, np.max(u @ w.T, axis=1)) for w in per),
+        ),
+    ):
+        hull = convex_hull(points)
+        assert hull is not None
+        normals, offsets = hull.equations[:, :-1], hull.equations[:, -1]
+        np.testing.assert_allclose(support(normals), -offsets, atol=1e-9)
