@@ -174,3 +174,15 @@ def test_committed_hdh_urdf_matches_its_generator():
     assert hdh_urdf.ASSET_DIR.joinpath("hdh.urdf").read_text() == text
     for name in meshes:
         assert hdh_urdf.ASSET_DIR.joinpath("meshes", name).is_file()
+
+
+def test_floating_q_places_the_palm_exactly():
+    r = robots.load("floating_hdh")
+    rng = np.random.default_rng(9)
+    for _ in range(5):
+        rot = pin.rpy.rpyToMatrix(*rng.uniform(-3, 3, 3))
+        pose = np.eye(4)
+        pose[:3, :3], pose[:3, 3] = rot, rng.uniform(-1, 1, 3)
+        np.testing.assert_allclose(r.frame_pose(r.floating_q(pose), "palm"), pose, atol=1e-12)
+    with pytest.raises(gb.ModelError, match="not floating"):
+        robots.load("hdh").floating_q(np.eye(4))

@@ -300,6 +300,25 @@ class Robot:
         """``q (+) v`` on the configuration manifold (free-flyer quaternions handled)."""
         return np.array(pin.integrate(self.model, self.check_q(q), np.asarray(v, dtype=float)))
 
+    def floating_q(self, palm_pose: Any, q: Any = None) -> FloatArray:
+        """For ``floating_hdh``: ``q`` (default ``q0``) with the palm placed at ``palm_pose``.
+
+        The six coordinates are x, y, z [m] and roll, pitch, yaw [rad] with the palm rotation
+        ``Rx(roll) Ry(pitch) Rz(yaw)``; exact, no IK.
+        """
+        if not self.floating:
+            raise ModelError(f"robot {self.name!r} is not floating; use ik.arm_ik")
+        from scipy.spatial.transform import Rotation
+
+        from graspbench.robots.collision import check_pose
+
+        pose = check_pose(palm_pose)
+        out = self.check_q(self.q0 if q is None else q).copy()
+        idx = self.q_indices(self.arm_joints)
+        out[idx[:3]] = pose[:3, 3]
+        out[idx[3:]] = Rotation.from_matrix(pose[:3, :3]).as_euler("XYZ")
+        return out
+
     def finger_of(self, link_or_joint: str) -> str:
         """Finger owning a link, tip frame or joint; :class:`ModelError` if none."""
         for finger, joints in self.fingers.items():
