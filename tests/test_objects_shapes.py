@@ -115,3 +115,15 @@ def test_table_and_fridge_geometry():
     assert len(fr.scene().geometry) == 5
     with pytest.raises(gb.ModelError, match="shelf_height"):
         objects.fridge(shelf_height=-1)
+
+
+def test_surface_points_have_outward_normals():
+    can = objects.load("can_350ml")
+    pts, normals = can.surface_points(200, seed=1)
+    assert pts.shape == normals.shape == (200, 3)
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0)
+    side = np.abs(normals[:, 2]) < 0.5
+    radial = pts[side, :2] / np.linalg.norm(pts[side, :2], axis=1, keepdims=True)
+    assert np.all(np.einsum("ij,ij->i", radial, normals[side, :2]) > 0.99)  # out of the can
+    top = normals[:, 2] > 0.5
+    assert np.allclose(pts[top, 2], can.dims["height"] / 2)
