@@ -108,7 +108,7 @@ def test_match_rejects_boundary_cases_strictly():
     s = load_styles("hdh", ["fingertip4-mid"])[0]
     exact = OCP(np.zeros(3), np.eye(3), sort_desc(s.grc_max.edges))
     assert match(s, exact, 0.1) is None  # b_max = 0 is not > 0
-    ok = OCP(np.zeros(3), np.eye(3), s.grc_des.edges)
+    ok = OCP(np.zeros(3), np.eye(3), s.grc_des.edges + 0.002)
     assert match(s, ok, 0.1) is not None
     assert match(s, ok, s.mass_max) is None
 

@@ -293,7 +293,7 @@ def _place_finger(
                 continue
             qf = robot.apply_couplings(np.asarray(r.q))
         # close the contacts in order (proximal first); a later contact's link yields
-        found = []
+        found: list[tuple[StyleContact, Any]] = []
         for n, c in enumerate(mine):
             later = mine[n + 1] if n + 1 < len(mine) else None
             alternates = []

@@ -181,6 +181,7 @@ def palm_candidates(
     # solved from q_init, the others from its solution; a group whose first IK misses by more
     # than `group_miss` [m] is skipped
     groups: dict[tuple[int, int, int], ReachResult | None] = {}
+    effort = 0 if level == "arm" else 1  # the whole body has more joints to start from
     found = []
     solved = 0
     for cand in nominal:
@@ -194,12 +195,12 @@ def palm_candidates(
             head = groups[key]
             if head is None:
                 continue
-            r = reach(robot, level, head.q, cand.palm_pose, restarts=0, max_iterations=30)
+            r = reach(robot, level, head.q, cand.palm_pose, restarts=0, max_iterations=60)
         else:
             if solved >= screen:
                 continue
             solved += 1
-            r = reach(robot, level, q_init, cand.palm_pose, restarts=0, max_iterations=40)
+            r = reach(robot, level, q_init, cand.palm_pose, restarts=effort, max_iterations=60)
             groups[key] = r if (r.success or r.position_error < group_miss) else None
         if not r.success:
             continue

@@ -68,7 +68,7 @@ DEFAULTS: dict[str, Any] = {
         "finger_samples": 2,  # m of Algorithm 1: dp_i samples per finger
         # dp_p: half-widths [m] of its uniform box along the GRC's x (opposition), y (spread)
         # and z (approach)
-        "palm_offset": [0.006, 0.015, 0.003],
+        "palm_offset": [0.006, 0.006, 0.003],
         "finger_offset": 0.004,  # dp_i: half-width [m]
         "open": 0.35,  # the assigned joint starts this far open [rad]
         "step": 0.05,  # closing step [rad] (then bisection)

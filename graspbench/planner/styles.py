@@ -269,7 +269,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         pa, pb = palm_point(qq, a)[[0, 2]], palm_point(qq, b)[[0, 2]]
         ab = pb - pa
         c2 = c[[0, 2]]
-        t = np.clip((c2 - pa) @ ab / max(ab @ ab, 1e-12), 0.0, 1.0)
+        t = np.clip(float((c2 - pa) @ ab) / max(float(ab @ ab), 1e-12), 0.0, 1.0)
         return float(np.linalg.norm(pa + t * ab - c2))
 
     contacts: list[StyleContact] = []
@@ -297,6 +297,11 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         ) -> Any:
             qq = base.copy()
             qq[idx] = x
+            # no segment of the finger inside the cylinder but the touching ones
+            keep_out = [
+                max(0.0, radius + r + 0.002 - seg(qq, links[k], links[k + 1], center))
+                for k in range(len(links) - 2)
+            ]
             if wrap:
                 d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
                 # no other segment of the finger inside the cylinder
@@ -307,7 +312,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
                 ]
                 return np.r_[d, 3.0 * np.array(inside), 0.003 * x]
             # fingertips, and the envelope's thumb: the tip on the far side of the cylinder
-            return np.r_[palm_point(qq, links[-1]) - target, 0.01 * x]
+            return np.r_[palm_point(qq, links[-1]) - target, 3.0 * np.array(keep_out), 0.01 * x]
 
         x0 = np.clip(np.full(len(idx), 0.5), lo[idx], hi[idx])
         sol = least_squares(res, x0, bounds=(lo[idx], hi[idx]))
@@ -316,9 +321,20 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         # contact links and their assigned joints; the sign closes the link onto the object
         if envelope and finger != "thumb":
             pairs_links = [(links[0], joints[1]), (links[-2], joints[2])]
+        elif finger == "thumb":
+            # the thumb's joint that moves its tip fastest towards the cylinder's axis
+            def rate(j: str, qq: FloatArray = q, links: list[str] = links) -> float:
+                dq = qq.copy()
+                dq[robot.q_index(j)] += 1e-3
+                here = palm_point(qq, links[-1])[[0, 2]] - np.array([cx, cz])
+                there = palm_point(robot.apply_couplings(dq), links[-1])[[0, 2]] - np.array(
+                    [cx, cz]
+                )
+                return abs(float(np.linalg.norm(there) - np.linalg.norm(here)))
+
+            pairs_links = [(robot.links[finger][-1], max(joints, key=rate))]
         else:
-            flex = joints[2] if finger == "thumb" else joints[1]
-            pairs_links = [(robot.links[finger][-1], flex)]
+            pairs_links = [(robot.links[finger][-1], joints[1])]
         for link, joint in pairs_links:
             contacts.append(StyleContact(finger, link, joint, 0.0))
 
@@ -327,7 +343,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
     def point(qq: FloatArray, c: StyleContact) -> FloatArray:
         chain = robot.links[c.finger] + [robot.tips[c.finger]]
         k = chain.index(c.link)
-        if not envelope:
+        if not envelope or c.finger == "thumb":
             return palm_point(qq, chain[-1])
         return 0.5 * (palm_point(qq, chain[k]) + palm_point(qq, chain[k + 1]))
 
@@ -338,17 +354,21 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         d = [np.linalg.norm((point(qq, c) - axis_point)[[0, 2]]) for c in contacts]
         return float(2 * (np.mean(d) - r))
 
-    # closing direction: the sign of the joint motion that moves the link towards the axis
+    # closing direction: the sign of the joint motion that brings the link nearer the axis
+    def axis_distance(qq: FloatArray, c: StyleContact) -> float:
+        chain = robot.links[c.finger] + [robot.tips[c.finger]]
+        k = chain.index(c.link)
+        if envelope and c.finger != "thumb":  # the link's segment
+            return seg(qq, chain[k], chain[k + 1], axis_point)
+        return float(np.linalg.norm((palm_point(qq, chain[-1]) - axis_point)[[0, 2]]))
+
     signed = []
     for c in contacts:
         i = robot.q_index(c.joint)
-        here = point(q, c)
         dq = q.copy()
         dq[i] += 1e-3
-        there = point(robot.apply_couplings(dq), c)
-        to_axis = axis_point - here
-        to_axis[1] = 0.0
-        sign = 1.0 if (there - here) @ to_axis > 0 else -1.0
+        nearer = axis_distance(robot.apply_couplings(dq), c) < axis_distance(q, c)
+        sign = 1.0 if nearer else -1.0
         signed.append(StyleContact(c.finger, c.link, c.joint, sign))
     lo, hi = robot.joint_limits
 

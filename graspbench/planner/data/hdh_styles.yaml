@@ -12,7 +12,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
+      joint: thumb_ip
       direction: -1.0
     - finger: index
       link: index_distal
@@ -23,11 +23,11 @@ styles:
       joint: middle_mcp
       direction: 1.0
     posture:
-      thumb_rot: -0.08751
+      thumb_rot: 0.17934
       thumb_abd: 0.8
-      thumb_mcp: 0.53276
-      thumb_ip: 0.53525
-      thumb_dip: 0.53525
+      thumb_mcp: 0.18218
+      thumb_ip: 1.03044
+      thumb_dip: 1.03044
       index_abd: 0.0
       index_mcp: 0.26738
       index_pip: 1.02806
@@ -47,7 +47,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.08356
+        - 0.07545
         - 0.3
         - 0.3
       min:
@@ -86,8 +86,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_mcp
@@ -97,11 +97,11 @@ styles:
       joint: middle_mcp
       direction: 1.0
     posture:
-      thumb_rot: -0.08135
-      thumb_abd: 0.8
-      thumb_mcp: 0.55445
-      thumb_ip: 0.44845
-      thumb_dip: 0.44845
+      thumb_rot: 1.18392
+      thumb_abd: -0.03985
+      thumb_mcp: -0.2
+      thumb_ip: 1.12848
+      thumb_dip: 1.12848
       index_abd: 0.0
       index_mcp: 0.21182
       index_pip: 0.73442
@@ -121,7 +121,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.10022
+        - 0.10142
         - 0.3
         - 0.3
       min:
@@ -160,8 +160,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_mcp
@@ -171,19 +171,19 @@ styles:
       joint: middle_mcp
       direction: 1.0
     posture:
-      thumb_rot: -0.07149
-      thumb_abd: 0.8
-      thumb_mcp: 0.58617
-      thumb_ip: 0.35125
-      thumb_dip: 0.35125
-      index_abd: -0.0
-      index_mcp: 0.45485
-      index_pip: 0.18406
-      index_dip: 0.18406
+      thumb_rot: 1.17615
+      thumb_abd: 0.00644
+      thumb_mcp: -0.2
+      thumb_ip: 1.07455
+      thumb_dip: 1.07455
+      index_abd: 0.0
+      index_mcp: 0.04504
+      index_pip: 0.5606
+      index_dip: 0.5606
       middle_abd: 0.0
-      middle_mcp: 0.20972
-      middle_pip: 0.53638
-      middle_dip: 0.53638
+      middle_mcp: 0.04729
+      middle_pip: 0.65571
+      middle_dip: 0.65571
       third_abd: 0.0
       third_mcp: 0.0
       third_pip: 0.0
@@ -195,7 +195,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11931
+        - 0.11341
         - 0.3
         - 0.3
       min:
@@ -204,7 +204,7 @@ styles:
         - -0.016
         - 0.045
         edges:
-        - 0.03781
+        - 0.04136
         - 0.052
         - 0.01
       des:
@@ -235,7 +235,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
+      joint: thumb_ip
       direction: -1.0
     - finger: index
       link: index_distal
@@ -250,11 +250,11 @@ styles:
       joint: third_mcp
       direction: 1.0
     posture:
-      thumb_rot: -0.08751
+      thumb_rot: 0.17934
       thumb_abd: 0.8
-      thumb_mcp: 0.53276
-      thumb_ip: 0.53525
-      thumb_dip: 0.53525
+      thumb_mcp: 0.18218
+      thumb_ip: 1.03044
+      thumb_dip: 1.03044
       index_abd: 0.0
       index_mcp: 0.26738
       index_pip: 1.02806
@@ -274,7 +274,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.08347
+        - 0.07536
         - 0.3
         - 0.3
       min:
@@ -314,8 +314,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_mcp
@@ -329,11 +329,11 @@ styles:
       joint: third_mcp
       direction: 1.0
     posture:
-      thumb_rot: -0.08135
-      thumb_abd: 0.8
-      thumb_mcp: 0.55445
-      thumb_ip: 0.44845
-      thumb_dip: 0.44845
+      thumb_rot: 1.18392
+      thumb_abd: -0.03985
+      thumb_mcp: -0.2
+      thumb_ip: 1.12848
+      thumb_dip: 1.12848
       index_abd: 0.0
       index_mcp: 0.21182
       index_pip: 0.73442
@@ -353,7 +353,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.1006
+        - 0.1018
         - 0.3
         - 0.3
       min:
@@ -362,7 +362,7 @@ styles:
         - 0.0
         - 0.045
         edges:
-        - 0.01806
+        - 0.01805
         - 0.084
         - 0.01
       des:
@@ -393,8 +393,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_mcp
@@ -408,23 +408,23 @@ styles:
       joint: third_mcp
       direction: 1.0
     posture:
-      thumb_rot: -0.07149
-      thumb_abd: 0.8
-      thumb_mcp: 0.58617
-      thumb_ip: 0.35125
-      thumb_dip: 0.35125
-      index_abd: -0.0
-      index_mcp: 0.45485
-      index_pip: 0.18406
-      index_dip: 0.18406
+      thumb_rot: 1.17615
+      thumb_abd: 0.00644
+      thumb_mcp: -0.2
+      thumb_ip: 1.07455
+      thumb_dip: 1.07455
+      index_abd: 0.0
+      index_mcp: 0.04504
+      index_pip: 0.5606
+      index_dip: 0.5606
       middle_abd: 0.0
-      middle_mcp: 0.20972
-      middle_pip: 0.53638
-      middle_dip: 0.53638
+      middle_mcp: 0.04729
+      middle_pip: 0.65571
+      middle_dip: 0.65571
       third_abd: -0.0
-      third_mcp: 0.46033
-      third_pip: 0.16293
-      third_dip: 0.16293
+      third_mcp: 0.03269
+      third_pip: 0.55744
+      third_dip: 0.55744
     grc:
       max:
         center:
@@ -432,7 +432,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11914
+        - 0.11294
         - 0.3
         - 0.3
       min:
@@ -441,7 +441,7 @@ styles:
         - 0.0
         - 0.045
         edges:
-        - 0.03788
+        - 0.04179
         - 0.084
         - 0.01
       des:
@@ -472,7 +472,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
+      joint: thumb_ip
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -499,11 +499,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: -0.3
-      thumb_abd: 0.68509
-      thumb_mcp: 0.44835
-      thumb_ip: 0.806
-      thumb_dip: 0.806
+      thumb_rot: 0.32994
+      thumb_abd: 0.8
+      thumb_mcp: -0.2
+      thumb_ip: 1.21518
+      thumb_dip: 1.21518
       index_abd: -0.0003
       index_mcp: 0.3372
       index_pip: 0.81404
@@ -523,7 +523,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.09612
+        - 0.09437
         - 0.3
         - 0.3
       min:
@@ -532,7 +532,7 @@ styles:
         - 0.0
         - 0.031
         edges:
-        - 0.02967
+        - 0.0305
         - 0.084
         - 0.01
       des:
@@ -563,7 +563,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
+      joint: thumb_ip
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -590,11 +590,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: -0.28544
-      thumb_abd: 0.65381
-      thumb_mcp: 0.62746
-      thumb_ip: 0.75778
-      thumb_dip: 0.75778
+      thumb_rot: 0.31374
+      thumb_abd: 0.8
+      thumb_mcp: -0.2
+      thumb_ip: 1.25135
+      thumb_dip: 1.25135
       index_abd: -2.0e-05
       index_mcp: 0.30991
       index_pip: 0.66874
@@ -614,7 +614,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11565
+        - 0.1123
         - 0.3
         - 0.3
       min:
@@ -623,7 +623,7 @@ styles:
         - 0.0
         - 0.0385
         edges:
-        - 0.03553
+        - 0.03646
         - 0.084
         - 0.01
       des:
@@ -654,7 +654,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
+      joint: thumb_ip
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -681,11 +681,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: -0.20911
-      thumb_abd: 0.68365
-      thumb_mcp: 0.75434
-      thumb_ip: 0.70822
-      thumb_dip: 0.70822
+      thumb_rot: 0.29307
+      thumb_abd: 0.8
+      thumb_mcp: -0.2
+      thumb_ip: 1.28397
+      thumb_dip: 1.28397
       index_abd: 2.0e-05
       index_mcp: 0.29065
       index_pip: 0.56196
@@ -705,7 +705,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.13379
+        - 0.12921
         - 0.3
         - 0.3
       min:
@@ -714,7 +714,7 @@ styles:
         - 0.0
         - 0.046
         edges:
-        - 0.0435
+        - 0.04486
         - 0.084
         - 0.01
       des:

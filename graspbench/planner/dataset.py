@@ -1,0 +1,244 @@
+"""Planner-made grasps for the harness, and the planner experiment (checks inside the planner).
+
+:func:`planner_cases` plans seeded object poses of some scenarios and returns the grasps found,
+as the harness's ``dataset: {kind: planner, params: {...}}`` expects. :func:`run_experiment`
+plans every pose once per force-closure check and tabulates, per check, the success rate, the
+planning time, the time spent in the check and how often the check accepted a grasp that the
+exact ``socp`` test rejects (``experiments/planner_methods.yaml``).
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from graspbench.contacts import ContactSet
+from graspbench.exceptions import ConfigError, GraspbenchError
+from graspbench.planner.scenario import load_scenario, parse_set
+
+DEFAULT_SCENARIOS = [
+    "experiments/scenarios/can_breast.yaml",
+    "experiments/scenarios/can_waist.yaml",
+]
+
+_PARAMS = {
+    "scenarios": DEFAULT_SCENARIOS,  # scenario files (relative to the working directory)
+    "poses": 3,  # seeded object poses per scenario
+    "jitter_xy": 0.03,  # half-width [m] of the uniform object position offset
+    "jitter_yaw": 3.14159,  # half-width [rad] of the uniform yaw
+    "method": None,  # force-closure check of the planner (default: each scenario's)
+    "set": {},  # overrides merged into every scenario (same keys as --set)
+}
+
+
+def _params(params: Mapping[str, Any]) -> dict[str, Any]:
+    unknown = sorted(set(params) - set(_PARAMS))
+    if unknown:
+        raise ConfigError(f"planner dataset params: unknown {unknown}; accepted: {sorted(_PARAMS)}")
+    out = copy.deepcopy(_PARAMS)
+    out.update(params)
+    if not isinstance(out["poses"], int) or out["poses"] < 1:
+        raise ConfigError(
+            f"planner dataset params: poses must be an integer >= 1, not {out['poses']!r}"
+        )
+    return out
+
+
+def pose_overrides(scenario: dict[str, Any], k: int, seed: int, p: Mapping[str, Any]) -> dict:
+    """Overrides of the ``k``-th seeded pose: object position and yaw jittered, planner seed."""
+    rng = np.random.default_rng([seed, k])
+    xy = np.asarray(scenario["object"]["xy"], dtype=float)
+    if k > 0:  # pose 0 is the scenario's own
+        xy = xy + rng.uniform(-1, 1, 2) * float(p["jitter_xy"])
+    yaw = float(scenario["object"]["yaw"]) + (
+        float(rng.uniform(-1, 1) * float(p["jitter_yaw"])) if k > 0 else 0.0
+    )
+    return {"object": {"xy": xy.round(4).tolist(), "yaw": round(yaw, 4)},
+            "planner": {"seed": int(seed * 1000 + k)}}  # fmt: skip
+
+
+def _merge(a: dict[str, Any], b: Mapping[str, Any]) -> dict[str, Any]:
+    out = copy.deepcopy(a)
+    for k, v in b.items():
+        out[k] = _merge(out[k], v) if isinstance(v, Mapping) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def planner_cases(params: Mapping[str, Any], seed: int) -> list[tuple[str, ContactSet, dict]]:
+    """Grasps planned for seeded object poses of some scenarios.
+
+    Parameters
+    ----------
+    params : ``scenarios`` (list of YAML paths), ``poses`` (per scenario), ``jitter_xy`` [m],
+        ``jitter_yaw`` [rad], ``method`` (the planner's check), ``set`` (overrides).
+    seed : the experiment seed (poses and the planner's samples derive from it).
+
+    Returns
+    -------
+    list of (case id, contact set, descriptors): descriptors hold ``scenario``, ``style``,
+    ``fallback``, ``region``, ``planner_method``, ``planner_margin``, ``exact_force_closure``,
+    ``pose``. Poses where the planner found no grasp are left out.
+    """
+    from graspbench.planner.planner import plan
+
+    p = _params(params)
+    out = []
+    for path in p["scenarios"]:
+        base = load_scenario(path, p["set"])
+        for k in range(int(p["poses"])):
+            over = pose_overrides(base, k, seed, p)
+            r = plan(_merge(base, over), method=p["method"])
+            if not r.success or r.contacts is None:
+                continue
+            out.append(
+                (
+                    f"{base['name']}-{k:03d}",
+                    r.contacts,
+                    {
+                        "scenario": base["name"],
+                        "style": r.style,
+                        "fallback": r.fallback,
+                        "region": r.region,
+                        "planner_method": r.method,
+                        "planner_margin": r.margin,
+                        "exact_force_closure": r.exact_force_closure,
+                        "pose": k,
+                    },
+                )
+            )
+    return out
+
+
+# --- the planner experiment ---------------------------------------------------------------------
+_EXPERIMENT = {
+    "name": "planner_methods",
+    "seed": 0,
+    "methods": "all",  # or a list of names
+    "options": {},  # method -> options (merged over the scenarios' own)
+    "dataset": {},  # planner_cases params (scenarios, poses, jitter_xy, jitter_yaw, set)
+    "out": "results/planner/planner_methods",
+}
+
+
+def load_experiment(
+    path: str | Path, overrides: Iterable[str] | Mapping[str, Any] = ()
+) -> dict[str, Any]:
+    """The planner experiment config: defaults, the file, then ``--set`` overrides."""
+    file = Path(path)
+    if not file.is_file():
+        raise ConfigError(f"experiment file {file} does not exist")
+    try:
+        doc = yaml.safe_load(file.read_text()) or {}
+    except yaml.YAMLError as error:
+        raise ConfigError(f"{file}: not valid YAML ({error})") from None
+    extra = overrides if isinstance(overrides, Mapping) else parse_set(overrides)
+    cfg = copy.deepcopy(_EXPERIMENT)
+    for src, where in ((doc, str(file)), (extra, f"{file} (--set)")):
+        unknown = sorted(set(src) - set(_EXPERIMENT))
+        if unknown:
+            raise ConfigError(f"{where}: unknown key(s) {unknown}; accepted: {sorted(_EXPERIMENT)}")
+        cfg = _merge(cfg, src)
+    return cfg
+
+
+def run_experiment(
+    path: str | Path,
+    overrides: Iterable[str] | Mapping[str, Any] = (),
+    *,
+    out: str | Path | None = None,
+) -> str:
+    """Plan every pose with every check; write ``<out>.csv`` and ``<out>.md``; return the table.
+
+    Rows: one per (check, scenario, pose) with success, style, fallback, total and check time,
+    the check's verdict and the exact verdict of the grasp it accepted. The summary per check:
+    success rate, median planning time, median time in the check, and the number of accepted
+    grasps that ``socp`` rejects.
+    """
+    import pandas as pd
+
+    from graspbench.methods import available_methods
+    from graspbench.planner.planner import plan
+
+    cfg = load_experiment(path, overrides)
+    names = available_methods() if cfg["methods"] == "all" else list(cfg["methods"])
+    unknown = sorted(set(names) - set(available_methods()))
+    if unknown:
+        raise ConfigError(f"methods: {unknown} not installed; installed: {available_methods()}")
+    p = _params(cfg["dataset"])
+    rows = []
+    plan(load_scenario(p["scenarios"][0], p["set"]))  # warm-up: models and meshes load once
+    start = time.perf_counter()
+    for path_s in p["scenarios"]:
+        base = load_scenario(path_s, p["set"])
+        for k in range(int(p["poses"])):
+            over = pose_overrides(base, k, int(cfg["seed"]), p)
+            for name in names:
+                scen = _merge(base, over)
+                if name in cfg["options"]:
+                    scen["options"] = {**scen["options"], name: cfg["options"][name]}
+                try:
+                    r = plan(scen, method=name)
+                    err = ""
+                except GraspbenchError as error:  # a check refusing the input is a row too
+                    r, err = None, f"{type(error).__name__}: {error}"
+                rows.append(
+                    {
+                        "method": name,
+                        "scenario": base["name"],
+                        "pose": k,
+                        "success": bool(r is not None and r.success),
+                        "style": None if r is None else r.style,
+                        "fallback": None if r is None else r.fallback,
+                        "total_s": np.nan if r is None else r.timings["total_s"],
+                        "force_closure_s": np.nan if r is None else r.timings["force_closure_s"],
+                        "checks": 0 if r is None else r.counts.get("checks", 0),
+                        "exact_force_closure": None if r is None else r.exact_force_closure,
+                        "error": err,
+                    }
+                )
+    df = pd.DataFrame(rows).sort_values(["method", "scenario", "pose"]).reset_index(drop=True)
+    ok = df[df["success"]]
+    summary = (
+        df.groupby("method")
+        .agg(
+            plans=("success", "size"),
+            success_rate=("success", "mean"),
+            median_total_ms=("total_s", lambda s: 1e3 * float(np.nanmedian(s))),
+            median_check_ms=("force_closure_s", lambda s: 1e3 * float(np.nanmedian(s))),
+        )
+        .reset_index()
+    )
+    false_accept = ok.assign(bad=ok["exact_force_closure"].eq(False)).groupby("method")["bad"].sum()
+    summary["accepted_but_not_fc"] = summary["method"].map(false_accept).fillna(0).astype(int)
+    target = Path(out or cfg["out"])
+    target.parent.mkdir(parents=True, exist_ok=True)
+    df.to_csv(target.with_suffix(".csv"), index=False)
+    elapsed = time.perf_counter() - start
+    text = (
+        f"# {cfg['name']}: force-closure checks inside the planner\n\n"
+        f"{len(p['scenarios'])} scenarios x {p['poses']} seeded poses x {len(names)} checks,"
+        f" seed {cfg['seed']}; run time {elapsed:.0f} s. `accepted_but_not_fc`: grasps the check"
+        " accepted that the exact socp test rejects.\n\n" + _markdown(summary) + "\n"
+    )
+    target.with_suffix(".md").write_text(text)
+    return text
+
+
+def _markdown(df: Any) -> str:
+    """A pandas frame as a Markdown table (numbers with 3 significant digits)."""
+
+    def cell(v: Any) -> str:
+        if isinstance(v, float | np.floating):
+            return f"{float(v):.3g}"
+        return str(v)
+
+    head = "| " + " | ".join(map(str, df.columns)) + " |"
+    rule = "|" + "|".join("---" for _ in df.columns) + "|"
+    body = ["| " + " | ".join(cell(v) for v in row) + " |" for row in df.itertuples(index=False)]
+    return "\n".join([head, rule, *body])
