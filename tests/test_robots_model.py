@@ -186,3 +186,17 @@ def test_floating_q_places_the_palm_exactly():
         np.testing.assert_allclose(r.frame_pose(r.floating_q(pose), "palm"), pose, atol=1e-12)
     with pytest.raises(gb.ModelError, match="not floating"):
         robots.load("hdh").floating_q(np.eye(4))
+
+
+@pytest.mark.parametrize("name", ["talos_hdh", "talos_allegro"])
+def test_mounted_hand_clears_the_wrist(name):
+    from graspbench.robots import collision
+
+    r = robots.load(name)
+    pairs = [(r.palm_link, f"arm_right_{k}_link") for k in (5, 6, 7)]
+    dist = collision.self_distances(r, r.q0, pairs)
+    assert min(d.distance for d in dist.values()) > 0.001
+    wrist = r.frame_pose(r.q0, "arm_right_7_link")
+    base = r.frame_pose(r.q0, r.hand_base)
+    along = (base[:3, 3] - wrist[:3, 3]) @ -wrist[:3, 2]  # down the wrist's -z axis
+    assert along == pytest.approx(0.0637 + (0.020 if name == "talos_hdh" else 0.115))

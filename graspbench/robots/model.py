@@ -543,21 +543,27 @@ def _half_sitting(model: Any) -> FloatArray:
     return q
 
 
+#: the tool flange of Talos' right wrist: 6.37 cm below arm_right_7_link (its -z)
+_FLANGE = 0.0637
+#: how far past the flange (along the fingers) each hand's base frame sits [m]: the wrist's
+#: collision mesh (force sensor included) reaches 1.7 cm past the flange, plus 3 mm clearance
+#: for hdh (its palm starts at its base); the allegro palm_link is at the finger end of its
+#: 9.5 cm palm box, so that box must clear the wrist too
+_MOUNT_GAP = {"hdh": 0.020, "allegro": 0.115}
+
+
 def _mount_rotation(hand: str) -> FloatArray:
     """Rotation of the hand base in arm_right_7_link.
 
     Hand axes: x = fingers, z = palm normal. Fingers along the link's -z, palm normal along
     the link's +y or -y chosen so that the palm faces the body in half-sitting.
     """
-    if hand == "hdh":
-        x_h, z_h = np.array([0.0, 0.0, -1.0]), np.array([0.0, 1.0, 0.0])
-    else:  # allegro: its palm_link has fingers along +z and the palm normal along +x
-        x_h, z_h = np.array([0.0, 0.0, -1.0]), np.array([0.0, 1.0, 0.0])
+    x_h, z_h = np.array([0.0, 0.0, -1.0]), np.array([0.0, 1.0, 0.0])
     y_h = np.cross(z_h, x_h)
-    palm_axes = np.column_stack([x_h, y_h, z_h])  # hand-palm-convention axes in the link
-    if hand == "hdh":
+    palm_axes = np.column_stack([x_h, y_h, z_h])  # palm-convention axes in the link
+    if hand == "hdh":  # the hdh base has the palm frame's axes
         return palm_axes
-    return palm_axes @ _ALLEGRO_PALM.rotation.T
+    return palm_axes @ _ALLEGRO_PALM.rotation.T  # allegro: palm_link = palm axes * palm^-1
 
 
 def _talos(hand: str) -> Robot:
@@ -573,7 +579,7 @@ def _talos(hand: str) -> Robot:
             body_geom.removeGeometryObject(gname)
     q_body = _half_sitting(body)
     hand_model, hand_geom, parts = _load_hand(hand)
-    mount = pin.SE3(_mount_rotation(hand), np.array([0.0, 0.0, -0.0637]))
+    mount = pin.SE3(_mount_rotation(hand), np.array([0.0, 0.0, -_FLANGE - _MOUNT_GAP[hand]]))
     wrist = body.getFrameId("arm_right_7_link")
     try:
         model, geom = pin.appendModel(body, hand_model, body_geom, hand_geom, wrist, mount)
