@@ -74,6 +74,8 @@ def test_two_antipodal_point_contacts_never_fc(method: str, mu: float) -> None:
     q = _eval(cs, method)
     assert not q.force_closure
     assert q.margin <= 0.0
+    if method in ("socp", *MINE):
+        assert q.status == "rank_deficient"
 
 
 @pytest.mark.parametrize("method", ["socp", *MINE])
@@ -193,3 +195,29 @@ def test_form_closure_polyhedral_values_do_not_depend_on_edges() -> None:
         assert a == pytest.approx(b, rel=1e-9), method
     # seven points: the L-inf set is the zonotope of seven segments, 2^7 points
     assert gb.evaluate(cs, method="linf_hull").extras["points"] == 128
+
+
+# ---------------------------------------------------------------- rank < 6 never passes
+def _rank_deficient(seed: int) -> gb.ContactSet:
+    """Two point contacts, or any number on one line: no torque about that line, rank <= 5."""
+    rng = np.random.default_rng(seed)
+    if seed % 2 == 0:
+        p = rng.normal(size=(2, 3)) * R
+        n = -p + 0.3 * R * rng.normal(size=(2, 3))
+        return gb.ContactSet(p, n, friction=3.0)
+    m = 3 + seed % 3
+    axis = rng.normal(size=3)
+    p = np.outer(rng.uniform(-1.0, 1.0, m), axis / np.linalg.norm(axis)) * R
+    return gb.ContactSet(p, rng.normal(size=(m, 3)), friction=2.0)
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("seed", range(6))
+def test_rank_deficient_grasps_never_pass(method: str, seed: int) -> None:
+    cs = _rank_deficient(seed)
+    assert gb.wrench.grasp_rank(cs) <= 5
+    q = _eval(cs, method)
+    assert not q.force_closure
+    assert q.margin <= 0.0
+    if method in ("socp", *MINE):
+        assert q.status == "rank_deficient"
