@@ -164,3 +164,13 @@ def test_whole_body_ik_reaches_random_targets_made_by_squatting_and_bending():
         assert r.within_limits(res.q)
         reached += bool(res.success and res.position_error < 1e-3 and res.rotation_error < 0.01)
     assert reached / n >= 0.95
+
+
+def test_finger_dls_restarts_when_stalled_at_a_limit():
+    r = robots.load("allegro")
+    rng = np.random.default_rng(1)
+    target = r.frame_pose(r.random_configuration(rng, r.actuated_joints), r.tips["thumb"])[:3, 3]
+    stalled = ik.finger_ik(r, r.q0, "thumb", None, target, method="dls", restarts=0)
+    assert not stalled.success and stalled.position_error > 1e-3
+    res = ik.finger_ik(r, r.q0, "thumb", None, target, method="dls")
+    assert res.success and res.extras["attempts"] > 1 and r.within_limits(res.q)

@@ -299,6 +299,8 @@ def finger_ik(
     method: str = "ipopt",
     tol_position: float = 1e-4,
     max_iterations: int = 200,
+    restarts: int = 2,
+    seed: int = 0,
 ) -> IKResult:
     """Move one finger so that a point of one of its links reaches a world position.
 
@@ -315,6 +317,9 @@ def finger_ik(
         The point in the link frame [m] (default its origin).
     method : ``"ipopt"`` (casadi NLP, kinematics from adam-robotics) or ``"dls"``.
     tol_position : success tolerance [m].
+    max_iterations : DLS iterations per attempt (Ipopt stops at 100).
+    restarts : further attempts from seeded random finger configurations, made only while
+        the target is not reached (an unreachable target costs ``1 + restarts`` solves).
 
     Returns
     -------
@@ -338,26 +343,44 @@ def finger_ik(
     pt = np.zeros(3) if point is None else np.asarray(point, dtype=float).reshape(3)
     joints, lo, hi = _finger_variables(robot, finger)
     qidx = robot.q_indices(joints)
-    x0 = np.clip(qc[qidx], lo, hi)
-    if method == "ipopt":
-        x, iters, status = _finger_ipopt(robot, qc, finger, link, tgt, pt, joints, x0, lo, hi)
-    elif method == "dls":
-        x, iters = _finger_dls(robot, qc, link, tgt, pt, joints, x0, lo, hi, max_iterations)
-        status = "dls"
-    else:
+    if method not in ("ipopt", "dls"):
         raise ModelError(f"finger_ik method must be 'ipopt' or 'dls', got {method!r}")
-    q_out = qc.copy()
-    q_out[qidx] = np.clip(x, lo, hi)
-    q_out = robot.apply_couplings(q_out)
-    reached = robot.frame_pose(q_out, link)
-    err = float(np.linalg.norm(reached[:3, :3] @ pt + reached[:3, 3] - tgt))
+    rng = np.random.default_rng(seed)
+    start = np.clip(qc[qidx], lo, hi)
+    best: tuple[float, FloatArray] | None = None
+    iters, status, attempt = 0, "", 0
+    for attempt in range(1, restarts + 2):  # noqa: B007
+        if method == "ipopt":
+            x, it, status = _finger_ipopt(robot, qc, finger, link, tgt, pt, joints, start, lo, hi)
+        else:
+            x, it = _finger_dls(robot, qc, link, tgt, pt, joints, start, lo, hi, max_iterations)
+            status = "dls"
+        iters += it
+        q_try = qc.copy()
+        q_try[qidx] = np.clip(x, lo, hi)
+        q_try = robot.apply_couplings(q_try)
+        reached = robot.frame_pose(q_try, link)
+        err = float(np.linalg.norm(reached[:3, :3] @ pt + reached[:3, 3] - tgt))
+        if best is None or err < best[0]:
+            best = (err, q_try)
+        if err < tol_position:
+            break
+        start = rng.uniform(lo, hi)  # a fresh start: the finger may have stalled at a limit
+    assert best is not None
+    err, q_out = best
     return IKResult(
         success=err < tol_position,
         q=q_out,
         position_error=err,
         rotation_error=float("nan"),
         iterations=iters,
-        extras={"joints": joints, "link": link, "method": method, "status": status},
+        extras={
+            "joints": joints,
+            "link": link,
+            "method": method,
+            "status": status,
+            "attempts": attempt,
+        },
     )
 
 
