@@ -79,22 +79,31 @@ class Timing:
             "median_us": self.median * 1e6,
             "p90_us": self.p90 * 1e6,
             "cpu_median_us": (median(self.cpu) if self.cpu else float("nan")) * 1e6,
+            "min_us": (min(self.times) if self.times else float("nan")) * 1e6,
             "calls": len(self.times),
             "note": self.note,
         }
 
 
 def time_calls(
-    call: Callable[[Any], Any], items: Sequence[Any], repeats: int, budget: float
+    call: Callable[[Any], Any],
+    items: Sequence[Any],
+    repeats: int,
+    budget: float,
+    min_time: float = 0.0,
 ) -> Timing:
-    """Time ``call(item)`` round-robin over ``items``, ``repeats`` rounds, within ``budget`` [s].
+    """Time ``call(item)`` round-robin over ``items``, within ``budget`` [s].
 
-    One untimed warm-up call on the first item; at least one timed call whatever the budget.
+    ``repeats`` rounds, then more rounds until ``min_time`` [s] has been spent (so that fast
+    calls are sampled over a longer stretch of a shared machine). One untimed warm-up call on
+    the first item; at least one timed call whatever the budget.
     """
     out = Timing()
     call(items[0])
     spent = 0.0
-    for _ in range(repeats):
+    rounds = 0
+    while rounds < repeats or spent < min_time:
+        rounds += 1
         for item in items:
             cpu = time.process_time_ns()
             start = time.perf_counter_ns()
@@ -108,12 +117,18 @@ def time_calls(
     return out
 
 
-def time_method(method: str, grasps: Sequence[ContactSet], repeats: int, budget: float) -> Timing:
+def time_method(
+    method: str,
+    grasps: Sequence[ContactSet],
+    repeats: int,
+    budget: float,
+    min_time: float = 0.0,
+) -> Timing:
     """Median-ready times of ``evaluate(cs, method)``; refusals and errors become a note."""
     from graspbench.methods import evaluate
 
     try:
-        return time_calls(lambda cs: evaluate(cs, method), grasps, repeats, budget)
+        return time_calls(lambda cs: evaluate(cs, method), grasps, repeats, budget, min_time)
     except ProblemTooLarge as error:
         return Timing(note=f"refused: {error}")
     except GraspbenchError as error:
@@ -196,7 +211,9 @@ def socp_cvxpy_cached(cs: ContactSet) -> float:
     return float("nan") if s.value is None else float(s.value)
 
 
-def socp_comparison(grasps: Sequence[ContactSet], repeats: int, budget: float) -> dict[str, Any]:
+def socp_comparison(
+    grasps: Sequence[ContactSet], repeats: int, budget: float, min_time: float = 0.0
+) -> dict[str, Any]:
     """Clarabel API (``evaluate(cs, "socp")``) against the cvxpy models on the same grasps."""
     from graspbench.methods import evaluate
 
@@ -208,9 +225,9 @@ def socp_comparison(grasps: Sequence[ContactSet], repeats: int, budget: float) -
         for cs in grasps
         if np.isfinite(s_api(cs))
     )
-    api = time_calls(s_api, grasps, repeats, budget)
-    fresh = time_calls(socp_cvxpy_fresh, grasps, repeats, budget)
-    cached = time_calls(socp_cvxpy_cached, grasps, repeats, budget)
+    api = time_calls(s_api, grasps, repeats, budget, min_time)
+    fresh = time_calls(socp_cvxpy_fresh, grasps, repeats, budget, min_time)
+    cached = time_calls(socp_cvxpy_cached, grasps, repeats, budget, min_time)
     return {
         "m": grasps[0].m,
         "clarabel_api": api.as_dict(),
@@ -222,7 +239,9 @@ def socp_comparison(grasps: Sequence[ContactSet], repeats: int, budget: float) -
     }
 
 
-def hull_comparison(grasps: Sequence[ContactSet], repeats: int, budget: float) -> dict[str, Any]:
+def hull_comparison(
+    grasps: Sequence[ContactSet], repeats: int, budget: float, min_time: float = 0.0
+) -> dict[str, Any]:
     """``evaluate(cs, "l1_hull")`` against scipy's ``ConvexHull`` on the same primitive wrenches.
 
     The points (edges = 8) are computed before the timer; qhull gets the options l1_hull uses.
@@ -244,9 +263,13 @@ def hull_comparison(grasps: Sequence[ContactSet], repeats: int, budget: float) -
     for label, sets in (("all", list(grasps)), ("fc", fc)):
         if not sets:
             continue
-        method = time_calls(lambda cs: evaluate(cs, "l1_hull"), sets, repeats, budget)
+        method = time_calls(lambda cs: evaluate(cs, "l1_hull"), sets, repeats, budget, min_time)
         qhull = time_calls(
-            lambda cs: ConvexHull(points[id(cs)], qhull_options=options), sets, repeats, budget
+            lambda cs: ConvexHull(points[id(cs)], qhull_options=options),
+            sets,
+            repeats,
+            budget,
+            min_time,
         )
         out[label] = {
             "l1_hull": method.as_dict(),
@@ -264,6 +287,7 @@ def run_bench(
     grasps: int = 10,
     repeats: int = 20,
     budget: float = 3.0,
+    min_time: float = 0.5,
     batch_size: int = 20_000,
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
@@ -281,7 +305,9 @@ def run_bench(
         per_method[name] = {}
         for m in sizes:
             say(f"{name} m={m}")
-            per_method[name][str(m)] = time_method(name, sets[m], repeats, budget).as_dict()
+            per_method[name][str(m)] = time_method(
+                name, sets[m], repeats, budget, min_time
+            ).as_dict()
     out: dict[str, Any] = {
         "machine": {
             "python": platform.python_version(),
@@ -294,6 +320,7 @@ def run_bench(
             "grasps": grasps,
             "repeats": repeats,
             "budget_s": budget,
+            "min_time_s": min_time,
             "seed": seed,
             "friction": 0.5,
         },
@@ -306,13 +333,13 @@ def run_bench(
     if "socp" in names:
         say("socp: Clarabel API vs cvxpy")
         out["socp_vs_cvxpy"] = socp_comparison(
-            sets.get(m4) or sphere_grasps(m4, grasps, seed), repeats, budget
+            sets.get(m4) or sphere_grasps(m4, grasps, seed), repeats, budget, min_time
         )
     if "l1_hull" in names:
         out["l1_hull_vs_qhull"] = []
         for m in sizes:
             say(f"l1_hull vs qhull m={m}")
-            out["l1_hull_vs_qhull"].append(hull_comparison(sets[m], repeats, budget))
+            out["l1_hull_vs_qhull"].append(hull_comparison(sets[m], repeats, budget, min_time))
     return out
 
 
@@ -405,6 +432,9 @@ def register(sub: Any) -> None:
     p.add_argument("--sizes", type=_int_list, default=list(DEFAULT_SIZES), help="e.g. 3,4,5")
     p.add_argument("--methods", default=None, help="comma-separated names (default: all)")
     p.add_argument("--budget", type=float, default=3.0, help="seconds per method and size")
+    p.add_argument(
+        "--min-time", type=float, default=0.5, help="keep sampling fast calls this long [s]"
+    )
     p.add_argument("--batch-size", type=int, default=20_000, help="ellipsoid batch size")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", default=None, help="also write the results here")
@@ -416,6 +446,8 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.repeats < 1 or args.grasps < 1 or args.batch_size < 1 or args.budget <= 0:
         raise OptionError("--repeats, --grasps, --batch-size must be >= 1 and --budget > 0")
+    if args.min_time < 0:
+        raise OptionError(f"--min-time: {args.min_time} must be >= 0 [s]")
     methods = None if args.methods is None else [s for s in args.methods.split(",") if s]
     console = Console(stderr=True)
     result = run_bench(
@@ -424,6 +456,7 @@ def _run(args: argparse.Namespace) -> int:
         grasps=args.grasps,
         repeats=args.repeats,
         budget=args.budget,
+        min_time=args.min_time,
         batch_size=args.batch_size,
         seed=args.seed,
         progress=lambda msg: console.log(msg),

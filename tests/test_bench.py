@@ -29,7 +29,13 @@ def test_cvxpy_formulations_match_clarabel_api():
 
 def test_run_bench_structure():
     out = run_bench(
-        methods=["ellipsoid", "socp"], sizes=[3], grasps=2, repeats=1, budget=0.05, batch_size=50
+        methods=["ellipsoid", "socp"],
+        sizes=[3],
+        grasps=2,
+        repeats=1,
+        budget=0.05,
+        min_time=0.0,
+        batch_size=50,
     )
     cell = out["methods"]["ellipsoid"]["3"]
     assert cell["calls"] >= 1 and cell["median_us"] > 0
@@ -43,7 +49,7 @@ def test_bench_command_writes_json(tmp_path, capsys):
     target = tmp_path / "bench.json"
     code = main(
         ["bench", "--methods", "ellipsoid", "--sizes", "3", "--grasps", "2", "--repeats", "1",
-         "--budget", "0.05", "--batch-size", "20", "--json", str(target)]
+         "--budget", "0.05", "--min-time", "0", "--batch-size", "20", "--json", str(target)]
     )  # fmt: skip
     assert code == 0
     data = json.loads(target.read_text())
