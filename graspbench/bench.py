@@ -221,9 +221,12 @@ def socp_comparison(
         return float(evaluate(cs, "socp").extras["s_star"])
 
     gap = max(
-        max(abs(s_api(cs) - socp_cvxpy_fresh(cs)), abs(s_api(cs) - socp_cvxpy_cached(cs)))
-        for cs in grasps
-        if np.isfinite(s_api(cs))
+        (
+            max(abs(s_api(cs) - socp_cvxpy_fresh(cs)), abs(s_api(cs) - socp_cvxpy_cached(cs)))
+            for cs in grasps
+            if np.isfinite(s_api(cs))
+        ),
+        default=float("nan"),
     )
     api = time_calls(s_api, grasps, repeats, budget, min_time)
     fresh = time_calls(socp_cvxpy_fresh, grasps, repeats, budget, min_time)
@@ -248,7 +251,7 @@ def hull_comparison(
     Timed over all grasps and over the force-closure ones alone (where l1_hull needs no
     distance computation after the hull).
     """
-    from scipy.spatial import ConvexHull
+    from scipy.spatial import ConvexHull, QhullError
 
     from graspbench.methods import evaluate
     from graspbench.wrench import stacked_primitive_wrenches
@@ -258,6 +261,16 @@ def hull_comparison(
     except ImportError:  # pragma: no cover - depends on l1_hull's helpers
         options = None
     points = {id(cs): stacked_primitive_wrenches(cs, 8)[0] for cs in grasps}
+    usable = []  # qhull's own call must succeed on the points (it raises on flat sets)
+    for cs in grasps:
+        try:
+            ConvexHull(points[id(cs)], qhull_options=options)
+        except QhullError:
+            continue
+        usable.append(cs)
+    grasps = usable
+    if not grasps:
+        return {"qhull_options": options, "note": "no full-dimensional point set"}
     fc = [cs for cs in grasps if evaluate(cs, "l1_hull").force_closure]
     out: dict[str, Any] = {"m": grasps[0].m, "qhull_options": options, "fc_grasps": len(fc)}
     for label, sets in (("all", list(grasps)), ("fc", fc)):
@@ -403,6 +416,8 @@ def print_report(result: dict[str, Any]) -> None:
         for col in ("m", "grasps", "l1_hull", "qhull", "ratio"):
             t.add_column(col, justify="right")
         for h in result["l1_hull_vs_qhull"]:
+            if "m" not in h:
+                continue
             for label in ("all", "fc"):
                 if label in h:
                     c = h[label]
