@@ -7,9 +7,11 @@ contact i (:func:`graspbench.wrench.primitive_wrenches`). A vertex of a Minkowsk
 one vertex of each summand, so the candidate points are all sums of one point of ``{0} U P_i``
 per contact: ``prod_i (k_i + 1)`` points (``(edges + 1)^m`` for point contacts), handed to qhull
 (Barber, Dobkin & Huhdanpaa 1996, via ``scipy.spatial``). No further pruning is done: every
-``P_i`` point and 0 are vertices of ``Q_i``, and the exact test of which sums are vertices (a
-common normal cone) costs an LP per point, more than qhull spends discarding them. The count
-grows as O(k^m); above ``max_points`` the check raises :class:`graspbench.ProblemTooLarge`.
+``P_i`` point and 0 are vertices of ``Q_i``, and even handing qhull only the true vertices of the
+sum does not make it faster, since its time goes into the facets (measured: 729 -> 598 points,
+0.63 s -> 0.68 s; 1,296 -> 866 points, 1.37 s -> 1.33 s), so an exact pruning (an LP per point)
+could only cost more. The count grows as O(k^m); above ``max_points`` the check raises
+:class:`graspbench.ProblemTooLarge`.
 Measured on the project's 2-core machine (one random grasp each, peak RSS of the process):
 6,561 points (m = 4, k = 8): 430-470k facets, 5.2 s at load 0.8 / 15.5 s at load 5, 480 MB;
 10,000 points (m = 4, k = 9): 683k facets, 27 s at load 5, 640 MB. The default limit 7,000
