@@ -189,14 +189,16 @@ def test_floating_q_places_the_palm_exactly():
 
 
 @pytest.mark.parametrize("name", ["talos_hdh", "talos_allegro"])
-def test_mounted_hand_clears_the_wrist(name):
+def test_mounted_hand_clears_the_forearm(name):
     from graspbench.robots import collision
 
     r = robots.load(name)
     pairs = [(r.palm_link, f"arm_right_{k}_link") for k in (5, 6, 7)]
     dist = collision.self_distances(r, r.q0, pairs)
-    assert min(d.distance for d in dist.values()) > 0.001
+    assert min(dist[p].distance for p in pairs[:2]) > 0.03
+    if name == "talos_allegro":  # its palm box clears the wrist too
+        assert dist[pairs[2]].distance > 0.001
     wrist = r.frame_pose(r.q0, "arm_right_7_link")
     base = r.frame_pose(r.q0, r.hand_base)
     along = (base[:3, 3] - wrist[:3, 3]) @ -wrist[:3, 2]  # down the wrist's -z axis
-    assert along == pytest.approx(0.0637 + (0.020 if name == "talos_hdh" else 0.115))
+    assert along == pytest.approx(0.0637 + (0.0 if name == "talos_hdh" else 0.115))

@@ -545,11 +545,11 @@ def _half_sitting(model: Any) -> FloatArray:
 
 #: the tool flange of Talos' right wrist: 6.37 cm below arm_right_7_link (its -z)
 _FLANGE = 0.0637
-#: how far past the flange (along the fingers) each hand's base frame sits [m]: the wrist's
-#: collision mesh (force sensor included) reaches 1.7 cm past the flange, plus 3 mm clearance
-#: for hdh (its palm starts at its base); the allegro palm_link is at the finger end of its
-#: 9.5 cm palm box, so that box must clear the wrist too
-_MOUNT_GAP = {"hdh": 0.020, "allegro": 0.115}
+#: how far past the flange (along the fingers) each hand's base frame sits [m]. hdh: at the
+#: flange (the wrist's force-sensor mesh reaches 1.7 cm further and overlaps the palm's first
+#: 6 mm in depth; the two are adjacent links, so self-collision ignores the pair). allegro: its
+#: palm_link is at the finger end of its 9.5 cm palm box, so the box is moved past the wrist.
+_MOUNT_GAP = {"hdh": 0.0, "allegro": 0.115}
 
 
 def _mount_rotation(hand: str) -> FloatArray:
