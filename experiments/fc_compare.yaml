@@ -18,14 +18,16 @@ dataset:
       deltas: [0.05]
       m: [3, 4, 5, 6]
 methods:
-  # the L-inf hull is a Minkowski sum of (k+1)^m points: 4 edges, at most 4 contacts (625 points)
-  - {name: linf_hull, edges: 4, max_contacts: 4}
+  # the L-inf hull is a Minkowski sum of (k+1)^m points: 4 edges, at most 3 contacts (125 points;
+  # m = 4 costs 0.6 s a call, m = 5 about 4 s: see contacts_scaling.yaml)
+  - {name: linf_hull, edges: 4, max_contacts: 3}
   - {name: l1_hull, edges: [4, 8]}
   - {name: lp, edges: [4, 8, 16]}
   - {name: ellipsoid, variant: [one, two]}
   - {name: all}            # every other installed check, with its defaults
 ground_truth:
-  exact_epsilon: auto      # exact-cone L1 / L-inf epsilon from borst when it is installed
+  exact_epsilon: auto      # exact-cone epsilon from borst when it is installed
+  epsilon_norms: [l1]      # (L-inf too costs about 1 s a case)
 timing:
   repeats: 3
   budget: 0.05             # a warm call slower than 50 ms is not repeated

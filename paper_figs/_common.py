@@ -11,6 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from graspbench.harness.report import add_labels, read_timing, summarize  # noqa: E402
@@ -39,6 +40,35 @@ def colours(labels: list[str]) -> dict[str, tuple[float, ...]]:
     cmap = plt.get_cmap("tab10")
     by_method = {m: cmap(i % 10) for i, m in enumerate(methods)}
     return {label: by_method[label.split(" ")[0]] for label in labels}
+
+
+def _offsets(xn: np.ndarray, yn: np.ndarray) -> list[tuple[float, float]]:
+    """Text offsets [points] that stagger the labels of points close to one another."""
+    out = [(5.0, 4.0)] * len(xn)
+    placed: list[int] = []
+    for i in np.argsort(xn):
+        near = [j for j in placed if abs(xn[j] - xn[i]) < 0.12 and abs(yn[j] - yn[i]) < 0.05]
+        k = len(near)
+        out[i] = (5.0, 4.0 + (12.0 * ((k + 1) // 2)) * (1 if k % 2 == 0 else -1))
+        placed.append(int(i))
+    return out
+
+
+def annotate(ax: plt.Axes, x: list[float], y: list[float], labels: list[str], *,
+             log_x: bool = False, most: int = 10) -> None:  # fmt: skip
+    """Label the points: their names when there are at most ``most``, else numbers and a key."""
+    xa = np.log10(np.asarray(x)) if log_x else np.asarray(x, dtype=float)
+    ya = np.asarray(y, dtype=float)
+    xn = (xa - xa.min()) / max(float(np.ptp(xa)), 1e-9)
+    yn = (ya - ya.min()) / max(float(np.ptp(ya)), 1e-9)
+    offsets = _offsets(xn, yn)
+    numbered = len(labels) > most
+    for i, label in enumerate(labels):
+        text = str(i + 1) if numbered else label
+        ax.annotate(text, (x[i], y[i]), textcoords="offset points", xytext=offsets[i], fontsize=7)
+    if numbered:
+        key = "\n".join(f"{i + 1:>2}  {label}" for i, label in enumerate(labels))
+        ax.text(1.02, 1.0, key, transform=ax.transAxes, fontsize=6.5, va="top", family="monospace")
 
 
 def cli(main: Callable[[Path, Path | None], Path | None], doc: str | None) -> None:

@@ -1,6 +1,7 @@
 """Accuracy against the exact test versus median time, one point per method and settings.
 
-The Pareto front (no other point is both faster and at least as accurate) is marked.
+The Pareto front (no other point is both faster and at least as accurate) is marked with black
+rims and a dashed step line.
 """
 
 from __future__ import annotations
@@ -9,10 +10,9 @@ import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import cli, colours, load, save  # noqa: E402
+from _common import annotate, cli, colours, load, save  # noqa: E402
 
 
 def pareto(times: list[float], accuracies: list[float]) -> list[int]:
@@ -24,21 +24,6 @@ def pareto(times: list[float], accuracies: list[float]) -> list[int]:
             front.append(i)
             best = accuracies[i]
     return front
-
-
-def label_offsets(times: list[float], accuracies: list[float]) -> list[tuple[float, float]]:
-    """Text offsets [points] that stagger the labels of points close to one another."""
-    lt = np.log10(np.asarray(times))
-    y = np.asarray(accuracies)
-    xn = (lt - lt.min()) / max(np.ptp(lt), 1e-9)
-    yn = (y - y.min()) / max(np.ptp(y), 1e-9)
-    out: list[tuple[float, float]] = []
-    placed: list[int] = []
-    for i in np.argsort(lt):
-        near = [j for j in placed if abs(xn[j] - xn[i]) < 0.12 and abs(yn[j] - yn[i]) < 0.05]
-        out.append((float(i), 4.0 - 10.0 * len(near)))
-        placed.append(int(i))
-    return [(5.0, dy) for _, dy in sorted(out)]
 
 
 def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
@@ -62,13 +47,11 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
         zorder=1,
         label="Pareto front",
     )
-    offsets = label_offsets(t, acc)
     for i, label in enumerate(labels):
         on = i in front
         ax.scatter(t[i], acc[i], s=60 if on else 30, color=col[label], zorder=3,
                    edgecolor="black" if on else "none", lw=1.2)  # fmt: skip
-        ax.annotate(label, (t[i], acc[i]), textcoords="offset points", xytext=offsets[i],
-                    fontsize=7)  # fmt: skip
+    annotate(ax, t, acc, labels, log_x=True)
     ax.set_xscale("log")
     ax.set_xlabel("median time per check [ms] (log scale)")
     ax.set_ylabel("accuracy against socp [%]")

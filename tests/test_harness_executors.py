@@ -24,7 +24,6 @@ def _run(tmp_path: Path, kind: str) -> pd.DataFrame:
                                                   {"kind": "boundary", "n": 2}]},
         "methods": [{"name": "socp"}],
         "timing": {"repeats": 1},
-        "ground_truth": {"exact_epsilon": False},
         "executor": {"kind": kind, "workers": 2, "chunk": 5},
         "output": {"dir": str(tmp_path / kind), "figures": False},
     }  # fmt: skip

@@ -104,3 +104,22 @@ def test_report_cli_needs_a_results_table(tmp_path: Path) -> None:
     from graspbench.cli import main
 
     assert main(["report", str(tmp_path)]) == 2
+
+
+def test_results_round_trip_keeps_inf_and_missing_verdicts(tmp_path: Path) -> None:
+    from graspbench.harness.results import ResultsStore, read_results
+
+    store = ResultsStore(tmp_path, every_rows=1000)
+    store.add({"case": "b", "method": "x", "settings": "{}", "force_closure": None,
+               "margin": np.nan, "status": "refused", "exact_margin": float("-inf")})  # fmt: skip
+    store.add({"case": "a", "method": "x", "settings": "{}", "force_closure": True,
+               "margin": 0.5, "status": "optimal", "exact_margin": 0.25})  # fmt: skip
+    assert not (tmp_path / "results.csv").exists()  # not yet checkpointed
+    store.flush()
+    for table in (read_results(tmp_path), read_results(tmp_path / "results.parquet")):
+        assert list(table["case"]) == ["a", "b"]
+        assert table["exact_margin"].iloc[1] == float("-inf")
+        assert bool(table["force_closure"].iloc[0]) is True
+        assert table["force_closure"].isna().iloc[1]
+        assert table["status"].iloc[1] == "refused"
+    assert not list(tmp_path.glob(".*.tmp"))  # no temporary file left behind

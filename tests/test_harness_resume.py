@@ -70,3 +70,30 @@ def test_crash_guard_retries_once_then_records_a_crash(tmp_path: Path) -> None:
     assert third.enter(key) == 1  # (once past it, the key is like any other)
     third.clear()
     assert not (tmp_path / "g.json").exists()
+
+
+def _squares_or_die(task: list[int]) -> list[tuple[int, int | None]]:
+    if 3 in task:
+        os._exit(7)  # a native library that ends the process
+    return [(x, x * x) for x in task]
+
+
+def _split(task: list[int]) -> list[list[int]]:
+    return [[x] for x in task]
+
+
+def _crashed(task: list[int], why: str) -> list[tuple[int, int | None]]:
+    assert "died" in why
+    return [(x, None) for x in task]
+
+
+def test_process_pool_isolates_a_task_that_kills_its_worker() -> None:
+    from graspbench.harness.config import ExecutorConfig
+    from graspbench.harness.executors import map_tasks
+
+    config = ExecutorConfig(kind="processes", workers=2)
+    tasks = [[1, 2], [3, 4], [5]]
+    out = [pair for result in map_tasks(_squares_or_die, tasks, config, split=_split,
+                                        on_crash=_crashed) for pair in result]  # fmt: skip
+    assert sorted(x for x, _ in out) == [1, 2, 3, 4, 5]  # each once
+    assert dict(out) == {1: 1, 2: 4, 3: None, 4: 16, 5: 25}

@@ -56,6 +56,13 @@ def _both_models() -> list[ContactModel]:
     return ["point", "soft"]
 
 
+Norm = Literal["l1", "linf"]
+
+
+def _both_norms() -> list[Norm]:
+    return ["l1", "linf"]
+
+
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
@@ -152,12 +159,14 @@ class GroundTruthConfig(_Strict):
     Attributes
     ----------
     options : options of the ``socp`` ground truth.
-    exact_epsilon : also record exact-cone epsilon (L1 and L-inf) from ``borst``:
-        ``"auto"`` when it is installed, ``true`` to require it, ``false`` to skip it.
+    exact_epsilon : also record exact-cone epsilon from ``borst``: ``"auto"`` when it is
+        installed, ``true`` to require it, ``false`` to skip it.
+    epsilon_norms : which epsilons (``l1``: ``exact_eps_l1``, ``linf``: ``exact_eps_linf``).
     """
 
     options: dict[str, Any] = Field(default_factory=dict)
     exact_epsilon: bool | Literal["auto"] = "auto"
+    epsilon_norms: list[Norm] = Field(default_factory=_both_norms)
 
 
 class TimingConfig(_Strict):

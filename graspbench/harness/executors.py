@@ -6,7 +6,8 @@ sequentially in the main process.
 
 - ``local``: in this process, in order.
 - ``processes``: :class:`concurrent.futures.ProcessPoolExecutor` with ``workers`` processes
-  (spawned, so no thread state is forked).
+  (spawned, so no thread state is forked); a task that kills its worker (a native library that
+  exits or crashes) is isolated and reported through ``on_crash``, and the others go on.
 - ``dask``: :mod:`dask.distributed`; a ``LocalCluster`` of ``workers`` single-threaded worker
   processes by default, or the scheduler at ``address`` (a real cluster).
 """
@@ -28,31 +29,60 @@ def _local(func: Callable[[Any], Any], tasks: Sequence[Any]) -> Iterator[Any]:
         yield func(task)
 
 
-def _processes(func: Callable[[Any], Any], tasks: Sequence[Any], workers: int) -> Iterator[Any]:
+def _processes(
+    func: Callable[[Any], Any],
+    tasks: Sequence[Any],
+    workers: int,
+    split: Callable[[Any], list[Any]],
+    on_crash: Callable[[Any, str], Any],
+) -> Iterator[Any]:
+    """A process pool that survives a task which kills its worker.
+
+    When the pool breaks, the unfinished tasks are split into their smallest parts and rerun in
+    a pool of one worker, in order; a part that breaks that pool too is the culprit and yields
+    ``on_crash(part, why)``; the rest go on in a fresh pool.
+    """
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:
-        futures = [pool.submit(func, task) for task in tasks]
+    pending = list(tasks)
+    isolating = False
+    while pending:
+        finished: set[int] = set()
+        pool = ProcessPoolExecutor(max_workers=1 if isolating else workers, mp_context=context)
         try:
-            for future in as_completed(futures):
-                yield future.result()
-        except BrokenProcessPool as error:
-            raise SolverError(
-                "a worker process died while labelling (a check ended its process: a native"
-                " library exited or crashed); run with executor.kind=local to find the case,"
-                " or ground_truth.exact_epsilon=false to skip the borst labels"
-            ) from error
+            futures = {pool.submit(func, task): i for i, task in enumerate(pending)}
+            try:
+                for future in as_completed(futures):
+                    result = future.result()
+                    finished.add(futures[future])
+                    yield result
+            except BrokenProcessPool:
+                pass
         except BaseException:
-            for future in futures:
-                future.cancel()
+            pool.shutdown(wait=False, cancel_futures=True)
             raise
+        pool.shutdown(wait=True, cancel_futures=True)
+        rest = [task for i, task in enumerate(pending) if i not in finished]
+        if not rest:
+            return
+        if isolating:  # one worker runs the parts in order: the first unfinished one killed it
+            yield on_crash(rest[0], "the worker process died in this task")
+            rest = rest[1:]
+        else:
+            rest = [part for task in rest for part in split(task)]
+        pending, isolating = rest, True
 
 
 def _dask(
-    func: Callable[[Any], Any], tasks: Sequence[Any], workers: int, address: str | None
+    func: Callable[[Any], Any],
+    tasks: Sequence[Any],
+    workers: int,
+    address: str | None,
+    on_crash: Callable[[Any, str], Any],
 ) -> Iterator[Any]:
     try:
         from distributed import Client, LocalCluster
         from distributed import as_completed as dask_completed
+        from distributed.scheduler import KilledWorker
     except ImportError as error:  # pragma: no cover - dask[distributed] is a dependency
         raise ConfigError(f"executor.kind: 'dask' needs dask.distributed ({error})") from None
     cluster = None
@@ -75,8 +105,13 @@ def _dask(
                 ) from None
         try:
             futures = client.map(func, list(tasks), pure=False)
+            index = {future.key: i for i, future in enumerate(futures)}
             for future in dask_completed(futures):
-                yield future.result()
+                try:
+                    result = future.result()
+                except KilledWorker as error:  # the task killed its workers (dask retried it)
+                    result = on_crash(tasks[index[future.key]], f"dask: {error}")
+                yield result
         finally:
             client.close()
     finally:
@@ -84,8 +119,21 @@ def _dask(
             cluster.close()
 
 
+def _alone(task: Any) -> list[Any]:
+    return [task]
+
+
+def _raise(task: Any, why: str) -> Any:
+    raise SolverError(f"a worker process died ({why}); task {str(task)[:200]}")
+
+
 def map_tasks(
-    func: Callable[[Any], Any], tasks: Sequence[Any], config: ExecutorConfig
+    func: Callable[[Any], Any],
+    tasks: Sequence[Any],
+    config: ExecutorConfig,
+    *,
+    split: Callable[[Any], list[Any]] = _alone,
+    on_crash: Callable[[Any, str], Any] = _raise,
 ) -> Iterator[Any]:
     """Results of ``func(task)`` for every task, in completion order.
 
@@ -94,14 +142,17 @@ def map_tasks(
     func : a picklable module-level function.
     tasks : picklable arguments, one call each.
     config : the ``executor`` section of the experiment.
+    split : a task's smallest parts (run one by one after a worker died).
+    on_crash : ``on_crash(part, why)`` is the result of a part that killed its worker (default:
+        raise :class:`SolverError`). With ``local`` a dying check ends this process itself.
     """
     if not tasks:
         return iter(())
     if config.kind == "local":
         return _local(func, tasks)
     if config.kind == "processes":
-        return _processes(func, tasks, config.workers)
-    return _dask(func, tasks, config.workers, config.address)
+        return _processes(func, tasks, config.workers, split, on_crash)
+    return _dask(func, tasks, config.workers, config.address, on_crash)
 
 
 __all__ = ["map_tasks"]

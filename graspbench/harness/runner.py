@@ -83,14 +83,16 @@ class RunOutcome:
 
 
 # ----------------------------------------------------------------------------- labelling
-def label_chunk(
-    task: tuple[list[tuple[str, dict[str, Any]]], dict[str, Any], bool],
-) -> list[dict[str, Any]]:  # noqa: E501
+LabelTask = tuple[list[tuple[str, dict[str, Any]]], dict[str, Any], tuple[str, ...]]
+
+
+def label_chunk(task: LabelTask) -> list[dict[str, Any]]:
     """Exact labels of a chunk of cases (runs in a worker; module-level so it pickles).
 
     Parameters
     ----------
-    task : ``(cases, socp_options, with_epsilon)`` with cases as ``(id, ContactSet.describe())``.
+    task : ``(cases, socp_options, norms)`` with cases as ``(id, ContactSet.describe())`` and
+        ``norms`` the epsilon norms to label with ``borst`` (``"l1"``, ``"linf"``; may be empty).
 
     Returns
     -------
@@ -98,7 +100,7 @@ def label_chunk(
     """
     from graspbench.methods import evaluate
 
-    cases, options, with_epsilon = task
+    cases, options, norms = task
     out = []
     for case_id, data in cases:
         cs = ContactSet.from_dict(data)
@@ -116,9 +118,10 @@ def label_chunk(
                 exact_margin=float(q.margin) if known else np.nan,
                 exact_status=q.status,
             )
-        for norm, col in (("l1", "exact_eps_l1"), ("linf", "exact_eps_linf")):
+        for norm in ("l1", "linf"):
+            col = f"exact_eps_{norm}"
             row[col] = np.nan
-            if with_epsilon:
+            if norm in norms:
                 try:
                     row[col] = float(evaluate(cs, "borst", norm=norm).margin)
                 except GraspbenchError:
@@ -127,7 +130,19 @@ def label_chunk(
     return out
 
 
-def _wants_epsilon(config: ExperimentConfig) -> bool:
+def _split_labels(task: LabelTask) -> list[LabelTask]:
+    cases, options, norms = task
+    return [([case], options, norms) for case in cases]
+
+
+def _crashed_labels(task: LabelTask, why: str) -> list[dict[str, Any]]:
+    """Labels of cases whose epsilon labelling killed its worker: socp only, epsilon NaN."""
+    cases, options, _ = task
+    return label_chunk((cases, options, ()))
+
+
+def epsilon_norms(config: ExperimentConfig) -> tuple[str, ...]:
+    """The norms of the exact-cone epsilon labels (empty when ``borst`` is not used)."""
     from graspbench.methods import available_methods
 
     flag = config.ground_truth.exact_epsilon
@@ -137,7 +152,8 @@ def _wants_epsilon(config: ExperimentConfig) -> bool:
             "ground_truth.exact_epsilon: true needs the 'borst' method, which is not installed;"
             " accepted values: true, false, 'auto'"
         )
-    return installed if flag == "auto" else bool(flag)
+    wanted = installed if flag == "auto" else bool(flag)
+    return tuple(config.ground_truth.epsilon_norms) if wanted else ()
 
 
 def label_cases(
@@ -147,36 +163,37 @@ def label_cases(
 
     Returns a mapping case id -> label columns.
     """
-    with_epsilon = _wants_epsilon(config)
+    norms = epsilon_norms(config)
+    tag = ",".join(norms) or "-"
     path = directory / "labels.csv"
     cached: dict[str, dict[str, Any]] = {}
     if path.exists():
-        old = pd.read_csv(path, dtype={"case": str, "case_hash": str, "exact_status": str})
+        old = pd.read_csv(path, dtype={"case": str, "case_hash": str, "exact_status": str,
+                                       "norms": str})  # fmt: skip
         for rec in old.to_dict("records"):
             cached[str(rec["case"])] = rec
     labels: dict[str, dict[str, Any]] = {}
     todo = []
     for case in cases:
         rec = cached.get(case.id)
-        if (
-            rec is not None
-            and rec.get("case_hash") == case.fingerprint
-            and bool(rec.get("with_epsilon")) == with_epsilon
-        ):
+        if rec is not None and rec.get("case_hash") == case.fingerprint and rec.get("norms") == tag:
             labels[case.id] = {k: rec[k] for k in LABEL_COLUMNS}
         else:
             todo.append(case)
     if todo:
         chunk = config.executor.chunk
         options = dict(config.ground_truth.options)
-        tasks = [
-            ([(c.id, c.contacts.describe()) for c in todo[i : i + chunk]], options, with_epsilon)
+        tasks: list[LabelTask] = [
+            ([(c.id, c.contacts.describe()) for c in todo[i : i + chunk]], options, norms)
             for i in range(0, len(todo), chunk)
         ]
         task_id = None
         if progress is not None:
             task_id = progress.add_task(f"labelling ({config.executor.kind})", total=len(todo))
-        for result in map_tasks(label_chunk, tasks, config.executor):
+        results = map_tasks(
+            label_chunk, tasks, config.executor, split=_split_labels, on_crash=_crashed_labels
+        )
+        for result in results:
             for row in result:
                 labels[row["case"]] = {k: row[k] for k in LABEL_COLUMNS}
             if progress is not None:
@@ -184,7 +201,7 @@ def label_cases(
         hashes = {c.id: c.fingerprint for c in cases}
         table = pd.DataFrame(
             [
-                {"case": cid, "case_hash": hashes.get(cid, ""), "with_epsilon": with_epsilon, **lab}
+                {"case": cid, "case_hash": hashes.get(cid, ""), "norms": tag, **lab}
                 for cid, lab in sorted(labels.items())
             ]
         )

@@ -1,0 +1,42 @@
+"""False-positive rate (unsafe) versus false-negative rate (conservative), per method and settings.
+
+The exact test sits at the origin; the closer to it, the better. Points above the diagonal err
+on the unsafe side more than on the conservative one.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _common import annotate, cli, colours, load, save  # noqa: E402
+
+
+def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
+    _, summary, name = load(results_dir)
+    summary = summary.dropna(subset=["fp_rate", "fn_rate"])
+    if len(summary) < 2:
+        return None
+    labels = list(summary["label"])
+    fn = list(summary["fn_rate"] * 100)
+    fp = list(summary["fp_rate"] * 100)
+    col = colours(labels)
+    fig, ax = plt.subplots(figsize=(6.5, 5.0))
+    ax.plot([0, 100], [0, 100], color="0.8", lw=1, ls=":", zorder=0)
+    for i, label in enumerate(labels):
+        ax.scatter(fn[i], fp[i], s=35, color=col[label], zorder=3)
+    annotate(ax, fn, fp, labels)
+    ax.set_xlim(-3, 103)
+    ax.set_ylim(-3, 103)
+    ax.set_xlabel("false-negative rate [%] (rejects a force-closure grasp: conservative)")
+    ax.set_ylabel("false-positive rate [%] (accepts a grasp that is not: unsafe)")
+    ax.set_title(f"{name}: errors of each check against socp", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    return save(fig, out_dir or Path(results_dir) / "figures", "fp_vs_fn")
+
+
+if __name__ == "__main__":
+    cli(main, __doc__)
