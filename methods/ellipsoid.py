@@ -88,6 +88,7 @@ _EYE6 = np.eye(6)
 _CERTIFY = 1e3 * RANK_TOL
 _TANGENTIAL = 1.0 / math.sqrt(2.0)
 _ALPHA = 0.5
+_DEFAULTS = (_ALPHA, _TANGENTIAL, 0.0)  # alpha, tangential, threshold
 
 
 def _frame_wrenches(
@@ -432,6 +433,14 @@ def _batch(
 
 
 def _check(options: dict[str, Any]) -> None:
+    if (
+        options["wrench"] is None
+        and options["fmax"] is None
+        and options["min_contacts"] is None
+        and options["variant"] == "one"
+        and (options["alpha"], options["tangential"], options["threshold"]) == _DEFAULTS
+    ):
+        return  # the defaults themselves (the common call): nothing to check
     check_float(options, "alpha", minimum=0.0, strict=True)
     check_float(options, "tangential", minimum=0.0, strict=True)
     check_float(options, "fmax", minimum=0.0, strict=True, allow_none=True)
