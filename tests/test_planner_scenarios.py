@@ -14,9 +14,7 @@ from graspbench.planner.planner import build_world, plan
 from graspbench.planner.scenario import load_scenario, parse_set
 from graspbench.robots import collision
 
-# can_heavy and fridge_bottle (envelope grasps) do not find a grasp with the current hdh thumb;
-# see test_heavy_scenarios_select_envelope_styles_only
-SCENARIOS = ["can_breast", "can_waist", "vase"]
+SCENARIOS = ["can_breast", "can_waist", "can_heavy", "fridge_bottle", "vase"]
 
 
 def path(name: str) -> str:
@@ -49,12 +47,16 @@ def test_contacts_on_the_surface_with_the_link_there(results, name):
     mesh = world["object"].mesh
     cs = r.contacts
     # positions are in the object frame and on its surface (within 2 mm)
-    _, dist, tri = trimesh.proximity.closest_point(mesh, cs.positions)
+    _, dist, _ = trimesh.proximity.closest_point(mesh, cs.positions)
     assert np.max(dist) < 2e-3
-    # normals point into the object: along minus the outward normal of the nearest face
-    # (at an edge the nearest face may be either neighbour)
-    agree = np.sum(cs.normals * -mesh.face_normals[tri], axis=1)
-    assert np.all(agree > -1e-9) and np.median(agree) > 0.9
+    # each normal is minus the outward normal of a face through its point (at an edge or a
+    # rim, of one of the faces that meet there)
+    tris = mesh.triangles
+    for p, n in zip(cs.positions, cs.normals, strict=True):
+        plane = np.abs(np.einsum("fi,fi->f", mesh.face_normals, p - tris[:, 0]))
+        near = (plane < 1e-4) & np.all(tris.min(axis=1) - 1e-4 <= p, axis=1)
+        near &= np.all(p <= tris.max(axis=1) + 1e-4, axis=1)
+        assert near.any() and np.max(-mesh.face_normals[near] @ n) > 0.99
     # the contact link is at that point (within 2 mm)
     robot = world["robot"]
     for c in r.found:
@@ -91,8 +93,9 @@ def test_returned_grasp_passes_its_check(results, name):
     assert r.timings["force_closure_s"] > 0 and r.timings["total_s"] > r.timings["force_closure_s"]
 
 
-def test_exact_check_in_the_planner_gives_an_exact_grasp():
-    r = plan(path("can_breast"), method="socp")
+@pytest.mark.parametrize("name", ["can_breast", "can_waist"])
+def test_exact_check_in_the_planner_gives_an_exact_grasp(name):
+    r = plan(path(name), method="socp")
     assert r.success and r.method == "socp"
     assert r.force_closure and r.exact_force_closure
     assert gb.evaluate(r.contacts, method="socp").margin > 0

@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import trimesh
 from numpy.typing import NDArray
 
 import graspbench.methods as methods
@@ -60,10 +61,18 @@ class Scene:
     counts: dict[str, int] = field(default_factory=dict)
     timings: dict[str, float] = field(default_factory=dict)
     deadline: float = float("inf")
+    _mesh: Any = None
 
     def count(self, key: str, n: int = 1) -> None:
         """Add ``n`` to a counter."""
         self.counts[key] = self.counts.get(key, 0) + n
+
+    def surface_near(self, point: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """The object's surface point nearest to a world point, and its outward normal."""
+        if self._mesh is None:
+            self._mesh = self.target.world_mesh()
+        closest, _, tri = trimesh.proximity.closest_point(self._mesh, np.asarray(point)[None])
+        return np.asarray(closest[0]), np.asarray(self._mesh.face_normals[tri[0]])
 
     def add_time(self, key: str, seconds: float) -> None:
         """Add ``seconds`` to a stage timer."""
@@ -189,10 +198,12 @@ def _close_contact(
     guard: list[str],
     later: StyleContact | None = None,
     alternates: list[str] | None = None,
+    open_by: float | None = None,
 ) -> tuple[FloatArray, Any, str] | None:
     """Close the assigned joint of ``c`` until its link is within ``threshold`` of the object.
 
-    The joint starts ``open`` [rad] before its value in ``q``; a step that penetrates is bisected.
+    The joint starts ``open_by`` (default the scenario's ``open``) [rad] before its value in
+    ``q``; a step that penetrates is bisected.
     ``later`` is the finger's next contact (the distal link of an envelope finger): when it
     touches first, its joint is opened by steps until it is free and the closing goes on.
     ``alternates`` are links that may take the contact instead when they touch first (the
@@ -231,10 +242,15 @@ def _close_contact(
             base[k] = nxt
         return False
 
-    value = float(np.clip(q[i] - s * float(p["open"]), lo[i], hi[i]))
-    blocked, d, which = _probe(scene, at(value), capable, guard, tol)
-    if blocked or d is None:
-        return None  # the finger already touches the object when open
+    opening = float(p["open"]) if open_by is None else float(open_by)
+    while True:  # open further (up to `open`) while the finger starts inside the object
+        value = float(np.clip(q[i] - s * opening, lo[i], hi[i]))
+        blocked, d, which = _probe(scene, at(value), capable, guard, tol)
+        if not (blocked or d is None):
+            break
+        if opening >= float(p["open"]):
+            return None  # the finger still touches the object when open
+        opening = min(2.0 * opening + step, float(p["open"]))
     while True:
         scene.count("closing_steps")
         nxt = value + s * step
@@ -282,16 +298,34 @@ def _place_finger(
     robot = scene.robot
     mine = [c for c in style.contacts if c.finger == finger]
     tip = robot.tips[finger]
+    fingertip = not style.kind.startswith("envelope")
+    open_by = float(p["open"])
     for j in range(int(p["finger_samples"])):
         scene.count("finger_samples")
         qf = q.copy()
-        if j > 0:
-            dp = scene.rng.uniform(-1.0, 1.0, 3) * float(p["finger_offset"])
-            ref = robot.frame_pose(q, tip)[:3, 3]
-            r = _finger_ik(scene, q, finger, tip, ref + palm_pose[:3, :3] @ dp)
-            if not r.success:
-                continue
+        dp = np.zeros(3) if j == 0 else scene.rng.uniform(-1.0, 1.0, 3) * float(p["finger_offset"])
+        ref = robot.frame_pose(q, tip)[:3, 3]
+        if fingertip:
+            # finger IK puts the tip on the object's surface point nearest to its reference
+            # position (+ dp_i); the assigned joint is then opened so that the tip backs off
+            # `precontact` [m] along its own closing arc, and closes from there
+            point, _ = scene.surface_near(ref)
+            target = point + palm_pose[:3, :3] @ dp
+        else:
+            target = ref + palm_pose[:3, :3] @ dp
+        if fingertip or j > 0:
+            r = _finger_ik(scene, q, finger, tip, target)
+            if not (r.success or r.position_error < float(p["finger_ik_tol"])):
+                continue  # the closing below makes up for a miss within finger_ik_tol
             qf = robot.apply_couplings(np.asarray(r.q))
+        if fingertip:
+            k = robot.q_index(mine[0].joint)
+            dq = qf.copy()
+            dq[k] += 1e-3
+            moved = robot.frame_pose(robot.apply_couplings(dq), tip)[:3, 3]
+            speed = float(np.linalg.norm(moved - robot.frame_pose(qf, tip)[:3, 3])) / 1e-3
+            # tip speed along the closing arc [m/rad] sets the opening
+            open_by = min(float(p["precontact"]) / max(speed, 1e-6), float(p["open"]))
         # close the contacts in order (proximal first); a later contact's link yields
         found: list[tuple[StyleContact, Any]] = []
         for n, c in enumerate(mine):
@@ -304,7 +338,7 @@ def _place_finger(
                 ]
             skip = {c.link, *(alternates), later.link if later else ""}
             guard = [lk for lk in robot.links[finger] if lk not in skip]
-            out = _close_contact(scene, qf, c, guard, later, alternates)
+            out = _close_contact(scene, qf, c, guard, later, alternates, open_by)
             if out is None:
                 break
             qf, d, which = out

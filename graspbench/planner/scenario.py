@@ -68,9 +68,11 @@ DEFAULTS: dict[str, Any] = {
         "finger_samples": 2,  # m of Algorithm 1: dp_i samples per finger
         # dp_p: half-widths [m] of its uniform box along the GRC's x (opposition), y (spread)
         # and z (approach)
-        "palm_offset": [0.006, 0.006, 0.003],
+        "palm_offset": [0.006, 0.02, 0.003],
         "finger_offset": 0.004,  # dp_i: half-width [m]
-        "open": 0.35,  # the assigned joint starts this far open [rad]
+        "open": 0.35,  # the assigned joint starts this far open [rad] (envelope)
+        "finger_ik_tol": 0.01,  # a finger IK that misses by less is used (the closing follows) [m]
+        "precontact": 0.015,  # fingertip IK target: this far off the surface [m] (fingertip)
         "step": 0.05,  # closing step [rad] (then bisection)
         "threshold": 0.001,  # contact distance [m]
         "penetration": 0.001,  # deepest a non-contact hand link may enter the object [m]

@@ -230,12 +230,12 @@ def load_styles(hand: str = "hdh", names: list[str] | None = None) -> list[Grasp
 #: cylinder axis (envelope) [m], z of the contact plane (fingertip) or clearance between the
 #: cylinder and the palm (envelope) [m], thumb contact y [m], mass range [kg])
 _SPECS: dict[tuple[str, str], tuple[float, float, float, float, tuple[float, float]]] = {
-    ("fingertip3", "small"): (0.035, 0.0875, 0.045, -0.03, (0.0, 0.25)),
-    ("fingertip3", "mid"): (0.055, 0.1125, 0.045, -0.03, (0.0, 0.25)),
-    ("fingertip3", "large"): (0.075, 0.1375, 0.045, -0.03, (0.0, 0.25)),
-    ("fingertip4", "small"): (0.035, 0.0875, 0.045, -0.03, (0.0, 0.30)),
-    ("fingertip4", "mid"): (0.055, 0.1125, 0.045, -0.03, (0.0, 0.30)),
-    ("fingertip4", "large"): (0.075, 0.1375, 0.045, -0.03, (0.0, 0.30)),
+    ("fingertip3", "small"): (0.030, 0.100, 0.07, -0.03, (0.0, 0.25)),
+    ("fingertip3", "mid"): (0.045, 0.105, 0.07, -0.03, (0.0, 0.25)),
+    ("fingertip3", "large"): (0.055, 0.115, 0.065, -0.03, (0.0, 0.25)),
+    ("fingertip4", "small"): (0.030, 0.100, 0.07, -0.03, (0.0, 0.30)),
+    ("fingertip4", "mid"): (0.045, 0.105, 0.07, -0.03, (0.0, 0.30)),
+    ("fingertip4", "large"): (0.055, 0.115, 0.065, -0.03, (0.0, 0.30)),
     ("envelope4", "small"): (0.050, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "mid"): (0.065, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "large"): (0.080, 0.07, 0.006, -0.03, (0.20, 1.5)),
@@ -273,6 +273,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         return float(np.linalg.norm(pa + t * ab - c2))
 
     contacts: list[StyleContact] = []
+    thumb_sign = 1.0
     for finger in fingers:
         joints = [j for j in robot.fingers[finger] if j in robot.actuated_joints]
         idx = robot.q_indices(joints)
@@ -283,7 +284,8 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         center = np.array([cx, y, cz])
         pairs = [(-2, -1)] if finger == "thumb" else [(0, 1), (-2, -1)]
         side = -1.0 if finger == "thumb" else 1.0
-        target = np.array([cx + side * radius, y, cz])
+        reach_out = radius + (r if envelope else 0.0)  # the envelope's thumb lies along it
+        target = np.array([cx + side * reach_out, y, cz])
 
         def res(
             x: FloatArray,
@@ -300,7 +302,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
             # no segment of the finger inside the cylinder but the touching ones
             keep_out = [
                 max(0.0, radius + r + 0.002 - seg(qq, links[k], links[k + 1], center))
-                for k in range(len(links) - 2)
+                for k in range(len(links) - (1 if wrap or envelope else 2))
             ]
             if wrap:
                 d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
@@ -321,20 +323,39 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         # contact links and their assigned joints; the sign closes the link onto the object
         if envelope and finger != "thumb":
             pairs_links = [(links[0], joints[1]), (links[-2], joints[2])]
-        elif finger == "thumb":
-            # the thumb's joint that moves its tip fastest towards the cylinder's axis
-            def rate(j: str, qq: FloatArray = q, links: list[str] = links) -> float:
+        elif finger == "thumb" and envelope:
+            # the thumb's joint and closing sign whose opening by OPEN takes the thumb farthest
+            # off the reference cylinder (the closing starts there)
+            best: tuple[float, str, float] | None = None
+            for j in joints:
+                k = robot.q_index(j)
+                for sgn in (1.0, -1.0):
+                    qo = q.copy()
+                    qo[k] = np.clip(q[k] - sgn * OPEN, lo[k], hi[k])
+                    if abs(qo[k] - q[k]) < 0.5 * OPEN:
+                        continue  # the limit leaves no room to open that way
+                    qo = robot.apply_couplings(qo)
+                    clear = min(
+                        seg(qo, links[i], links[i + 1], center) for i in range(len(links) - 1)
+                    )
+                    if best is None or clear > best[0]:
+                        best = (clear, j, sgn)
+            assert best is not None
+            thumb_sign = best[2]
+            pairs_links = [(robot.links[finger][-1], best[1])]
+        else:
+            # the flexion joint whose motion moves the tip most squarely towards the axis
+            def aligned(j: str, qq: FloatArray = q, links: list[str] = links) -> float:
                 dq = qq.copy()
                 dq[robot.q_index(j)] += 1e-3
-                here = palm_point(qq, links[-1])[[0, 2]] - np.array([cx, cz])
-                there = palm_point(robot.apply_couplings(dq), links[-1])[[0, 2]] - np.array(
-                    [cx, cz]
-                )
-                return abs(float(np.linalg.norm(there) - np.linalg.norm(here)))
+                here = palm_point(qq, links[-1])[[0, 2]]
+                v = palm_point(robot.apply_couplings(dq), links[-1])[[0, 2]] - here
+                inward = np.array([cx, cz]) - here
+                norm = float(np.linalg.norm(v) * np.linalg.norm(inward))
+                return abs(float(v @ inward)) / max(norm, 1e-12)
 
-            pairs_links = [(robot.links[finger][-1], max(joints, key=rate))]
-        else:
-            pairs_links = [(robot.links[finger][-1], joints[1])]
+            options = joints if finger == "thumb" else joints[1:3]
+            pairs_links = [(robot.links[finger][-1], max(options, key=aligned))]
         for link, joint in pairs_links:
             contacts.append(StyleContact(finger, link, joint, 0.0))
 
@@ -369,6 +390,8 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         dq[i] += 1e-3
         nearer = axis_distance(robot.apply_couplings(dq), c) < axis_distance(q, c)
         sign = 1.0 if nearer else -1.0
+        if c.finger == "thumb" and envelope:
+            sign = thumb_sign
         signed.append(StyleContact(c.finger, c.link, c.joint, sign))
     lo, hi = robot.joint_limits
 

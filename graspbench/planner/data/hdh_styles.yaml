@@ -8,7 +8,7 @@ styles:
     - thumb
     - index
     - middle
-    diameter: 0.035
+    diameter: 0.03
     contacts:
     - finger: thumb
       link: thumb_distal
@@ -16,26 +16,26 @@ styles:
       direction: -1.0
     - finger: index
       link: index_distal
-      joint: index_mcp
+      joint: index_pip
       direction: 1.0
     - finger: middle
       link: middle_distal
-      joint: middle_mcp
+      joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.17934
-      thumb_abd: 0.8
-      thumb_mcp: 0.18218
-      thumb_ip: 1.03044
-      thumb_dip: 1.03044
+      thumb_rot: 0.7467
+      thumb_abd: 0.26215
+      thumb_mcp: 0.6056
+      thumb_ip: 0.33392
+      thumb_dip: 0.33392
       index_abd: 0.0
-      index_mcp: 0.26738
-      index_pip: 1.02806
-      index_dip: 1.02806
+      index_mcp: 0.67592
+      index_pip: 0.46588
+      index_dip: 0.46588
       middle_abd: 0.0
-      middle_mcp: 0.2374
-      middle_pip: 1.16318
-      middle_dip: 1.16318
+      middle_mcp: 0.53448
+      middle_pip: 0.70155
+      middle_dip: 0.70155
       third_abd: 0.0
       third_mcp: 0.0
       third_pip: 0.0
@@ -43,31 +43,31 @@ styles:
     grc:
       max:
         center:
-        - 0.07
+        - 0.085
         - 0.0
         - 0.155
         edges:
-        - 0.07545
+        - 0.08658
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.085
         - -0.016
-        - 0.045
+        - 0.07
         edges:
         - 0.005
         - 0.052
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.085
         - -0.016
-        - 0.045
+        - 0.07
         edges:
-        - 0.035
+        - 0.03
         - 0.052
-        - 0.035
+        - 0.03
     approach:
     - 0.0
     - 0.0
@@ -82,34 +82,34 @@ styles:
     - thumb
     - index
     - middle
-    diameter: 0.055
+    diameter: 0.045
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_abd
-      direction: 1.0
+      joint: thumb_ip
+      direction: -1.0
     - finger: index
       link: index_distal
-      joint: index_mcp
+      joint: index_pip
       direction: 1.0
     - finger: middle
       link: middle_distal
-      joint: middle_mcp
+      joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.18392
-      thumb_abd: -0.03985
-      thumb_mcp: -0.2
-      thumb_ip: 1.12848
-      thumb_dip: 1.12848
-      index_abd: 0.0
-      index_mcp: 0.21182
-      index_pip: 0.73442
-      index_dip: 0.73442
+      thumb_rot: 0.47864
+      thumb_abd: 0.41174
+      thumb_mcp: 0.84137
+      thumb_ip: 0.34548
+      thumb_dip: 0.34548
+      index_abd: -0.0
+      index_mcp: 0.67107
+      index_pip: 0.40935
+      index_dip: 0.40935
       middle_abd: 0.0
-      middle_mcp: 0.12039
-      middle_pip: 0.91905
-      middle_dip: 0.91905
+      middle_mcp: 0.52821
+      middle_pip: 0.64838
+      middle_dip: 0.64838
       third_abd: 0.0
       third_mcp: 0.0
       third_pip: 0.0
@@ -117,31 +117,31 @@ styles:
     grc:
       max:
         center:
-        - 0.085
+        - 0.0825
         - 0.0
         - 0.155
         edges:
-        - 0.10142
+        - 0.10223
         - 0.3
         - 0.3
       min:
         center:
-        - 0.085
+        - 0.0825
         - -0.016
-        - 0.045
+        - 0.07
         edges:
-        - 0.01809
+        - 0.005
         - 0.052
         - 0.01
       des:
         center:
-        - 0.085
+        - 0.0825
         - -0.016
-        - 0.045
+        - 0.07
         edges:
-        - 0.055
+        - 0.045
         - 0.052
-        - 0.055
+        - 0.045
     approach:
     - 0.0
     - 0.0
@@ -156,34 +156,34 @@ styles:
     - thumb
     - index
     - middle
-    diameter: 0.075
+    diameter: 0.055
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_abd
-      direction: 1.0
+      joint: thumb_ip
+      direction: -1.0
     - finger: index
       link: index_distal
-      joint: index_mcp
+      joint: index_pip
       direction: 1.0
     - finger: middle
       link: middle_distal
-      joint: middle_mcp
+      joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.17615
-      thumb_abd: 0.00644
-      thumb_mcp: -0.2
-      thumb_ip: 1.07455
-      thumb_dip: 1.07455
-      index_abd: 0.0
-      index_mcp: 0.04504
-      index_pip: 0.5606
-      index_dip: 0.5606
+      thumb_rot: 0.26667
+      thumb_abd: 0.63786
+      thumb_mcp: 1.08258
+      thumb_ip: 0.1617
+      thumb_dip: 0.1617
+      index_abd: -0.0
+      index_mcp: 0.5081
+      index_pip: 0.44791
+      index_dip: 0.44791
       middle_abd: 0.0
-      middle_mcp: 0.04729
-      middle_pip: 0.65571
-      middle_dip: 0.65571
+      middle_mcp: 0.44724
+      middle_pip: 0.60911
+      middle_dip: 0.60911
       third_abd: 0.0
       third_mcp: 0.0
       third_pip: 0.0
@@ -191,31 +191,31 @@ styles:
     grc:
       max:
         center:
-        - 0.1
+        - 0.0875
         - 0.0
         - 0.155
         edges:
-        - 0.11341
+        - 0.11309
         - 0.3
         - 0.3
       min:
         center:
-        - 0.1
+        - 0.0875
         - -0.016
-        - 0.045
+        - 0.065
         edges:
-        - 0.04136
+        - 0.01934
         - 0.052
         - 0.01
       des:
         center:
-        - 0.1
+        - 0.0875
         - -0.016
-        - 0.045
+        - 0.065
         edges:
-        - 0.075
+        - 0.055
         - 0.052
-        - 0.075
+        - 0.055
     approach:
     - 0.0
     - 0.0
@@ -231,7 +231,7 @@ styles:
     - index
     - middle
     - third
-    diameter: 0.035
+    diameter: 0.03
     contacts:
     - finger: thumb
       link: thumb_distal
@@ -239,62 +239,62 @@ styles:
       direction: -1.0
     - finger: index
       link: index_distal
-      joint: index_mcp
+      joint: index_pip
       direction: 1.0
     - finger: middle
       link: middle_distal
-      joint: middle_mcp
+      joint: middle_pip
       direction: 1.0
     - finger: third
       link: third_distal
-      joint: third_mcp
+      joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.17934
-      thumb_abd: 0.8
-      thumb_mcp: 0.18218
-      thumb_ip: 1.03044
-      thumb_dip: 1.03044
+      thumb_rot: 0.7467
+      thumb_abd: 0.26215
+      thumb_mcp: 0.6056
+      thumb_ip: 0.33392
+      thumb_dip: 0.33392
       index_abd: 0.0
-      index_mcp: 0.26738
-      index_pip: 1.02806
-      index_dip: 1.02806
+      index_mcp: 0.67592
+      index_pip: 0.46588
+      index_dip: 0.46588
       middle_abd: 0.0
-      middle_mcp: 0.2374
-      middle_pip: 1.16318
-      middle_dip: 1.16318
-      third_abd: 1.0e-05
-      third_mcp: 0.24189
-      third_pip: 1.02574
-      third_dip: 1.02574
+      middle_mcp: 0.53448
+      middle_pip: 0.70155
+      middle_dip: 0.70155
+      third_abd: 0.0
+      third_mcp: 0.65928
+      third_pip: 0.46393
+      third_dip: 0.46393
     grc:
       max:
         center:
-        - 0.07
+        - 0.085
         - 0.0
         - 0.155
         edges:
-        - 0.07536
+        - 0.08592
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.085
         - 0.0
-        - 0.045
+        - 0.07
         edges:
         - 0.005
         - 0.084
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.085
         - 0.0
-        - 0.045
+        - 0.07
         edges:
-        - 0.035
+        - 0.03
         - 0.084
-        - 0.035
+        - 0.03
     approach:
     - 0.0
     - 0.0
@@ -310,70 +310,70 @@ styles:
     - index
     - middle
     - third
-    diameter: 0.055
+    diameter: 0.045
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_abd
-      direction: 1.0
+      joint: thumb_ip
+      direction: -1.0
     - finger: index
       link: index_distal
-      joint: index_mcp
+      joint: index_pip
       direction: 1.0
     - finger: middle
       link: middle_distal
-      joint: middle_mcp
+      joint: middle_pip
       direction: 1.0
     - finger: third
       link: third_distal
-      joint: third_mcp
+      joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.18392
-      thumb_abd: -0.03985
-      thumb_mcp: -0.2
-      thumb_ip: 1.12848
-      thumb_dip: 1.12848
-      index_abd: 0.0
-      index_mcp: 0.21182
-      index_pip: 0.73442
-      index_dip: 0.73442
+      thumb_rot: 0.47864
+      thumb_abd: 0.41174
+      thumb_mcp: 0.84137
+      thumb_ip: 0.34548
+      thumb_dip: 0.34548
+      index_abd: -0.0
+      index_mcp: 0.67107
+      index_pip: 0.40935
+      index_dip: 0.40935
       middle_abd: 0.0
-      middle_mcp: 0.12039
-      middle_pip: 0.91905
-      middle_dip: 0.91905
+      middle_mcp: 0.52821
+      middle_pip: 0.64838
+      middle_dip: 0.64838
       third_abd: 0.0
-      third_mcp: 0.20138
-      third_pip: 0.72426
-      third_dip: 0.72426
+      third_mcp: 0.64937
+      third_pip: 0.41302
+      third_dip: 0.41302
     grc:
       max:
         center:
-        - 0.085
+        - 0.0825
         - 0.0
         - 0.155
         edges:
-        - 0.1018
+        - 0.10142
         - 0.3
         - 0.3
       min:
         center:
-        - 0.085
+        - 0.0825
         - 0.0
-        - 0.045
+        - 0.07
         edges:
-        - 0.01805
+        - 0.005
         - 0.084
         - 0.01
       des:
         center:
-        - 0.085
+        - 0.0825
         - 0.0
-        - 0.045
+        - 0.07
         edges:
-        - 0.055
+        - 0.045
         - 0.084
-        - 0.055
+        - 0.045
     approach:
     - 0.0
     - 0.0
@@ -389,70 +389,70 @@ styles:
     - index
     - middle
     - third
-    diameter: 0.075
+    diameter: 0.055
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_abd
-      direction: 1.0
+      joint: thumb_ip
+      direction: -1.0
     - finger: index
       link: index_distal
-      joint: index_mcp
+      joint: index_pip
       direction: 1.0
     - finger: middle
       link: middle_distal
-      joint: middle_mcp
+      joint: middle_pip
       direction: 1.0
     - finger: third
       link: third_distal
-      joint: third_mcp
+      joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.17615
-      thumb_abd: 0.00644
-      thumb_mcp: -0.2
-      thumb_ip: 1.07455
-      thumb_dip: 1.07455
-      index_abd: 0.0
-      index_mcp: 0.04504
-      index_pip: 0.5606
-      index_dip: 0.5606
+      thumb_rot: 0.26667
+      thumb_abd: 0.63786
+      thumb_mcp: 1.08258
+      thumb_ip: 0.1617
+      thumb_dip: 0.1617
+      index_abd: -0.0
+      index_mcp: 0.5081
+      index_pip: 0.44791
+      index_dip: 0.44791
       middle_abd: 0.0
-      middle_mcp: 0.04729
-      middle_pip: 0.65571
-      middle_dip: 0.65571
-      third_abd: -0.0
-      third_mcp: 0.03269
-      third_pip: 0.55744
-      third_dip: 0.55744
+      middle_mcp: 0.44724
+      middle_pip: 0.60911
+      middle_dip: 0.60911
+      third_abd: 0.0
+      third_mcp: 0.48923
+      third_pip: 0.4489
+      third_dip: 0.4489
     grc:
       max:
         center:
-        - 0.1
+        - 0.0875
         - 0.0
         - 0.155
         edges:
-        - 0.11294
+        - 0.11223
         - 0.3
         - 0.3
       min:
         center:
-        - 0.1
+        - 0.0875
         - 0.0
-        - 0.045
+        - 0.065
         edges:
-        - 0.04179
+        - 0.01943
         - 0.084
         - 0.01
       des:
         center:
-        - 0.1
+        - 0.0875
         - 0.0
-        - 0.045
+        - 0.065
         edges:
-        - 0.075
+        - 0.055
         - 0.084
-        - 0.075
+        - 0.055
     approach:
     - 0.0
     - 0.0
@@ -472,7 +472,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
+      joint: thumb_rot
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -499,11 +499,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.32994
+      thumb_rot: 0.99244
       thumb_abd: 0.8
-      thumb_mcp: -0.2
-      thumb_ip: 1.21518
-      thumb_dip: 1.21518
+      thumb_mcp: -0.18897
+      thumb_ip: 1.4
+      thumb_dip: 1.4
       index_abd: -0.0003
       index_mcp: 0.3372
       index_pip: 0.81404
@@ -523,7 +523,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.09437
+        - 0.09443
         - 0.3
         - 0.3
       min:
@@ -532,7 +532,7 @@ styles:
         - 0.0
         - 0.031
         edges:
-        - 0.0305
+        - 0.02706
         - 0.084
         - 0.01
       des:
@@ -563,7 +563,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
+      joint: thumb_rot
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -590,11 +590,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.31374
+      thumb_rot: 1.0214
       thumb_abd: 0.8
-      thumb_mcp: -0.2
-      thumb_ip: 1.25135
-      thumb_dip: 1.25135
+      thumb_mcp: -0.13044
+      thumb_ip: 1.4
+      thumb_dip: 1.4
       index_abd: -2.0e-05
       index_mcp: 0.30991
       index_pip: 0.66874
@@ -614,7 +614,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.1123
+        - 0.11335
         - 0.3
         - 0.3
       min:
@@ -623,7 +623,7 @@ styles:
         - 0.0
         - 0.0385
         edges:
-        - 0.03646
+        - 0.03428
         - 0.084
         - 0.01
       des:
@@ -654,7 +654,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
+      joint: thumb_rot
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -681,11 +681,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.29307
+      thumb_rot: 1.06085
       thumb_abd: 0.8
-      thumb_mcp: -0.2
-      thumb_ip: 1.28397
-      thumb_dip: 1.28397
+      thumb_mcp: -0.04817
+      thumb_ip: 1.4
+      thumb_dip: 1.4
       index_abd: 2.0e-05
       index_mcp: 0.29065
       index_pip: 0.56196
@@ -705,7 +705,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.12921
+        - 0.13107
         - 0.3
         - 0.3
       min:
@@ -714,7 +714,7 @@ styles:
         - 0.0
         - 0.046
         edges:
-        - 0.04486
+        - 0.04339
         - 0.084
         - 0.01
       des:
