@@ -12,10 +12,8 @@ solved by any backend that qpsolvers finds installed (option ``solver``); a smal
 need it (quadprog, daqp), the same for every backend. The returned point ``x = W^T lambda`` lies
 in H, so the true distance is within ``[sqrt(|x|^2 - delta |lambda|^2), |x|]``.
 
-When that lower end exceeds ``tol`` the origin is outside: the margin is ``-|x|`` (minus the
-distance, as DESIGN.md fixes for hulls). Otherwise the origin is (nearly) in H and the interior
-margin is the largest r such that the origin can move a distance r along each of the 12 signed
-wrench axes ``+-e_k`` and stay in H:
+Inside, the margin is the largest r such that the origin can move a distance r along each of the
+12 signed wrench axes ``+-e_k`` and stay in H:
 
     r* = max r  s.t.  W^T lambda_k = r d_k,  lambda_k >= 0,  sum lambda_k = 1  (k = 1..12)
 
@@ -24,8 +22,11 @@ so ``epsilon_L1 <= r* <= sqrt(6) epsilon_L1``. It separates into one LP per axis
 of the 12 optima), each solved by the same backend as a QP with the regularisation
 ``1e-8 |(lambda, s)|^2``, which makes its solution unique (so every backend returns the same
 point) and can only lower r*, by about 1e-8. The grasp is force closure iff rank G = 6 and
-r* > ``tol``; the margin is r* then, and ``-|x|`` (<= 0) otherwise (the axis LPs are infeasible
-when the origin is outside H). Margins are in wrench units (N, and N for
+r* > ``tol``; the margin is r* then. Otherwise (the axis LPs are infeasible when the origin is
+outside H) the margin is ``-|x|`` from the distance QP (minus the distance, as DESIGN.md fixes
+for hulls), or 0 when the axis LPs put the origin on the boundary (r* <= ``tol``). The axis LPs
+run first: at an interior origin the distance QP is degenerate (its optimum 0 is attained by
+many weights) and some backends (HiGHS) stall on it. Margins are in wrench units (N, and N for
 the gamma-scaled torques).
 """
 
@@ -55,10 +56,10 @@ _FITS = ("clarabel", "daqp", "highs", "proxqp", "quadprog", "scs")
 SOLVERS: tuple[str, ...] = tuple(s for s in _FITS if s in qpsolvers.available_solvers)
 #: backend accuracy settings (their own names): quirks are data, not branches
 ACCURACY: dict[str, dict[str, Any]] = {
-    "clarabel": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10},
+    "clarabel": {"tol_gap_abs": 1e-9, "tol_gap_rel": 1e-9, "tol_feas": 1e-9},
     "scs": {"eps_abs": 1e-10, "eps_rel": 1e-10, "max_iters": 200000},
     "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
-    "highs": {},
+    "highs": {"time_limit": 2.0, "qp_iteration_limit": 20000},
     "daqp": {},
     "quadprog": {},
 }
@@ -147,29 +148,23 @@ def run(cs: ContactSet, *, solver: str = "clarabel", edges: int = 8, tol: float 
     w, _ = stacked_primitive_wrenches(cs, edges)
     rank = grasp_rank(cs)
     extras: dict[str, Any] = {"rank": rank, "n_points": len(w), "solver": solver}
+    if rank == 6:
+        # the axis LPs first: they decide an interior origin, where the distance QP is
+        # degenerate (its optimum 0 is attained by many weights, which some backends dislike)
+        r = axis_margin(w, solver)
+        extras["axis_margin"] = r
+        if r is not None and r > tol:
+            return Quality(True, r, status=OPTIMAL, extras=extras)
     found = hull_distance(w, solver)
     if found is None:
+        if rank == 6 and extras["axis_margin"] is not None:
+            # the axis LPs found the origin in H (r* <= tol): on the boundary
+            return Quality(False, 0.0, status=OPTIMAL, extras=extras)
         extras["failed"] = "distance"
         return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
     dist, dist_low, nearest = found
-    extras["distance"] = dist
-    extras["distance_lower"] = dist_low
-    extras["nearest_point"] = nearest
-    if dist_low > tol:
-        code = RANK_DEFICIENT if rank < 6 else OPTIMAL
-        return Quality(False, -dist, status=code, extras=extras)
-    if rank < 6:
-        return Quality(False, -dist, status=RANK_DEFICIENT, extras=extras)
-    r = axis_margin(w, solver)
-    if r is None:
-        # infeasible (the origin is just outside H) or a failure: never a pass
-        extras["failed"] = "axis_margin"
-        code = OPTIMAL if dist > tol else SOLVER_FAILED
-        return Quality(False, -dist, status=code, extras=extras)
-    extras["axis_margin"] = r
-    if r > tol:
-        return Quality(True, r, status=OPTIMAL, extras=extras)
-    return Quality(False, -dist, status=OPTIMAL, extras=extras)
+    extras.update(distance=dist, distance_lower=dist_low, nearest_point=nearest)
+    return Quality(False, -dist, status=OPTIMAL if rank == 6 else RANK_DEFICIENT, extras=extras)
 
 
 def _check(options: dict[str, Any]) -> None:
