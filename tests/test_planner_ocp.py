@@ -116,3 +116,20 @@ def test_match_rejects_boundary_cases_strictly():
 def test_grc_pose_is_homogeneous():
     g = GRC(np.array([0.1, 0.0, 0.05]), np.eye(3), np.array([0.05, 0.08, 0.05]))
     assert g.pose[3, 3] == 1.0 and g.pose[0, 3] == pytest.approx(0.1)
+
+
+def test_committed_styles_are_what_the_hand_geometry_gives():
+    from graspbench.planner.styles import derive_styles
+
+    derived = {s.name: s.to_dict() for s in derive_styles("hdh")}
+    stored = {s.name: s.to_dict() for s in load_styles("hdh")}
+    assert derived.keys() == stored.keys()
+    for name, rec in derived.items():
+        assert rec["contacts"] == stored[name]["contacts"], name
+        for key in ("max", "min", "des"):
+            np.testing.assert_allclose(
+                rec["grc"][key]["edges"], stored[name]["grc"][key]["edges"], atol=1e-4
+            )
+        got = np.array(list(rec["posture"].values()))
+        want = np.array(list(stored[name]["posture"].values()))
+        np.testing.assert_allclose(got, want, atol=1e-4)
