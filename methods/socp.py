@@ -247,8 +247,9 @@ def _settings(tol: float, max_iter: int) -> Any:
     settings.max_iter = max_iter
     settings.presolve_enable = False
     # Off: 25 us less per solve, and on 1,500 varied grasps (rank-deficient, frictionless, soft)
-    # the same verdicts, s* within 1e-8, and infeasibility found in 5-6 iterations where
-    # refinement ran to max_iter / InsufficientProgress on 11 frictionless rank-deficient ones.
+    # the same verdicts, s* within 1e-8, and infeasibility found in 5-6 iterations on the 13
+    # rank-deficient grasps with frictionless contacts where, with refinement, Clarabel hit
+    # max_iter, stalled (InsufficientProgress) or stopped AlmostPrimalInfeasible.
     settings.iterative_refinement_enable = False
     return settings
 
