@@ -65,6 +65,7 @@ test rejects (``tests/test_ellipsoid.py`` shows such a grasp). Point contacts on
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from itertools import product
 from typing import Any
 
@@ -280,6 +281,15 @@ def _as_wrench(wrench: Any) -> FloatArray | None:
     return None if wrench is None else np.asarray(wrench, dtype=float)
 
 
+@lru_cache(maxsize=64)
+def _normal_columns(m: int) -> FloatArray:
+    """(3m,) selector of the normal columns (every third, from the third) of ``G_unit``."""
+    out = np.zeros(3 * m)
+    out[2::3] = 1.0
+    out.setflags(write=False)
+    return out
+
+
 def _single_one(
     cs: ContactSet, alpha: float, tangential: float, fm: float, wrench: FloatArray | None
 ) -> tuple[bool, float]:
@@ -287,7 +297,7 @@ def _single_one(
 
     The same numbers as :meth:`_Problem.one` (the batch form); here the 6 x 6 system is solved
     by LAPACK directly: Cholesky ``M = L L^T``, ``f = |L^-1 d|^2``; ``|L^-1|_F^2 = trace(M^-1)``
-    and ``|L|_F^2 = trace(M)`` bound the extreme eigenvalues for the rank certificate. Without
+    and ``trace(M)`` bound the extreme eigenvalues for the rank certificate. Without
     an external wrench ``d = -fmax G N`` and the factor ``fmax^2`` is applied to the scalar.
     """
     m = cs.positions.shape[0]
@@ -301,7 +311,7 @@ def _single_one(
     axes[2::3] = a_n
     positive = [a_t * mu for mu in cs.friction.tolist() if mu > 0]
     positive.append(a_n)
-    d = g_unit[:, 2::3].sum(axis=1)  # G N
+    d = g_unit @ _normal_columns(m)  # G N
     scale = fm
     if cs.torsional_friction is not None:
         tors = np.zeros((6, m))
@@ -321,9 +331,9 @@ def _single_one(
     if info == 0:
         linv, info = lapack.dtrtri(chol, lower=1)
         inv_flat = linv.ravel(order="K")
-        chol_flat = chol.ravel(order="K")
+        trace = mat[0, 0] + mat[1, 1] + mat[2, 2] + mat[3, 3] + mat[4, 4] + mat[5, 5]
         # sigma_min/sigma_max of G >= sqrt(lam_min/lam_max of M) * (smallest/largest semi-axis)
-        lam_ratio = 1.0 / (float(inv_flat @ inv_flat) * float(chol_flat @ chol_flat))
+        lam_ratio = 1.0 / (float(inv_flat @ inv_flat) * float(trace))
         if info == 0 and math.sqrt(lam_ratio) * min(positive) > _CERTIFY * max(positive):
             y = linv @ d
             return True, scale * scale * float(y @ y)
