@@ -150,7 +150,7 @@ def get_spec(method: str) -> MethodSpec:
 def resolve_options(method: str, options: Mapping[str, Any]) -> dict[str, Any]:
     """Defaults merged with ``options``; unknown names raise :class:`OptionError`."""
     spec = get_spec(method)
-    unknown = sorted(set(options) - set(spec.options))
+    unknown = sorted(set(options).difference(spec.options)) if options else []
     if unknown:
         raise OptionError(
             f"method {method!r} has no option(s) {unknown}; accepted options: "
