@@ -1,16 +1,19 @@
-# Force-closure checks inside the planner: every check plans the same seeded object poses.
-# Run: graspbench plan --experiment experiments/planner_methods.yaml   (a few minutes)
+# Force-closure checks inside the planner: every installed check plans the same seeded object
+# poses (pose 0 is the scenario's own; the others move the object by up to 3 cm and turn it).
+# Run: graspbench plan --experiment experiments/planner_methods.yaml   (about 5 minutes)
 name: planner_methods
 seed: 0
 methods: all
 options:
-  ellipsoid: {variant: two, threshold: 0.01}
+  ellipsoid: {variant: two, threshold: 0.01}  # the authors' plugin, as the scenarios use it
+  linf_hull: {edges: 4}  # 4^m Minkowski points; 7 envelope contacts exceed its guard
 dataset:
   scenarios:
     - experiments/scenarios/can_breast.yaml
     - experiments/scenarios/can_waist.yaml
+    - experiments/scenarios/can_heavy.yaml
   poses: 3
   jitter_xy: 0.03
   jitter_yaw: 3.14159
-  set: {planner: {max_time: 4.0}}
+  set: {planner: {max_time: 6.0}}
 out: results/planner/planner_methods
