@@ -71,7 +71,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lapack
+from scipy.linalg import blas, lapack
 
 from graspbench.contacts import ContactBatch, ContactSet
 from graspbench.exceptions import OptionError
@@ -296,15 +296,20 @@ def _single_one(
     """(rank G = 6, f(w)) of one grasp, variant one, with as few numpy calls as possible.
 
     The same numbers as :meth:`_Problem.one` (the batch form); here the 6 x 6 system is solved
-    by LAPACK directly: Cholesky ``M = L L^T``, ``f = |L^-1 d|^2``; ``|L^-1|_F^2 = trace(M^-1)``
-    and ``trace(M)`` bound the extreme eigenvalues for the rank certificate. Without
+    by BLAS/LAPACK directly: ``M = H H^T`` (syrk), Cholesky ``M = R^T R``, ``f = |R^-T d|^2``;
+    ``|R^-1|_F^2 = trace(M^-1)`` and ``trace(M)`` bound the extreme eigenvalues for the rank
+    certificate. Without
     an external wrench ``d = -fmax G N`` and the factor ``fmax^2`` is applied to the scalar.
     """
     m = cs.positions.shape[0]
     frames = cs.frames
     skew = ((cs.positions - cs.center) @ _SKEW).reshape(m, 3, 3)
-    gu = np.concatenate((frames, cs.torque_scale * (skew @ frames)), axis=1)  # (m, 6, 3)
-    g_unit = gu.transpose(1, 0, 2).reshape(6, 3 * m)  # columns t1 t2 n of each contact
+    cols = np.empty((6, m, 3))  # wrenches [u; gamma (p - c) x u] of u = t1, t2, n per contact
+    cols[:3] = frames.transpose(1, 0, 2)
+    torques = cols[3:]
+    np.matmul(skew, frames, out=torques.transpose(1, 0, 2))
+    torques *= cs.torque_scale
+    g_unit = cols.reshape(6, 3 * m)
     a_t = tangential * fm
     a_n = alpha * fm
     axes = cs.friction.repeat(3) * a_t
@@ -326,16 +331,16 @@ def _single_one(
         d[3:] -= wrench[3:] * cs.torque_scale
         scale = 1.0
     h = g_unit * axes
-    mat = h @ h.T
-    chol, info = lapack.dpotrf(mat, lower=1, clean=1)
+    mat = blas.dsyrk(1.0, h)  # upper triangle of M = H H^T
+    chol, info = lapack.dpotrf(mat, lower=0, clean=1)  # M = R^T R
     if info == 0:
-        linv, info = lapack.dtrtri(chol, lower=1)
-        inv_flat = linv.ravel(order="K")
+        rinv, info = lapack.dtrtri(chol, lower=0)
+        inv_flat = rinv.ravel(order="K")
         trace = mat[0, 0] + mat[1, 1] + mat[2, 2] + mat[3, 3] + mat[4, 4] + mat[5, 5]
         # sigma_min/sigma_max of G >= sqrt(lam_min/lam_max of M) * (smallest/largest semi-axis)
         lam_ratio = 1.0 / (float(inv_flat @ inv_flat) * float(trace))
         if info == 0 and math.sqrt(lam_ratio) * min(positive) > _CERTIFY * max(positive):
-            y = linv @ d
+            y = d @ rinv  # R^-T d
             return True, scale * scale * float(y @ y)
     if not _exact_rank6(g_unit * (axes > 0)):
         return False, math.nan
