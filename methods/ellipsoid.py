@@ -295,42 +295,42 @@ def _single_one(
 ) -> tuple[bool, float]:
     """(rank G = 6, f(w)) of one grasp, variant one, with as few numpy calls as possible.
 
-    The same numbers as :meth:`_Problem.one` (the batch form); here the 6 x 6 system is solved
-    by BLAS/LAPACK directly: ``M = H H^T`` (syrk), Cholesky ``M = R^T R``, ``f = |R^-T d|^2``;
-    ``|R^-1|_F^2 = trace(M^-1)`` and ``trace(M)`` bound the extreme eigenvalues for the rank
-    certificate. Without
-    an external wrench ``d = -fmax G N`` and the factor ``fmax^2`` is applied to the scalar.
+    The same numbers as :meth:`_Problem.one` (the batch form), computed in wrench coordinates
+    with torque scale 1: with ``D = diag(1, 1, 1, gamma, gamma, gamma)`` both ``G`` and ``d``
+    are multiplied by D, so ``f = d^T (G A^-1 G^T)^-1 d`` does not depend on gamma, while the
+    rank certificate below carries the factor ``min(gamma, 1/gamma)`` (the rank itself is
+    gamma's, as :func:`graspbench.wrench.grasp_rank` takes it). The 6 x 6 system is solved by
+    BLAS/LAPACK directly: ``M = H H^T`` (syrk), Cholesky ``M = R^T R``, ``f = |R^-T d|^2``;
+    ``|R^-1|_F^2 = trace(M^-1)`` and ``trace(M)`` bound the extreme eigenvalues. Without an
+    external wrench ``d = -fmax G N`` and the factor ``fmax^2`` is applied to the scalar.
     """
     m = cs.positions.shape[0]
     frames = cs.frames
     skew = ((cs.positions - cs.center) @ _SKEW).reshape(m, 3, 3)
-    cols = np.empty((6, m, 3))  # wrenches [u; gamma (p - c) x u] of u = t1, t2, n per contact
+    cols = np.empty((6, m, 3))  # wrenches [u; (p - c) x u] of u = t1, t2, n per contact
     cols[:3] = frames.transpose(1, 0, 2)
-    torques = cols[3:]
-    np.matmul(skew, frames, out=torques.transpose(1, 0, 2))
-    torques *= cs.torque_scale
-    g_unit = cols.reshape(6, 3 * m)
+    np.matmul(skew, frames, out=cols[3:].transpose(1, 0, 2))
+    g_one = cols.reshape(6, 3 * m)
     a_t = tangential * fm
     a_n = alpha * fm
     axes = cs.friction.repeat(3) * a_t
     axes[2::3] = a_n
     positive = [a_t * mu for mu in cs.friction.tolist() if mu > 0]
     positive.append(a_n)
-    d = g_unit @ _normal_columns(m)  # G N
+    d = g_one @ _normal_columns(m)  # G N
     scale = fm
     if cs.torsional_friction is not None:
         tors = np.zeros((6, m))
-        tors[3:] = cs.normals.T * cs.torque_scale
-        g_unit = np.hstack([g_unit, tors])
+        tors[3:] = cs.normals.T
+        g_one = np.hstack([g_one, tors])
         a_tau = a_t * cs.torsional_friction
         axes = np.concatenate([axes, a_tau])
         positive += [a for a in a_tau.tolist() if a > 0]
-    if wrench is not None:  # d = w - fmax G N with w = -wrench (torques scaled by gamma)
+    if wrench is not None:  # d = w - fmax G N with w = -wrench
         d *= -fm
-        d[:3] -= wrench[:3]
-        d[3:] -= wrench[3:] * cs.torque_scale
+        d -= wrench
         scale = 1.0
-    h = g_unit * axes
+    h = g_one * axes
     mat = blas.dsyrk(1.0, h)  # upper triangle of M = H H^T
     chol, info = lapack.dpotrf(mat, lower=0, clean=1)  # M = R^T R
     if info == 0:
@@ -338,11 +338,16 @@ def _single_one(
         inv_flat = rinv.ravel(order="K")
         trace = mat[0, 0] + mat[1, 1] + mat[2, 2] + mat[3, 3] + mat[4, 4] + mat[5, 5]
         # sigma_min/sigma_max of G >= sqrt(lam_min/lam_max of M) * (smallest/largest semi-axis)
+        # * min(gamma, 1/gamma)
         lam_ratio = 1.0 / (float(inv_flat @ inv_flat) * float(trace))
-        if info == 0 and math.sqrt(lam_ratio) * min(positive) > _CERTIFY * max(positive):
+        gamma = cs.torque_scale
+        bound = math.sqrt(lam_ratio) * min(positive) * min(gamma, 1.0 / gamma)
+        if info == 0 and bound > _CERTIFY * max(positive):
             y = d @ rinv  # R^-T d
             return True, scale * scale * float(y @ y)
-    if not _exact_rank6(g_unit * (axes > 0)):
+    g_unit = g_one * (axes > 0)
+    g_unit[3:] *= cs.torque_scale
+    if not _exact_rank6(g_unit):
         return False, math.nan
     return True, _svd_value(h, d * scale)
 

@@ -98,6 +98,20 @@ def test_matches_independent_evaluation_with_wrench_fmax_threshold():
         assert q.margin == pytest.approx(4 - ref - 0.01, rel=1e-8, abs=1e-9)
 
 
+@pytest.mark.parametrize("gamma", [0.5, 5.0, 200.0])
+def test_matches_independent_evaluation_any_torque_scale(gamma):
+    rng = np.random.default_rng(int(gamma * 10))
+    for soft in (False, True):
+        for _ in range(5):
+            cs = random_grasp(rng, 4, soft=soft).replace(torque_scale=gamma)
+            wrench = rng.normal(size=6) * 0.1
+            q = gb.evaluate(cs, "ellipsoid", wrench=wrench)
+            bq = gb.evaluate_batch(gb.ContactBatch([cs]), "ellipsoid", wrench=wrench)
+            ref = reference_f(cs, wrench=wrench)
+            assert q.margin == pytest.approx(4 - ref, rel=1e-7, abs=1e-8)
+            assert bq.margin[0] == pytest.approx(q.margin, rel=1e-9, abs=1e-9)
+
+
 def test_soft_finger_matches_independent_evaluation():
     rng = np.random.default_rng(11)
     for m in (2, 3, 4):
