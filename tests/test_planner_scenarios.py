@@ -155,3 +155,13 @@ def test_heavy_scenarios_select_envelope_styles_only():
         assert matches and {m.style.kind for m in matches} == {"envelope4"}
         # the face on the shelf or table is never offered
         assert all(not b.free[1] or b.region > 0 for b in world_boxes)
+
+
+def test_soft_finger_contacts_from_the_scenario():
+    r = plan(path("can_waist"), ["contact.model=soft", "contact.torsional_friction=0.005"],
+             method="socp")  # fmt: skip
+    assert r.success and r.contacts.model == "soft"
+    np.testing.assert_allclose(r.contacts.torsional_friction, 0.005)
+    assert gb.evaluate(r.contacts, method="socp").force_closure
+    with pytest.raises(OptionError, match="point contacts only"):
+        plan(path("can_waist"), ["contact.model=soft", "contact.torsional_friction=0.005"])
