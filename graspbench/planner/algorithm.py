@@ -333,9 +333,11 @@ def _place_finger(
             alternates = []
             if style.kind.startswith("envelope"):
                 used = {x.link for x, _ in found}
-                alternates = [
-                    lk for lk in guarded_between(robot, style, finger) if lk not in used | {c.link}
-                ]
+                between = guarded_between(robot, style, finger)
+                if len(mine) == 1:  # the thumb: the link before its contact link lies along
+                    chain = robot.links[finger]
+                    between = chain[max(0, chain.index(c.link) - 1) : chain.index(c.link)]
+                alternates = [lk for lk in between if lk not in used | {c.link}]
             skip = {c.link, *(alternates), later.link if later else ""}
             guard = [lk for lk in robot.links[finger] if lk not in skip]
             out = _close_contact(scene, qf, c, guard, later, alternates, open_by)

@@ -19,8 +19,8 @@ measured by forward kinematics:
 - ``x`` (the thumb-finger opposition): ``D`` at the reference posture; ``max`` / ``min`` add the
   change of the thumb-to-fingertip distance along ``x`` when the assigned joints are opened by
   :data:`OPEN` / closed by :data:`CLOSE` [rad];
-- ``y`` (spread): ``des`` and ``min`` span the finger contacts plus two link radii (every finger
-  must find the object), ``max`` is :data:`OPEN_SIDE` (nothing limits it);
+- ``y`` (spread): ``des`` spans the finger contacts plus two link radii, ``min`` plus one (every
+  finger must find the object), ``max`` is :data:`OPEN_SIDE` (nothing limits it);
 - ``z`` (along the approach): ``des = D``; ``min`` 1 cm; ``max`` from the palm surface out to
   :data:`OPEN_SIDE` (the box is open on the side away from the palm).
 """
@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from itertools import product
 from pathlib import Path
 from typing import Any
 
@@ -49,6 +50,9 @@ OPEN = 0.4
 CLOSE = 0.3
 #: extent [m] of GRCmax along the directions the hand does not bound
 OPEN_SIDE = 0.30
+#: angle [rad] round the reference cylinder (0: the fingertips' side, pi/2: away from the palm)
+#: where the envelope's thumb tip is put; its middle links then lie along the cylinder
+THUMB_WRAP = np.radians(160.0)
 #: clearance [m] between the palm surface and GRCmax
 PALM_CLEARANCE = 0.005
 
@@ -284,8 +288,10 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         center = np.array([cx, y, cz])
         pairs = [(-2, -1)] if finger == "thumb" else [(0, 1), (-2, -1)]
         side = -1.0 if finger == "thumb" else 1.0
-        reach_out = radius + (r if envelope else 0.0)  # the envelope's thumb lies along it
-        target = np.array([cx + side * reach_out, y, cz])
+        target = np.array([cx + side * radius, y, cz])
+        if envelope and finger == "thumb":  # it wraps the side opposite the fingers
+            ang = THUMB_WRAP
+            target = np.array([cx + (radius + r) * np.cos(ang), y, cz + (radius + r) * np.sin(ang)])
 
         def res(
             x: FloatArray,
@@ -316,8 +322,17 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
             # fingertips, and the envelope's thumb: the tip on the far side of the cylinder
             return np.r_[palm_point(qq, links[-1]) - target, 3.0 * np.array(keep_out), 0.01 * x]
 
-        x0 = np.clip(np.full(len(idx), 0.5), lo[idx], hi[idx])
-        sol = least_squares(res, x0, bounds=(lo[idx], hi[idx]))
+        starts = [np.full(len(idx), 0.5)]
+        if envelope and finger == "thumb":  # several starts: the wrap has local minima
+            starts += [np.array(x) for x in product([0.0, 0.8, 1.6], [-0.3, 0.3, 0.8],
+                                                     [0.0, 0.6], [0.2, 1.0])]  # fmt: skip
+        sol = min(
+            (
+                least_squares(res, np.clip(x0, lo[idx], hi[idx]), bounds=(lo[idx], hi[idx]))
+                for x0 in starts
+            ),
+            key=lambda o: float(o.cost),
+        )
         q[idx] = sol.x
         q = robot.apply_couplings(q)
         # contact links and their assigned joints; the sign closes the link onto the object
@@ -415,7 +430,7 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
     zmax = PALM_CLEARANCE + OPEN_SIDE / 2
     grc_max = GRC(np.array([cx, 0.0, zmax]), np.eye(3), np.array([ex_max, OPEN_SIDE, OPEN_SIDE]))
     grc_min = GRC(
-        np.array([cx, des.center[1], cz]), np.eye(3), np.array([ex_min, spread + 2 * r, 0.01])
+        np.array([cx, des.center[1], cz]), np.eye(3), np.array([ex_min, spread + r, 0.01])
     )
     posture = {j: float(q[robot.q_index(j)]) for j in robot.hand_joints}
     return GraspStyle(

@@ -57,7 +57,7 @@ styles:
         - 0.07
         edges:
         - 0.005
-        - 0.052
+        - 0.042
         - 0.01
       des:
         center:
@@ -131,7 +131,7 @@ styles:
         - 0.07
         edges:
         - 0.005
-        - 0.052
+        - 0.042
         - 0.01
       des:
         center:
@@ -205,7 +205,7 @@ styles:
         - 0.065
         edges:
         - 0.01934
-        - 0.052
+        - 0.042
         - 0.01
       des:
         center:
@@ -284,7 +284,7 @@ styles:
         - 0.07
         edges:
         - 0.005
-        - 0.084
+        - 0.074
         - 0.01
       des:
         center:
@@ -363,7 +363,7 @@ styles:
         - 0.07
         edges:
         - 0.005
-        - 0.084
+        - 0.074
         - 0.01
       des:
         center:
@@ -442,7 +442,7 @@ styles:
         - 0.065
         edges:
         - 0.01943
-        - 0.084
+        - 0.074
         - 0.01
       des:
         center:
@@ -472,8 +472,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_rot
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_proximal
       joint: index_mcp
@@ -499,11 +499,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.99244
-      thumb_abd: 0.8
-      thumb_mcp: -0.18897
-      thumb_ip: 1.4
-      thumb_dip: 1.4
+      thumb_rot: 1.18515
+      thumb_abd: -0.10292
+      thumb_mcp: -0.2
+      thumb_ip: 1.33238
+      thumb_dip: 1.33238
       index_abd: -0.0003
       index_mcp: 0.3372
       index_pip: 0.81404
@@ -523,7 +523,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.09443
+        - 0.09935
         - 0.3
         - 0.3
       min:
@@ -532,8 +532,8 @@ styles:
         - 0.0
         - 0.031
         edges:
-        - 0.02706
-        - 0.084
+        - 0.02344
+        - 0.074
         - 0.01
       des:
         center:
@@ -563,8 +563,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_rot
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_proximal
       joint: index_mcp
@@ -590,11 +590,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.0214
-      thumb_abd: 0.8
-      thumb_mcp: -0.13044
-      thumb_ip: 1.4
-      thumb_dip: 1.4
+      thumb_rot: 1.13603
+      thumb_abd: -0.23021
+      thumb_mcp: -0.08415
+      thumb_ip: 1.23743
+      thumb_dip: 1.23743
       index_abd: -2.0e-05
       index_mcp: 0.30991
       index_pip: 0.66874
@@ -614,7 +614,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11335
+        - 0.11561
         - 0.3
         - 0.3
       min:
@@ -623,8 +623,8 @@ styles:
         - 0.0
         - 0.0385
         edges:
-        - 0.03428
-        - 0.084
+        - 0.03043
+        - 0.074
         - 0.01
       des:
         center:
@@ -654,7 +654,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_rot
+      joint: thumb_mcp
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -681,11 +681,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.06085
-      thumb_abd: 0.8
-      thumb_mcp: -0.04817
-      thumb_ip: 1.4
-      thumb_dip: 1.4
+      thumb_rot: 1.0296
+      thumb_abd: -0.34122
+      thumb_mcp: 0.15098
+      thumb_ip: 1.07652
+      thumb_dip: 1.07652
       index_abd: 2.0e-05
       index_mcp: 0.29065
       index_pip: 0.56196
@@ -705,7 +705,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.13107
+        - 0.12913
         - 0.3
         - 0.3
       min:
@@ -714,8 +714,8 @@ styles:
         - 0.0
         - 0.046
         edges:
-        - 0.04339
-        - 0.084
+        - 0.04465
+        - 0.074
         - 0.01
       des:
         center:
