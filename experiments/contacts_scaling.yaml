@@ -6,13 +6,13 @@ seed: 11
 dataset:
   kind: mixture
   parts:
-    - {kind: random, n: 20, m: [2], models: [point, soft]}
-    - {kind: random, n: 20, m: [3], models: [point, soft]}
-    - {kind: random, n: 20, m: [4], models: [point, soft]}
-    - {kind: random, n: 20, m: [5], models: [point, soft]}
-    - {kind: random, n: 20, m: [6], models: [point, soft]}
-    - {kind: random, n: 20, m: [7], models: [point, soft]}
-    - {kind: random, n: 20, m: [8], models: [point, soft]}
+    - {kind: random, n: 10, m: [2], models: [point, soft]}
+    - {kind: random, n: 10, m: [3], models: [point, soft]}
+    - {kind: random, n: 10, m: [4], models: [point, soft]}
+    - {kind: random, n: 10, m: [5], models: [point, soft]}
+    - {kind: random, n: 10, m: [6], models: [point, soft]}
+    - {kind: random, n: 10, m: [7], models: [point, soft]}
+    - {kind: random, n: 10, m: [8], models: [point, soft]}
 methods:
   - {name: linf_hull, edges: [3, 4]}
   - {name: all}

@@ -55,7 +55,7 @@ def _offsets(xn: np.ndarray, yn: np.ndarray) -> list[tuple[float, float]]:
 
 
 def annotate(ax: plt.Axes, x: list[float], y: list[float], labels: list[str], *,
-             log_x: bool = False, most: int = 10) -> None:  # fmt: skip
+             log_x: bool = False, most: int = 14) -> None:  # fmt: skip
     """Label the points: their names when there are at most ``most``, else numbers and a key."""
     xa = np.log10(np.asarray(x)) if log_x else np.asarray(x, dtype=float)
     ya = np.asarray(y, dtype=float)

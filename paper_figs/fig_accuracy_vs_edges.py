@@ -22,19 +22,21 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
         return None
     col = colours(methods)
     fig, (ax_acc, ax_t) = plt.subplots(1, 2, figsize=(10, 4.2))
-    for method in methods:
+    markers = ["o", "s", "^", "D", "v", "P"]
+    styles = ["-", "--", "-.", ":"]
+    ks = sorted({int(k) for k in swept["edges"]})
+    for j, method in enumerate(methods):
         g = swept[swept["method"] == method].sort_values("edges")
-        ax_acc.plot(g["edges"], g["accuracy"] * 100, marker="o", color=col[method], label=method)
-        ax_t.plot(g["edges"], g["median_s"] * 1e3, marker="o", color=col[method], label=method)
-    exact = summary[summary["method"] == "socp"]
-    if not exact.empty:
-        ax_t.axhline(
-            float(exact["median_s"].iloc[0]) * 1e3,
-            color="black",
-            ls=":",
-            lw=1,
-            label="socp (exact cones)",
-        )
+        style = {"marker": markers[j % len(markers)], "ls": styles[j % len(styles)],
+                 "ms": 9 - 1.5 * j, "mfc": "none", "mew": 1.4, "color": col[method],
+                 "label": method}  # fmt: skip
+        ax_acc.plot(g["edges"], g["accuracy"] * 100, **style)
+        ax_t.plot(g["edges"], g["median_s"] * 1e3, **style)
+    ax_acc.axhline(100, color="black", ls=":", lw=1, label="socp (exact cones)")
+    for ax in (ax_acc, ax_t):
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(ks, [str(k) for k in ks])
+        ax.minorticks_off()
     ax_acc.set_xlabel("cone edges k")
     ax_acc.set_ylabel("accuracy against socp [%]")
     ax_t.set_xlabel("cone edges k")
@@ -43,7 +45,11 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
     for ax in (ax_acc, ax_t):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(f"{name}: inscribed polyhedral cones, accuracy and time versus edges", fontsize=10)
+    fig.suptitle(
+        f"{name}: inscribed polyhedral cones, accuracy and time versus edges k"
+        " (checks of the same hull give the same verdicts: their curves overlap)",
+        fontsize=9,
+    )
     return save(fig, out_dir or Path(results_dir) / "figures", "accuracy_vs_edges")
 
 

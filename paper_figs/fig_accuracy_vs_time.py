@@ -51,13 +51,15 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
         on = i in front
         ax.scatter(t[i], acc[i], s=60 if on else 30, color=col[label], zorder=3,
                    edgecolor="black" if on else "none", lw=1.2)  # fmt: skip
-    annotate(ax, t, acc, labels, log_x=True)
+    shown = [
+        label if a == n else f"{label} ({a}/{n} answered)"
+        for label, a, n in zip(labels, summary["answered"], summary["n"], strict=True)
+    ]
+    annotate(ax, t, acc, shown, log_x=True)
     ax.set_xscale("log")
     ax.set_xlabel("median time per check [ms] (log scale)")
-    ax.set_ylabel("accuracy against socp [%]")
-    ax.set_title(
-        f"{name}: accuracy versus time ({int(summary['n'].max())} cases per point)", fontsize=10
-    )
+    ax.set_ylabel("accuracy against socp [%] (over the cases answered)")
+    ax.set_title(f"{name}: accuracy versus time ({int(summary['n'].max())} cases)", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(loc="lower right", fontsize=8)
     return save(fig, out_dir or Path(results_dir) / "figures", "accuracy_vs_time")

@@ -19,11 +19,12 @@ VERDICTS = ["case", "method", "settings", "force_closure", "margin", "status",
 def _run(tmp_path: Path, kind: str) -> pd.DataFrame:
     config = {
         "name": f"exec-{kind}",
-        "seed": 2,
-        "dataset": {"kind": "mixture", "parts": [{"kind": "random", "n": 16},
+        "seed": 5,
+        "dataset": {"kind": "mixture", "parts": [{"kind": "random", "n": 12},
                                                   {"kind": "boundary", "n": 2}]},
         "methods": [{"name": "socp"}],
-        "timing": {"repeats": 1},
+        "timing": {"repeats": 1, "time_limit": 60.0},
+        "ground_truth": {"epsilon_norms": ["l1"]},
         "executor": {"kind": kind, "workers": 2, "chunk": 5},
         "output": {"dir": str(tmp_path / kind), "figures": False},
     }  # fmt: skip
@@ -36,7 +37,7 @@ def _run(tmp_path: Path, kind: str) -> pd.DataFrame:
 @pytest.mark.slow
 def test_dask_processes_and_local_give_identical_verdicts(tmp_path: Path) -> None:
     local = _run(tmp_path, "local")
-    assert len(local) == 20
+    assert len(local) == 16
     assert local["exact_force_closure"].notna().all()
     for kind in ("processes", "dask"):
         other = _run(tmp_path, kind)

@@ -97,3 +97,30 @@ def test_process_pool_isolates_a_task_that_kills_its_worker() -> None:
                                         on_crash=_crashed) for pair in result]  # fmt: skip
     assert sorted(x for x, _ in out) == [1, 2, 3, 4, 5]  # each once
     assert dict(out) == {1: 1, 2: 4, 3: None, 4: 16, 5: 25}
+
+
+def test_a_check_past_its_time_limit_is_a_timeout_row() -> None:
+    import pytest
+
+    import graspbench.methods
+    from graspbench import ContactSet
+    from graspbench.harness.config import MethodRun
+    from graspbench.harness.runner import CallTimeout, call_limit, time_check
+
+    with pytest.raises(CallTimeout), call_limit(0.1):
+        while True:
+            pass
+
+    def endless(*args: object, **kwargs: object) -> None:
+        while True:
+            time.sleep(0.01)
+
+    mp = pytest.MonkeyPatch()
+    mp.setattr(graspbench.methods, "evaluate", endless)
+    try:
+        cs = ContactSet([[0.0, 0, 1], [0, 0, -1]], [[0, 0, -1], [0, 0, 1]])
+        row = time_check(cs, MethodRun("socp", {}, "{}"), repeats=3, budget=1.0, limit=0.2)
+    finally:
+        mp.undo()
+    assert row["status"] == "timeout" and row["force_closure"] is None
+    assert "0.2 s" in row["error"]

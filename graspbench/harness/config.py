@@ -176,7 +176,8 @@ class TimingConfig(_Strict):
     ----------
     repeats : timed calls per case after one untimed warm call; the median is kept.
     budget : [s] when the warm call alone takes longer, its time is kept and not repeated.
-    time_limit : [s] time charged to a failure in the shifted geometric mean.
+    time_limit : [s] a call running longer is interrupted (status ``timeout``; an epsilon label
+        is left empty); also the time charged to a failure in the shifted geometric mean.
     shift : [s] shift of the shifted geometric mean.
     """
 

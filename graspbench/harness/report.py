@@ -23,11 +23,12 @@ from graspbench.harness.results import (
     NO_ANSWER,
     REFUSED,
     SKIPPED,
+    TIMEOUT,
     UNSUPPORTED,
     read_results,
 )
 
-FAILED = (REFUSED, UNSUPPORTED, ERROR, CRASHED, "solver_failed")
+FAILED = (REFUSED, UNSUPPORTED, ERROR, CRASHED, TIMEOUT, "solver_failed")
 DEFINITIONS = """Per method and settings, over the cases where the check answered and the exact
 label is known:
 
@@ -38,14 +39,14 @@ label is known:
 - rho: Spearman rank correlation of the method's margin with the exact margin s* (ties and
   -inf margins are ranked, not dropped);
 - median and p90: time over the answered cases;
-- sgm ratio: shifted geometric mean of the time, `exp(mean(log(t + shift))) - shift`, with every
-  case without an answer (refused, unsupported, error, crashed, skipped, solver failed) charged
-  at the time limit, divided by the smallest sgm of the table (qpbenchmark's convention: 1.00 =
-  the fastest);
+- sgm ratio: shifted geometric mean of the time, `exp(mean(log(t + shift))) - shift`, over the
+  cases the config gives the check (not the skipped ones), with every case without an answer
+  (refused, unsupported, error, crashed, timeout, solver failed) charged at the time limit,
+  divided by the smallest sgm of the table (qpbenchmark's convention: 1.00 = the fastest);
 - failures: refused (the check declined the size: `ProblemTooLarge`) + unsupported (the check
   does not take this case, e.g. a contact model) + error + crashed (the process died twice in
-  this check on this case) + solver_failed rows; skipped rows (cases above a method's
-  `max_contacts` in the config) are counted apart."""
+  this check on this case) + timeout (a call interrupted at the time limit) + solver_failed
+  rows; skipped rows (cases above a method's `max_contacts` in the config) are counted apart."""
 FIGURE_DIR = Path(__file__).resolve().parents[2] / "paper_figs"
 
 
@@ -107,10 +108,11 @@ def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
     fp = int((fc & ~exact).sum())
     fn = int((~fc & exact).sum())
     t = answered.loc[answered["status"] != "solver_failed", "time_s"].dropna().to_numpy()
+    considered = group[status != SKIPPED]  # the config left these out: not the check's fault
     charged = np.where(
-        group["status"].isin((*NO_ANSWER, "solver_failed")) | group["time_s"].isna(),
+        considered["status"].isin((*NO_ANSWER, "solver_failed")) | considered["time_s"].isna(),
         timing.time_limit,
-        group["time_s"].fillna(timing.time_limit),
+        considered["time_s"].fillna(timing.time_limit),
     ).astype(float)
     out = {
         "n": len(group),

@@ -55,8 +55,9 @@ ERROR = "error"  #: the check raised; the ``error`` column has the text
 SKIPPED = "skipped"  #: the config excludes the case (``max_contacts``)
 CRASHED = "crashed"  #: the process died twice while running this check on this case
 UNSUPPORTED = "unsupported"  #: the check does not take this case (OptionError at run time)
+TIMEOUT = "timeout"  #: a call ran past ``timing.time_limit`` and was interrupted
 #: rows that carry no answer of the check
-NO_ANSWER = (REFUSED, UNSUPPORTED, ERROR, SKIPPED, CRASHED)
+NO_ANSWER = (REFUSED, UNSUPPORTED, ERROR, SKIPPED, CRASHED, TIMEOUT)
 
 
 def normalise(frame: pd.DataFrame) -> pd.DataFrame:
@@ -214,6 +215,7 @@ __all__ = [
     "NO_ANSWER",
     "REFUSED",
     "SKIPPED",
+    "TIMEOUT",
     "UNSUPPORTED",
     "ResultsStore",
     "normalise",

@@ -20,9 +20,12 @@
 from __future__ import annotations
 
 import json
+import signal
 import statistics
+import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -53,6 +56,7 @@ from graspbench.harness.results import (
     ERROR,
     REFUSED,
     SKIPPED,
+    TIMEOUT,
     UNSUPPORTED,
     ResultsStore,
     write_table,
@@ -83,7 +87,8 @@ class RunOutcome:
 
 
 # ----------------------------------------------------------------------------- labelling
-LabelTask = tuple[list[tuple[str, dict[str, Any]]], dict[str, Any], tuple[str, ...]]
+#: (cases as (id, ContactSet.describe())), socp options, epsilon norms, time limit [s] of a call)
+LabelTask = tuple[list[tuple[str, dict[str, Any]]], dict[str, Any], tuple[str, ...], float]
 
 
 def label_chunk(task: LabelTask) -> list[dict[str, Any]]:
@@ -91,8 +96,9 @@ def label_chunk(task: LabelTask) -> list[dict[str, Any]]:
 
     Parameters
     ----------
-    task : ``(cases, socp_options, norms)`` with cases as ``(id, ContactSet.describe())`` and
-        ``norms`` the epsilon norms to label with ``borst`` (``"l1"``, ``"linf"``; may be empty).
+    task : ``(cases, socp_options, norms, limit)`` with cases as ``(id, ContactSet.describe())``,
+        ``norms`` the epsilon norms to label with ``borst`` (``"l1"``, ``"linf"``; may be empty)
+        and ``limit`` [s] the time after which one epsilon call is abandoned (NaN label).
 
     Returns
     -------
@@ -100,7 +106,7 @@ def label_chunk(task: LabelTask) -> list[dict[str, Any]]:
     """
     from graspbench.methods import evaluate
 
-    cases, options, norms = task
+    cases, options, norms, limit = task
     out = []
     for case_id, data in cases:
         cs = ContactSet.from_dict(data)
@@ -123,22 +129,23 @@ def label_chunk(task: LabelTask) -> list[dict[str, Any]]:
             row[col] = np.nan
             if norm in norms:
                 try:
-                    row[col] = float(evaluate(cs, "borst", norm=norm).margin)
-                except GraspbenchError:
+                    with call_limit(limit):
+                        row[col] = float(evaluate(cs, "borst", norm=norm).margin)
+                except (GraspbenchError, CallTimeout):
                     pass
         out.append(row)
     return out
 
 
 def _split_labels(task: LabelTask) -> list[LabelTask]:
-    cases, options, norms = task
-    return [([case], options, norms) for case in cases]
+    cases, options, norms, limit = task
+    return [([case], options, norms, limit) for case in cases]
 
 
 def _crashed_labels(task: LabelTask, why: str) -> list[dict[str, Any]]:
     """Labels of cases whose epsilon labelling killed its worker: socp only, epsilon NaN."""
-    cases, options, _ = task
-    return label_chunk((cases, options, ()))
+    cases, options, _, limit = task
+    return label_chunk((cases, options, (), limit))
 
 
 def epsilon_norms(config: ExperimentConfig) -> tuple[str, ...]:
@@ -184,7 +191,12 @@ def label_cases(
         chunk = config.executor.chunk
         options = dict(config.ground_truth.options)
         tasks: list[LabelTask] = [
-            ([(c.id, c.contacts.describe()) for c in todo[i : i + chunk]], options, norms)
+            (
+                [(c.id, c.contacts.describe()) for c in todo[i : i + chunk]],
+                options,
+                norms,
+                config.timing.time_limit,
+            )
             for i in range(0, len(todo), chunk)
         ]
         task_id = None
@@ -250,22 +262,62 @@ def no_answer(status: str, error: str) -> dict[str, Any]:
             "time_s": np.nan, "timed_calls": 0}  # fmt: skip
 
 
-def time_check(cs: ContactSet, run: MethodRun, repeats: int, budget: float) -> dict[str, Any]:
-    """Run one check on one case: verdict, margin, status, median time [s], timed calls."""
+class CallTimeout(BaseException):
+    """A check ran past its time limit (a BaseException, so no ``except Exception`` eats it)."""
+
+
+@contextmanager
+def call_limit(seconds: float | None) -> Iterator[None]:
+    """Interrupt the body with :class:`CallTimeout` after ``seconds`` (SIGALRM, main thread only).
+
+    Python-level loops are interrupted; a single long call into native code is interrupted when
+    it returns to Python. Elsewhere (a worker thread, no SIGALRM) the body runs unlimited.
+    """
+    usable = (
+        seconds is not None
+        and hasattr(signal, "setitimer")
+        and threading.current_thread() is threading.main_thread()
+    )
+    if not usable:
+        yield
+        return
+
+    def _alarm(signum: int, frame: Any) -> None:
+        raise CallTimeout(f"interrupted after the time limit of {seconds:g} s")
+
+    previous = signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, float(seconds))  # type: ignore[arg-type]
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def time_check(
+    cs: ContactSet, run: MethodRun, repeats: int, budget: float, limit: float | None = None
+) -> dict[str, Any]:
+    """Run one check on one case: verdict, margin, status, median time [s], timed calls.
+
+    Each call is interrupted after ``limit`` seconds (status ``timeout``).
+    """
     from graspbench.methods import evaluate
 
     try:
-        start = time.perf_counter_ns()
-        q = evaluate(cs, run.method, **run.options)
-        warm = (time.perf_counter_ns() - start) * 1e-9
-        if warm > budget:
-            times = [warm]
-        else:
+        with call_limit(limit):
+            start = time.perf_counter_ns()
+            q = evaluate(cs, run.method, **run.options)
+            warm = (time.perf_counter_ns() - start) * 1e-9
+        times = [warm]
+        if warm <= budget:
             times = []
             for _ in range(repeats):
-                start = time.perf_counter_ns()
-                evaluate(cs, run.method, **run.options)
-                times.append((time.perf_counter_ns() - start) * 1e-9)
+                with call_limit(limit):
+                    start = time.perf_counter_ns()
+                    evaluate(cs, run.method, **run.options)
+                    times.append((time.perf_counter_ns() - start) * 1e-9)
+    except CallTimeout as error:
+        return no_answer(TIMEOUT, str(error))
     except ProblemTooLarge as error:
         return no_answer(REFUSED, str(error))
     except (OptionError, ContactSetError) as error:  # options were checked: this case is the cause
@@ -409,7 +461,11 @@ def run_experiment(
                         result = no_answer(CRASHED, "the process died twice in this check")
                     else:
                         result = time_check(
-                            case.contacts, run, config.timing.repeats, config.timing.budget
+                            case.contacts,
+                            run,
+                            config.timing.repeats,
+                            config.timing.budget,
+                            config.timing.time_limit,
                         )
                     row = {
                         "case": case.id,
