@@ -1,12 +1,12 @@
 # Accuracy and time of the polyhedral checks versus the number of cone edges k = 3..32.
-# Run: graspbench run experiments/cones_sweep.yaml
+# Run: graspbench run experiments/cones_sweep.yaml   (l1_hull at k = 32 dominates: several minutes)
 name: cones_sweep
 seed: 7
 dataset:
   kind: mixture
   parts:
-    - {kind: random, n: 120, m: [3, 4, 5, 6], mu: [0.2, 0.5, 1.0]}
-    - {kind: boundary, n: 20, deltas: [0.05], m: [3, 4, 5]}
+    - {kind: random, n: 60, m: [3, 4, 5, 6], mu: [0.2, 0.5, 1.0]}
+    - {kind: boundary, n: 10, deltas: [0.05], m: [3, 4, 5]}
 methods:
   - {name: socp}
   - {name: l1_hull, edges: [3, 4, 5, 6, 8, 12, 16, 24, 32], optional: true}

@@ -27,9 +27,11 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
     ks = sorted({int(k) for k in swept["edges"]})
     for j, method in enumerate(methods):
         g = swept[swept["method"] == method].sort_values("edges")
+        answered, n = int(g["answered"].max()), int(g["n"].max())
+        label = method if answered == n else f"{method} (on {answered}/{n} cases)"
         style = {"marker": markers[j % len(markers)], "ls": styles[j % len(styles)],
                  "ms": 9 - 1.5 * j, "mfc": "none", "mew": 1.4, "color": col[method],
-                 "label": method}  # fmt: skip
+                 "label": label}  # fmt: skip
         ax_acc.plot(g["edges"], g["accuracy"] * 100, **style)
         ax_t.plot(g["edges"], g["median_s"] * 1e3, **style)
     ax_acc.axhline(100, color="black", ls=":", lw=1, label="socp (exact cones)")
