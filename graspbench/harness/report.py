@@ -51,20 +51,42 @@ FIGURE_DIR = Path(__file__).resolve().parents[2] / "paper_figs"
 
 
 # ----------------------------------------------------------------------------- labels
+def _defaults(method: str) -> dict[str, Any]:
+    from graspbench.methods import available_methods, get_spec
+
+    return dict(get_spec(method).options) if method in available_methods() else {}
+
+
 def add_labels(frame: pd.DataFrame) -> pd.DataFrame:
-    """Add a ``label`` column: the method name and the options that vary in its sweep."""
+    """Add a ``label`` column: the method and its options that vary or differ from the defaults."""
     labels: dict[tuple[str, str], str] = {}
     for method, group in frame.groupby("method", sort=True):
         settings = sorted(set(group["settings"]))
         parsed = {s: json.loads(s) if s else {} for s in settings}
         keys = sorted({k for opts in parsed.values() for k in opts})
-        varying = [k for k in keys if len({json.dumps(p.get(k)) for p in parsed.values()}) > 1]
+        defaults = _defaults(str(method))
+        shown = [
+            k
+            for k in keys
+            if len({json.dumps(p.get(k)) for p in parsed.values()}) > 1
+            or (k in defaults and any(p.get(k) != defaults[k] for p in parsed.values()))
+        ]
         for s, opts in parsed.items():
-            text = " ".join(f"{k}={_short(opts.get(k))}" for k in varying)
+            text = " ".join(f"{k}={_short(opts.get(k))}" for k in shown)
             labels[(str(method), s)] = f"{method} {text}".strip()
     out = frame.copy()
     out["label"] = [labels[(m, s)] for m, s in zip(out["method"], out["settings"], strict=True)]
     return out
+
+
+def _settings_key(settings: str) -> tuple[Any, ...]:
+    """Sort key of a settings JSON: numbers by value, so edges=4 comes before edges=16."""
+    opts = json.loads(settings) if settings else {}
+    return tuple(
+        (k, (0, float(v), "") if isinstance(v, int | float) and not isinstance(v, bool)
+         else (1, 0.0, json.dumps(v)))
+        for k, v in sorted(opts.items())
+    )  # fmt: skip
 
 
 def _short(value: Any) -> str:
@@ -75,8 +97,10 @@ def _short(value: Any) -> str:
 
 def run_order(frame: pd.DataFrame) -> list[str]:
     """Labels in table order: by method, then by settings."""
-    firsts = frame.drop_duplicates("label").sort_values(["method", "settings"])
-    return list(firsts["label"])
+    firsts = frame.drop_duplicates("label")
+    order = sorted(zip(firsts["method"], firsts["settings"], firsts["label"], strict=True),
+                   key=lambda r: (r[0], _settings_key(r[1])))  # fmt: skip
+    return [label for _, _, label in order]
 
 
 # ----------------------------------------------------------------------------- metrics
