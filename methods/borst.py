@@ -53,7 +53,7 @@ FloatArray = NDArray[np.float64]
 
 NORMS = ("l1", "linf")
 #: facets expanded per round (their normals are queried together; one qhull update per round)
-BATCH = 8
+BATCH = 1
 _N_RANDOM = 0
 #: qhull options of the fallback rebuild of the inner hull (joggled input does not fail on the
 #: many coplanar support points of polyhedral cones)
@@ -253,35 +253,122 @@ def _distance_phase(
     return lower, upper, max_iter, False, points
 
 
-class _InnerHull:
-    """The inner polytope's hull, rebuilt by qhull from all points after each round.
+_MAX_INDEX = 1 << 12  # vertex indices are packed 12 bits each into one int64 ridge key
 
-    scipy's incremental mode (``add_points``) is not used: on some point sequences qhull hits a
-    topology error there that terminates the whole process instead of raising. A rebuild raises
-    :class:`scipy.spatial.QhullError` at worst; it is then retried with joggled input ("QJ").
+
+def _single_ridges(facets: NDArray[np.int64]) -> NDArray[np.int64]:
+    """(k, d-1) sorted ridges that occur in exactly one of the (F, d) simplicial facets."""
+    d = facets.shape[1]
+    ridges = np.sort(np.concatenate([np.delete(facets, j, axis=1) for j in range(d)]), axis=1)
+    weights = _MAX_INDEX ** np.arange(d - 1, dtype=np.int64)
+    keys, counts = np.unique(ridges @ weights, return_counts=True)
+    single = keys[counts == 1]
+    return (single[:, None] // weights[None, :]) % _MAX_INDEX
+
+
+def _hyperplane_normals(diffs: FloatArray) -> tuple[FloatArray, float]:
+    """(k, 6) normals (generalised cross products) of (k, 5, 6) edge vectors, and a scale.
+
+    Component j is ``(-1)^j det`` of the 5 x 5 minor without column j; the scale is the
+    largest product of the edge lengths (the normal's length for orthogonal edges).
+    """
+    dim = diffs.shape[2]
+    cols = [np.delete(np.arange(dim), j) for j in range(dim)]
+    minors = np.stack([diffs[:, :, c] for c in cols], axis=1)  # (k, 6, 5, 5)
+    signs = (-1.0) ** np.arange(dim)
+    normals = signs * np.linalg.det(minors)
+    volume = float(np.prod(np.linalg.norm(diffs, axis=2), axis=1).max())
+    return normals, volume
+
+
+class _InnerHull:
+    """The inner polytope's hull: qhull once, then an incremental beneath-beyond update in numpy.
+
+    The start is a qhull hull (its simplicial facets). Each new point p removes the facets it
+    sees (``a . p > b``) and joins p to their horizon ridges (the ridges of exactly one visible
+    facet); the new normals come from an SVD of the ridge vertices minus p, oriented away from
+    an interior point. scipy's own incremental mode is not used: on some point sequences qhull
+    hits a topology error there that terminates the whole process. Whenever an update is
+    numerically doubtful (a nearly flat new facet, or a check afterwards finds a ridge not shared
+    by exactly two facets or a vertex beyond a facet) the hull is rebuilt by qhull from all
+    points (joggled, "QJ", if plain qhull refuses).
     """
 
     def __init__(self, points: FloatArray) -> None:
         self.points = np.asarray(points, dtype=float)
         self.rebuilds = 0
-        self._build()
+        self._qhull()
 
-    def _build(self) -> None:
+    def _qhull(self) -> None:
         try:
             hull = ConvexHull(self.points)
         except QhullError:
-            self.rebuilds += 1
             hull = ConvexHull(self.points, qhull_options=QHULL_FALLBACK)  # may raise: caller
-        self.equations = np.asarray(hull.equations)
+        self.fresh = True
+        self.facets = np.asarray(hull.simplices, dtype=np.int64)
+        eq = np.asarray(hull.equations)
+        self.normals = eq[:, :-1].copy()
+        self.offsets = -eq[:, -1].copy()
+        self.center = self.points[np.unique(self.facets)].mean(axis=0)
         hull.close()
 
+    @property
+    def equations(self) -> FloatArray:
+        """(F, 7) facets ``a . x + c <= 0`` with unit outward normals a (qhull's layout)."""
+        return np.hstack([self.normals, -self.offsets[:, None]])
+
+    def _add_one(self, p: FloatArray) -> bool:
+        scale = max(1.0, float(np.abs(p).max()))
+        visible = self.normals @ p - self.offsets > 1e-12 * scale
+        if not visible.any():
+            return True  # not beyond any facet (already inside): nothing to do
+        horizon = _single_ridges(self.facets[visible])
+        self.fresh = False
+        index = len(self.points)
+        self.points = np.vstack([self.points, p])
+        normals, volume = _hyperplane_normals(self.points[horizon] - p)
+        lengths = np.linalg.norm(normals, axis=1)
+        if not np.all(lengths > 1e-13 * volume):
+            return False  # a nearly flat new facet: let qhull decide
+        normals /= lengths[:, None]
+        offsets = normals @ p
+        flip = normals @ self.center > offsets
+        normals[flip] *= -1.0
+        offsets[flip] *= -1.0
+        keep = ~visible
+        self.facets = np.vstack(
+            [self.facets[keep], np.hstack([horizon, np.full((len(horizon), 1), index)])]
+        )
+        self.normals = np.vstack([self.normals[keep], normals])
+        self.offsets = np.concatenate([self.offsets[keep], offsets])
+        return True
+
+    def consistent(self) -> bool:
+        """Every ridge in exactly two facets and no point beyond any facet (a valid hull).
+
+        A hull just built by qhull is trusted as it is.
+        """
+        if self.fresh:
+            return True
+        if _single_ridges(self.facets).size:
+            return False
+        reach = self.points @ self.normals.T - self.offsets
+        return bool(reach.max() <= 1e-9 * max(1.0, float(np.abs(self.points).max())))
+
+    def rebuild(self) -> None:
+        """Rebuild the hull by qhull from all points."""
+        self.rebuilds += 1
+        self._qhull()
+
     def add(self, new: FloatArray) -> None:
-        """Add (k, 6) points beyond the current hull."""
-        self.points = np.vstack([self.points, new])
-        self._build()
+        """Add (k, 6) points (those beyond the current hull change it)."""
+        pts = np.atleast_2d(new)
+        if len(self.points) + len(pts) >= _MAX_INDEX or not all(self._add_one(p) for p in pts):
+            self.points = np.unique(np.vstack([self.points, pts]), axis=0)
+            self.rebuild()
 
     def close(self) -> None:
-        """Nothing to release (each qhull is closed after its facets are read)."""
+        """Nothing to release (qhull is closed after each build)."""
 
 
 def _expand(
@@ -302,6 +389,9 @@ def _expand(
             order = np.argsort(offsets)[:BATCH]
             lower = float(offsets[order[0]])
             if lower > 0.0 and upper - lower <= tol * upper + ABS_TOL:
+                if not hull.consistent():  # certify the facets before trusting the bound
+                    hull.rebuild()
+                    continue
                 out["converged"] = True
                 break
             out["rounds"] += 1
@@ -311,6 +401,9 @@ def _expand(
                 break  # a direction in which W does not pass the origin: not interior
             beyond = h > offsets[order] + 1e-12 * max(1.0, upper)
             if not beyond.any():  # the nearest facets are facets of W: lower == upper
+                if not hull.consistent():
+                    hull.rebuild()
+                    continue
                 out["converged"] = lower > 0.0
                 break
             hull.add(np.unique(s[beyond], axis=0))
