@@ -27,6 +27,9 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
             continue
         k = seen.setdefault(label.split(" ")[0], 0)
         seen[label.split(" ")[0]] += 1
+        rows = frame[frame["label"] == label]
+        gone = sorted(int(m) for m in set(rows["m"]) - set(g.index))  # no answered case there
+        text = label + (f" (no answer at m = {', '.join(map(str, gone))})" if gone else "")
         ax.plot(
             g.index,
             g.to_numpy(),
@@ -34,7 +37,7 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
             ms=3,
             color=col[label],
             ls=styles[k % len(styles)],
-            label=label,
+            label=text,
         )
     ax.set_yscale("log")
     ax.set_xlabel("number of contacts m")
