@@ -16,8 +16,9 @@ so the exit point is ``(1 - t*) P``; the origin is interior iff t* > 1 (it lies 
 P and the exit point). Liu's test assumes a full-dimensional H: when the w_j span fewer than six
 dimensions, every point of H is a boundary point, and the LP alone could still report t* > 1
 (the origin inside a flat hull). Zheng & Qian's enhancement for such lower-dimensional hulls, used
-here, tests the dimension first: if the affine hull of the w_j is not 6-D (equivalently, with
-the origin in H, rank G < 6) the grasp is not force closure, whatever t* is.
+here, tests the dimension: the w_j span the range of G (each inscribed cone's generators span
+its contact's wrench basis), so when t* >= 1 puts the origin in H the affine hull of H is that
+span, and the grasp is not force closure if rank G < 6, whatever t* is.
 
 Margin (Zheng & Qian's stability index, signed): ``sigma = 1 - 1/t* = (t* - 1) / t*``, the share
 of the chord from P to the exit point that lies beyond the origin. sigma lies in (-inf, 1):
@@ -37,14 +38,13 @@ from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_float, check_int
 from graspbench.quality import (
-    DEGENERATE,
     INFEASIBLE,
     OPTIMAL,
     RANK_DEFICIENT,
     SOLVER_FAILED,
     Quality,
 )
-from graspbench.wrench import grasp_rank, matrix_rank, stacked_primitive_wrenches
+from graspbench.wrench import grasp_rank, stacked_primitive_wrenches
 
 FloatArray = np.ndarray
 
@@ -117,8 +117,7 @@ def run(cs: ContactSet, *, edges: int = 8, t_max: float = 1e9) -> Quality:
     w, _ = stacked_primitive_wrenches(cs, edges)
     rank = grasp_rank(cs)
     centroid = w.mean(axis=0)
-    affine_dim = matrix_rank(w - centroid)
-    extras: dict[str, Any] = {"rank": rank, "affine_dim": affine_dim, "n_points": len(w)}
+    extras: dict[str, Any] = {"rank": rank, "n_points": len(w)}
     status, t_star, weights = shoot_ray(w, centroid, t_max)
     extras["t_star"] = t_star
     if status != OPTIMAL:
@@ -128,10 +127,9 @@ def run(cs: ContactSet, *, edges: int = 8, t_max: float = 1e9) -> Quality:
     assert weights is not None
     sigma = stability_index(t_star)
     extras["exit_point"] = (1.0 - t_star) * centroid
-    if rank < 6 or affine_dim < 6:
+    if rank < 6:
         # Zheng & Qian: a hull of dimension < 6 has no interior, the origin cannot be interior
-        code = RANK_DEFICIENT if rank < 6 else DEGENERATE
-        return Quality(False, min(sigma, 0.0), status=code, extras=extras)
+        return Quality(False, min(sigma, 0.0), status=RANK_DEFICIENT, extras=extras)
     return Quality(sigma > 0.0, sigma, status=OPTIMAL, extras=extras)
 
 

@@ -1,0 +1,62 @@
+"""pytest-benchmark timings of the issue 3 checks (not part of the test command).
+
+Run with ``python -m pytest benchmarks/test_bench_issue3.py`` (``--benchmark-only`` etc. as
+needed). Grasps: the seeded random sphere grasps of ``graspbench bench`` (m = 4, mu = 0.5), the
+first ``N_GRASPS`` force-closure ones, so that every check does its full work. Each benchmark
+round evaluates all of them; ``extra_info["per_grasp_s"]`` is the median round over the count.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+import graspbench as gb
+from graspbench.bench import sphere_grasps
+
+pytestmark = pytest.mark.benchmark
+
+N_GRASPS = 5
+
+
+def _closure_grasps(m: int = 4, count: int = N_GRASPS) -> list[gb.ContactSet]:
+    out = [cs for cs in sphere_grasps(m, 60, seed=0) if gb.evaluate(cs, "socp").force_closure]
+    return out[:count]
+
+
+GRASPS = _closure_grasps()
+
+
+def _all(method: str, options: dict) -> list[gb.Quality]:
+    return [gb.evaluate(cs, method, **options) for cs in GRASPS]
+
+
+CASES = {
+    "borst_linf_exact": ("borst", {"norm": "linf", "tol": 1e-3}),
+    "borst_l1_exact": ("borst", {"norm": "l1", "tol": 1e-3}),
+    "borst_linf_k8": ("borst", {"norm": "linf", "edges": 8, "tol": 1e-3}),
+    "ray_shooting": ("ray_shooting", {}),
+    "lmi_cvxpy": ("lmi", {"form": "cvxpy"}),
+    "lmi_direct": ("lmi", {"form": "direct"}),
+    "qp_distance_clarabel": ("qp_distance", {"solver": "clarabel"}),
+    "qp_distance_daqp": ("qp_distance", {"solver": "daqp"}),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_issue3_check_m4(benchmark, case):
+    method, options = CASES[case]
+    _all(method, options)  # warm
+    results = benchmark(_all, method, options)
+    benchmark.extra_info["per_grasp_s"] = benchmark.stats.stats.median / len(GRASPS)
+    assert all(q.force_closure for q in results)
+
+
+def test_linf_hull_k8_m4(benchmark):
+    # 9^4 = 6,561 Minkowski points per grasp: one round over the first three grasps
+    sets = GRASPS[:3]
+    results = benchmark.pedantic(
+        lambda: [gb.evaluate(cs, "linf_hull", edges=8) for cs in sets], rounds=1, iterations=1
+    )
+    benchmark.extra_info["per_grasp_s"] = benchmark.stats.stats.median / len(sets)
+    exact = [gb.evaluate(cs, "borst", norm="linf", edges=8, tol=1e-9).margin for cs in sets]
+    assert [q.margin for q in results] == pytest.approx(exact, abs=1e-6)
