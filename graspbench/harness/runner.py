@@ -419,6 +419,7 @@ def run_experiment(
     config, base_dir = load_config(path, overrides)
     runs = expand_methods(config, str(path))
     directory = Path(output) if output is not None else Path(config.output.dir)
+    config.output.dir = str(directory)  # the effective config says where it was written
     cases = build_dataset(config.dataset, config.seed, base_dir)
     write_effective_config(config, runs, Path(path), directory)
 
