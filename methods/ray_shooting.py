@@ -94,6 +94,7 @@ def shoot_ray(
     lp.a_matrix_.value_ = a.T.ravel()
     h = highspy.Highs()
     h.setOptionValue("output_flag", False)
+    h.setOptionValue("presolve", "off")  # a 7-row LP: presolve costs more (~0.1 ms) than it saves
     h.passModel(lp)
     h.run()
     model_status = h.getModelStatus()
