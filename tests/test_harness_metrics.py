@@ -97,7 +97,9 @@ def test_boundary_cases_straddle_the_exact_boundary() -> None:
         assert float(case.contacts.friction[0]) == pytest.approx(
             mu_star * (1.02 if above else 0.98)
         )
-        assert evaluate(case.contacts, "socp").force_closure is above
+        q = evaluate(case.contacts, "socp")
+        assert q.force_closure is above
+        assert abs(q.margin) >= 1e-4  # min_margin: a sharp boundary, not solver noise
 
 
 def test_report_cli_needs_a_results_table(tmp_path: Path) -> None:

@@ -100,7 +100,8 @@ class BoundaryDataset(_Strict):
 
     For a random grasp (drawn as in :class:`RandomDataset`), mu is bisected to where the exact
     (``socp``) margin crosses zero, mu*; the cases are the grasp at ``mu* (1 - delta)`` (not force
-    closure) and ``mu* (1 + delta)`` (force closure), for each delta.
+    closure) and ``mu* (1 + delta)`` (force closure), for each delta. A grasp whose cases are not
+    at least ``min_margin`` from zero in s* is redrawn (its boundary is flat, not sharp).
     """
 
     kind: Literal["boundary"]
@@ -114,6 +115,9 @@ class BoundaryDataset(_Strict):
     )
     models: list[ContactModel] = Field(default_factory=_both_models, min_length=1)
     mu_max: float = Field(default=2.0, gt=0.0, description="upper end of the bisection bracket")
+    min_margin: float = Field(
+        default=1e-4, ge=0.0, description="|s*| each side must clear (else the grasp is redrawn)"
+    )
     torsional_friction: float = Field(default=0.005, gt=0.0)
     size: float = Field(default=0.05, gt=0.0)
 

@@ -251,6 +251,20 @@ def critical_friction(cs: ContactSet, mu_max: float, iterations: int = 40) -> fl
     return 0.5 * (lo + hi)
 
 
+def _clear_sides(cs: ContactSet, mu_star: float, deltas: list[float], min_margin: float) -> bool:
+    """True when every case is clearly on its side: s* >= min_margin above, <= -min_margin below.
+
+    Grasps whose s* stays at 0 over a range of mu (a contact that can carry no force, ...) have
+    no sharp boundary; their "above" cases would be force closure only by solver noise.
+    """
+    for delta in deltas:
+        above = _socp_margin(cs.replace(friction=mu_star * (1 + delta)))
+        below = _socp_margin(cs.replace(friction=mu_star * (1 - delta)))
+        if above < min_margin or below > -min_margin:
+            return False
+    return True
+
+
 def boundary_cases(
     cfg: BoundaryDataset, seed: int, part: int = 0, attempts: int = 200
 ) -> list[Case]:
@@ -270,12 +284,13 @@ def boundary_cases(
                 cfg.torsional_friction, cfg.size,
             )  # fmt: skip
             mu_star = critical_friction(cs, cfg.mu_max)
-            if mu_star is not None:
+            if mu_star is not None and _clear_sides(cs, mu_star, cfg.deltas, cfg.min_margin):
                 break
         else:
             raise ConfigError(
-                f"dataset (boundary): no grasp among {attempts} draws has its force-closure"
-                f" boundary in mu in (0, {cfg.mu_max}); raise mu_max or change shapes/m"
+                f"dataset (boundary): no grasp among {attempts} draws has a clear force-closure"
+                f" boundary in mu in (0, {cfg.mu_max}); raise mu_max, lower min_margin or"
+                " change shapes/m"
             )
         for delta in cfg.deltas:
             for side, factor in (("below", 1 - delta), ("above", 1 + delta)):

@@ -275,9 +275,12 @@ def _dataset_section(frame: pd.DataFrame) -> str:
         rows.append([source, model, str(len(g)), f"{int(g['m'].min())}..{int(g['m'].max())}",
                      _pct(float(known.mean()) if len(known) else float("nan"))])  # fmt: skip
     inf = int(np.isinf(cases["exact_margin"]).sum())
+    flat = int((cases["exact_margin"].abs() < 1e-6).sum())
     note = (
         f"{len(cases)} cases. Exact labels from `socp` (verdict and s*); {inf} cases have"
-        " s* = -inf (no internal force with a positive normal sum exists)."
+        " s* = -inf (no internal force with a positive normal sum exists); "
+        f"{flat} have |s*| < 1e-6 (on the boundary to solver accuracy: any verdict there is"
+        " noise)."
     )
     header = ["source", "model", "cases", "m", "force closure (exact)"]
     return _section("Dataset", markdown_table(header, rows), note)

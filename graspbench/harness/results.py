@@ -84,10 +84,15 @@ def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:
     return frame.sort_values(KEY, kind="mergesort").reset_index(drop=True)
 
 
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
 def _replace_atomically(path: Path, write: Any) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
+    os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; a results file is as readable as any
     try:
         write(tmp)
         with open(tmp, "rb+") as handle:
