@@ -234,8 +234,10 @@ def _cvxpy_solve(problem: Any, solver: str, tol: float, max_iter: int) -> str:
         kwargs = {"eps_abs": max(tol, 1e-9), "eps_rel": max(tol, 1e-9)}
     try:
         problem.solve(solver=_CVXPY_SOLVER[solver], **kwargs)
-    except cp.error.SolverError as error:
-        raise SolverError(f"lmi: cvxpy/{solver} failed: {error}") from error
+    except cp.error.SolverError:
+        # the backend stopped without an answer (cvxpy raises for that): a failure status,
+        # never a pass (e.g. Clarabel on two identical contacts, where no internal force exists)
+        return SOLVER_FAILED
     if problem.status in _CVXPY_INFEASIBLE:
         return INFEASIBLE
     return _CVXPY_OK.get(problem.status, SOLVER_FAILED)

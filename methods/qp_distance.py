@@ -12,14 +12,18 @@ solved by any backend that qpsolvers finds installed (option ``solver``); a smal
 need it (quadprog, daqp), the same for every backend. The returned point ``x = W^T lambda`` lies
 in H, so the true distance is within ``[sqrt(|x|^2 - delta |lambda|^2), |x|]``.
 
-Inside, the margin is the largest r such that the origin can move a distance r along each of the
-12 signed wrench axes ``+-e_k`` and stay in H:
+Inside, the margin is the largest r such that the origin can move a distance r along each of
+12 signed axes ``d_k = +-v_k`` and stay in H, with v_1..v_6 the principal axes of the primitive
+wrenches (orthonormal eigenvectors of ``W^T W``; they turn with the grasp, so r* does not depend
+on the orientation of the object frame, as the coordinate axes ``+-e_k`` would):
 
     r* = max r  s.t.  W^T lambda_k = r d_k,  lambda_k >= 0,  sum lambda_k = 1  (k = 1..12)
 
-equivalently the radius of the largest origin-centred cross-polytope ``r conv{+-e_k}`` inside H,
-so ``epsilon_L1 <= r* <= sqrt(6) epsilon_L1``. It separates into one LP per axis (r* is the least
-of the 12 optima), each solved by the same backend as a QP with the regularisation
+equivalently the radius of the largest origin-centred cross-polytope ``r conv{d_k}`` inside H,
+so ``epsilon_L1 <= r* <= sqrt(6) epsilon_L1``. (Where eigenvalues of ``W^T W`` repeat, as for
+symmetric grasps, the axes within that eigenspace are numpy's choice: still a valid margin with
+those bounds, but no longer independent of the frame.) It separates into one LP per axis (r* is
+the least of the 12 optima), each solved by the same backend as a QP with the regularisation
 ``1e-8 |(lambda, s)|^2``, which makes its solution unique (so every backend returns the same
 point) and can only lower r*, by about 1e-8. The grasp is force closure iff rank G = 6 and
 r* > ``tol``; the margin is r* then. Otherwise (the axis LPs are infeasible when the origin is
@@ -44,7 +48,7 @@ from graspbench.contacts import ContactSet
 from graspbench.exceptions import SolverError
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_choice, check_float, check_int
-from graspbench.quality import OPTIMAL, RANK_DEFICIENT, SOLVER_FAILED, Quality
+from graspbench.quality import INACCURATE, OPTIMAL, RANK_DEFICIENT, SOLVER_FAILED, Quality
 from graspbench.wrench import grasp_rank, stacked_primitive_wrenches
 
 FloatArray = NDArray[np.float64]
@@ -66,14 +70,27 @@ ACCURACY: dict[str, dict[str, Any]] = {
 _DENSE = set(qpsolvers.dense_solvers)
 REGULARISATION = 1e-8
 LP_REGULARISATION = 1e-8
+FEASIBLE_TOL = 1e-6
 
 _AXES = np.vstack([np.eye(6), -np.eye(6)])
 
 
 def _solve(
-    solver: str, p: FloatArray, q: FloatArray, a: FloatArray, b: FloatArray, lb: FloatArray
-) -> FloatArray | None:
-    """Solve ``min 1/2 x^T P x + q^T x, A x = b, x >= lb`` with a qpsolvers backend."""
+    solver: str,
+    p: FloatArray,
+    q: FloatArray,
+    a: FloatArray,
+    b: FloatArray,
+    lb: FloatArray,
+    feasible_ok: bool = False,
+) -> tuple[FloatArray | None, bool]:
+    """Solve ``min 1/2 x^T P x + q^T x, A x = b, x >= lb`` with a qpsolvers backend.
+
+    Returns the solution (None without one) and whether the backend flagged it optimal. With
+    ``feasible_ok`` a point the backend does not flag is still returned when it satisfies the
+    constraints to ``FEASIBLE_TOL`` (HiGHS's QP solver leaves some axis LPs at the right point,
+    residual ~3e-7, without the flag); for the axis LPs a feasible point is a certificate.
+    """
     if solver in _DENSE:
         mats: tuple[Any, Any] = (p, a)
     else:
@@ -85,9 +102,13 @@ def _solve(
             sol = qpsolvers.solve_problem(problem, solver=solver, **ACCURACY.get(solver, {}))
     except (qpsolvers.QPError, ValueError, ArithmeticError) as error:
         raise SolverError(f"qp_distance: backend {solver!r} failed: {error}") from error
-    if not sol.found or sol.x is None or not np.all(np.isfinite(sol.x)):
-        return None
-    return np.asarray(sol.x, dtype=float)
+    if sol.x is None or not np.all(np.isfinite(sol.x)):
+        return None, False
+    x = np.asarray(sol.x, dtype=float)
+    if sol.found:
+        return x, True
+    feasible = np.abs(a @ x - b).max() <= FEASIBLE_TOL and (x - lb).min() >= -FEASIBLE_TOL
+    return (x if feasible_ok and feasible else None), False
 
 
 def hull_distance(w: FloatArray, solver: str) -> tuple[float, float, FloatArray] | None:
@@ -105,7 +126,7 @@ def hull_distance(w: FloatArray, solver: str) -> tuple[float, float, FloatArray]
     """
     n_pts = len(w)
     p = 2.0 * (w @ w.T) + 2.0 * REGULARISATION * np.eye(n_pts)
-    lam = _solve(solver, p, np.zeros(n_pts), np.ones((1, n_pts)), np.ones(1), np.zeros(n_pts))
+    lam, _ = _solve(solver, p, np.zeros(n_pts), np.ones((1, n_pts)), np.ones(1), np.zeros(n_pts))
     if lam is None:
         return None
     lam = np.maximum(lam, 0.0)
@@ -116,11 +137,25 @@ def hull_distance(w: FloatArray, solver: str) -> tuple[float, float, FloatArray]
     return d, d_low, x
 
 
-def axis_margin(w: FloatArray, solver: str) -> float | None:
-    """Largest r with ``r (+-e_k)`` in ``conv(w)`` for all 12 signed axes (see module doc).
+def principal_axes(w: FloatArray) -> FloatArray:
+    """(12, 6) the signed principal axes ``+-v_k`` of the points: eigenvectors of ``W^T W``.
+
+    They turn with the grasp (a rigid motion maps every wrench by ``blockdiag(R, R)``), so a
+    margin measured along them does not depend on the object frame's orientation.
+    """
+    _, vecs = np.linalg.eigh(w.T @ w)
+    return np.vstack([vecs.T, -vecs.T])
+
+
+def axis_margin(
+    w: FloatArray, solver: str, axes: FloatArray | None = None
+) -> tuple[float | None, bool]:
+    """Largest r with ``r d`` in ``conv(w)`` for every signed axis d (see module doc).
 
     One small regularised LP per axis ``d``: ``max s, W^T lambda = s d, lambda >= 0,
-    sum lambda = 1``; r is the least of the 12 optima (None when a backend fails).
+    sum lambda = 1``; r is the least of the optima (None when a backend fails), returned with
+    whether the backend flagged every LP optimal. ``axes`` (k, 6) unit directions, default the
+    12 signed coordinate axes ``+-e_k``.
     """
     n_pts = len(w)
     nv = n_pts + 1
@@ -134,13 +169,15 @@ def axis_margin(w: FloatArray, solver: str) -> float | None:
     p = LP_REGULARISATION * np.eye(nv)
     lb = np.zeros(nv)
     best = float("inf")
-    for axis in _AXES:
+    flagged = True
+    for axis in _AXES if axes is None else axes:
         a[:6, -1] = -axis
-        x = _solve(solver, p, q, a, b, lb)
+        x, exact = _solve(solver, p, q, a, b, lb, feasible_ok=True)
         if x is None:
-            return None
+            return None, False
+        flagged &= exact
         best = min(best, float(x[-1]))
-    return best
+    return best, flagged
 
 
 def run(cs: ContactSet, *, solver: str = "clarabel", edges: int = 8, tol: float = 1e-7) -> Quality:
@@ -151,10 +188,10 @@ def run(cs: ContactSet, *, solver: str = "clarabel", edges: int = 8, tol: float 
     if rank == 6:
         # the axis LPs first: they decide an interior origin, where the distance QP is
         # degenerate (its optimum 0 is attained by many weights, which some backends dislike)
-        r = axis_margin(w, solver)
+        r, flagged = axis_margin(w, solver, principal_axes(w))
         extras["axis_margin"] = r
         if r is not None and r > tol:
-            return Quality(True, r, status=OPTIMAL, extras=extras)
+            return Quality(True, r, status=OPTIMAL if flagged else INACCURATE, extras=extras)
     found = hull_distance(w, solver)
     if found is None:
         if rank == 6 and extras["axis_margin"] is not None:
@@ -164,7 +201,13 @@ def run(cs: ContactSet, *, solver: str = "clarabel", edges: int = 8, tol: float 
         return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
     dist, dist_low, nearest = found
     extras.update(distance=dist, distance_lower=dist_low, nearest_point=nearest)
-    return Quality(False, -dist, status=OPTIMAL if rank == 6 else RANK_DEFICIENT, extras=extras)
+    if rank < 6:
+        return Quality(False, -dist, status=RANK_DEFICIENT, extras=extras)
+    if extras["axis_margin"] is None and dist_low <= tol:
+        # the origin is within tol of H, yet the axis LPs failed: undecided, never a pass
+        extras["failed"] = "axis_margin"
+        return Quality(False, -dist, status=SOLVER_FAILED, extras=extras)
+    return Quality(False, -dist, status=OPTIMAL, extras=extras)
 
 
 def _check(options: dict[str, Any]) -> None:
