@@ -52,9 +52,9 @@ from graspbench.wrench import grasp_rank, primitive_wrenches
 FloatArray = NDArray[np.float64]
 
 NORMS = ("l1", "linf")
-#: facets expanded per round (their normals are queried together; one qhull update per round)
+#: nearest facets expanded per round (measured: one per round is fastest, as fewer support
+#: points are needed and the hull update is incremental)
 BATCH = 1
-_N_RANDOM = 0
 #: qhull options of the fallback rebuild of the inner hull (joggled input does not fail on the
 #: many coplanar support points of polyhedral cones)
 QHULL_FALLBACK = "QJ"
@@ -152,14 +152,8 @@ class SupportOracle:
         return np.sum(np.where(active, h, 0.0), axis=1), np.einsum("dm,dmk->dk", active, w)
 
 
-def _initial_directions() -> FloatArray:
-    rng = np.random.default_rng(0)
-    extra = rng.normal(size=(_N_RANDOM, 6))
-    extra /= np.linalg.norm(extra, axis=1, keepdims=True)
-    return np.vstack([np.eye(6), -np.eye(6), extra])
-
-
-_DIRECTIONS = _initial_directions()
+#: the first support queries: the 12 signed wrench axes
+_DIRECTIONS = np.vstack([np.eye(6), -np.eye(6)])
 
 
 def _settings() -> Any:
