@@ -207,7 +207,9 @@ def contact_support(cs: ContactSet, directions: ArrayLike) -> FloatArray:
     # v[d, i] = u_f[d] + g * (u_t[d] x r_i)
     v = uf[:, None, :] + g * np.cross(ut[:, None, :], cs.lever_arms[None, :, :])
     vn = np.einsum("dij,ij->di", v, cs.normals)
-    vt2 = np.maximum(np.einsum("dij,dij->di", v, v) - vn**2, 0.0)
+    # |v_t|^2 from the tangential part itself (|v|^2 - v_n^2 loses ~1e-9 when v_t ~ 0)
+    vt = v - vn[:, :, None] * cs.normals[None, :, :]
+    vt2 = np.einsum("dij,dij->di", vt, vt)
     quad = (cs.friction[None, :] ** 2) * vt2
     if cs.torsional_friction is not None:
         un = ut @ cs.normals.T
