@@ -28,7 +28,7 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
     ax.plot([0, 100], [0, 100], color="0.8", lw=1, ls=":", zorder=0)
     for i, label in enumerate(labels):
         ax.scatter(fn[i], fp[i], s=35, color=col[label], zorder=3)
-    annotate(ax, fn, fp, labels)
+    annotate(ax, fn, fp, labels, most=6)  # near the origin names would overlap: a key
     ax.set_xlim(-3, 103)
     ax.set_ylim(-3, 103)
     ax.set_xlabel("false-negative rate [%] (rejects a force-closure grasp: conservative)")

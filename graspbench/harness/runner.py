@@ -164,9 +164,15 @@ def epsilon_norms(config: ExperimentConfig) -> tuple[str, ...]:
 
 
 def label_cases(
-    cases: Sequence[Case], config: ExperimentConfig, directory: Path, progress: Any = None
+    cases: Sequence[Case],
+    config: ExperimentConfig,
+    directory: Path,
+    progress: Any = None,
+    use_cache: bool = True,
 ) -> dict[str, dict[str, Any]]:
     """Exact labels of ``cases``, cached in ``labels.csv`` of the output folder.
+
+    ``use_cache=False`` (``--rerun``) recomputes every label.
 
     Returns a mapping case id -> label columns.
     """
@@ -174,7 +180,7 @@ def label_cases(
     tag = ",".join(norms) or "-"
     path = directory / "labels.csv"
     cached: dict[str, dict[str, Any]] = {}
-    if path.exists():
+    if path.exists() and use_cache:
         old = pd.read_csv(path, dtype={"case": str, "case_hash": str, "exact_status": str,
                                        "norms": str})  # fmt: skip
         for rec in old.to_dict("records"):
@@ -447,7 +453,7 @@ def run_experiment(
     new_rows = 0
     guard = CrashGuard(directory / ".inflight.json")
     with _progress(console, progress) as bar:
-        labels = label_cases(list(todo_cases.values()), config, directory, bar)
+        labels = label_cases(list(todo_cases.values()), config, directory, bar, not rerun)
         task = bar.add_task("checks", total=total)
         try:
             for run in runs:
