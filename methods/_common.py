@@ -36,3 +36,19 @@ def check_choice(options: dict[str, Any], name: str, choices: tuple[Any, ...]) -
     """Raise :class:`OptionError` unless ``options[name]`` is one of ``choices``."""
     if options[name] not in choices:
         raise OptionError(f"{name}: {options[name]!r} is not one of {list(choices)}")
+
+
+#: Margins at most this far above zero are numerical noise of an LP/SOCP/hull solve: such a
+#: grasp is on the boundary (not force closure) and its margin is reported as 0.
+DECISION_TOL = 1e-9
+
+
+def decided(margin: float, tol: float = DECISION_TOL) -> tuple[bool, float]:
+    """The verdict of a signed margin and the margin to report (``margin > tol`` is closure).
+
+    A margin in ``(0, tol]`` cannot be told from zero by the solve that produced it; it is
+    reported as ``0.0`` and not force closure, so that ``margin > 0`` iff force closure holds.
+    """
+    if margin > tol:
+        return True, margin
+    return False, min(margin, 0.0)

@@ -45,7 +45,7 @@ from scipy.spatial import ConvexHull, QhullError
 from graspbench.contacts import ContactSet
 from graspbench.exceptions import SolverError
 from graspbench.methods import MethodSpec
-from graspbench.methods._common import check_choice, check_float, check_int
+from graspbench.methods._common import check_choice, check_float, check_int, decided
 from graspbench.quality import DEGENERATE, INACCURATE, OPTIMAL, RANK_DEFICIENT, Quality
 from graspbench.wrench import grasp_rank, primitive_wrenches
 
@@ -500,7 +500,8 @@ def run(
     margin = float(res["lower"])
     if not res["inside"] and margin > 0.0:  # pragma: no cover - the distance bound is <= 0
         status, margin = DEGENERATE, 0.0
-    return Quality(margin > 0.0, margin, status=status, extras=extras)
+    fc, margin = decided(margin)
+    return Quality(fc, margin, status=status, extras=extras)
 
 
 def _check(options: dict[str, Any]) -> None:

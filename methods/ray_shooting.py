@@ -36,7 +36,7 @@ import numpy as np
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
-from graspbench.methods._common import check_float, check_int
+from graspbench.methods._common import check_float, check_int, decided
 from graspbench.quality import (
     INFEASIBLE,
     OPTIMAL,
@@ -131,7 +131,8 @@ def run(cs: ContactSet, *, edges: int = 8, t_max: float = 1e9) -> Quality:
     if rank < 6:
         # Zheng & Qian: a hull of dimension < 6 has no interior, the origin cannot be interior
         return Quality(False, min(sigma, 0.0), status=RANK_DEFICIENT, extras=extras)
-    return Quality(sigma > 0.0, sigma, status=OPTIMAL, extras=extras)
+    fc, margin = decided(sigma)
+    return Quality(fc, margin, status=OPTIMAL, extras=extras)
 
 
 def _check(options: dict[str, Any]) -> None:

@@ -9,7 +9,8 @@ inside every friction cone. With exact quadratic cones that is the SOCP
 (soft finger: ``|(f_t,i, (mu_i / mu_t,i) tau_i)| <= mu_i f_n,i - s``; frictionless contact:
 ``f_n,i >= s``), solved with Clarabel's own API (Goulart & Chen, *Clarabel: An interior-point
 solver for conic programs with quadratic objectives*, 2024). Force closure iff rank G = 6 and
-s* > 0; the margin is s* [N of normal force per contact, with the mean normal force 1 N].
+s* > 10 tol (a smaller s* is the boundary within the solver's tolerance, reported as
+0); the margin is s* [N of normal force per contact, with the mean normal force 1 N].
 
 Hot path (about 0.14 ms for m = 4 on a 2-core machine, against 0.35 ms before): the constraint
 matrix is written directly in CSC form from a structure cached per pattern of contact kinds (only
@@ -29,7 +30,7 @@ from scipy.linalg import lapack
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
-from graspbench.methods._common import check_float, check_int
+from graspbench.methods._common import check_float, check_int, decided
 from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import (
     INACCURATE,
@@ -291,7 +292,9 @@ def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
     if rank < 6:
         return Quality(False, min(s_star, 0.0), status=RANK_DEFICIENT, extras=extras, force=force)
     status = OPTIMAL if sol.status in _SOLVED else INACCURATE
-    return Quality(s_star > 0.0, s_star, status=status, extras=extras, force=force)
+    # s* within the solver's tolerance of zero is the boundary, not force closure
+    fc, margin = decided(s_star, tol=10.0 * tol)
+    return Quality(fc, margin, status=status, extras=extras, force=force)
 
 
 def _check(options: dict[str, Any]) -> None:
