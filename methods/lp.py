@@ -39,6 +39,7 @@ import numpy as np
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
+from graspbench.methods._common import decided
 from graspbench.methods._hull import check_edges, primitive_points, unit_ring, wrench_rank
 from graspbench.quality import (
     INFEASIBLE,
@@ -193,9 +194,8 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
     force = internal_force(cs, edges, x[:n_pts] + t_star) if t_star >= 0.0 else None
     if rank < 6:
         return Quality(False, min(t_star, 0.0), status=RANK_DEFICIENT, extras=extras, force=force)
-    if t_star > T_TOL:
-        return Quality(True, t_star, status=OPTIMAL, extras=extras, force=force)
-    return Quality(False, min(t_star, 0.0), status=OPTIMAL, extras=extras, force=force)
+    fc, margin = decided(t_star, T_TOL)
+    return Quality(fc, margin, status=OPTIMAL, extras=extras, force=force)
 
 
 SPEC = MethodSpec(

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from grasps import FORM_CLOSURE_BOX_N, FORM_CLOSURE_BOX_P
 
 import graspbench as gb
 from graspbench.wrench import grasp_rank
@@ -226,18 +227,7 @@ def test_near_degenerate_grasps_follow_grasp_rank():
 
 def test_frictionless_form_closure_box():
     """Seven frictionless contacts on a unit box: flat ellipsoids (A^-1 only), a verdict."""
-    p = np.array(
-        [
-            [0.5, -0.4, 0.4],
-            [-0.5, -0.1, -0.2],
-            [-0.3, 0.5, -0.2],
-            [0.0, -0.5, 0.4],
-            [0.2, -0.1, 0.5],
-            [-0.1, 0.3, -0.5],
-            [-0.1, 0.1, -0.5],
-        ]
-    )
-    n = np.array([[-1, 0, 0], [1, 0, 0], [0, -1, 0], [0, 1, 0], [0, 0, -1], [0, 0, 1], [0, 0, 1]])
+    p, n = FORM_CLOSURE_BOX_P, FORM_CLOSURE_BOX_N
     cs = gb.ContactSet(p, n, 0.0)
     assert grasp_rank(cs) == 6
     assert gb.evaluate(cs, "socp").force_closure

@@ -5,23 +5,13 @@ from __future__ import annotations
 import cvxpy as cp
 import numpy as np
 import pytest
+from grasps import FORM_CLOSURE_BOX_N, FORM_CLOSURE_BOX_P
 
 import graspbench as gb
 from graspbench.methods import socp
 from graspbench.wrench import grasp_matrix, grasp_rank
 
-BOX_P = np.array(
-    [
-        [0.5, -0.4, 0.4],
-        [-0.5, -0.1, -0.2],
-        [-0.3, 0.5, -0.2],
-        [0.0, -0.5, 0.4],
-        [0.2, -0.1, 0.5],
-        [-0.1, 0.3, -0.5],
-        [-0.1, 0.1, -0.5],
-    ]
-)
-BOX_N = np.array([[-1, 0, 0], [1, 0, 0], [0, -1, 0], [0, 1, 0], [0, 0, -1], [0, 0, 1], [0, 0, 1]])
+BOX_P, BOX_N = FORM_CLOSURE_BOX_P, FORM_CLOSURE_BOX_N
 
 
 def ring(m=3, mu=0.5, radius=0.05, **kw):
