@@ -19,6 +19,7 @@ from graspbench.exceptions import GraspbenchError, PlanningError
 from graspbench.planner.algorithm import Scene, algorithm1
 from graspbench.planner.ocp import OCP, mark_touching, split_regions
 from graspbench.planner.palm import palm_candidates
+from graspbench.planner.refine import refine_grasp
 from graspbench.planner.result import PlanResult
 from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import select_styles
@@ -154,6 +155,10 @@ def plan(
                 if time.perf_counter() > scene.deadline:
                     break
                 continue
+            if p["refine"]:
+                t1 = time.perf_counter()
+                grasp, result.refinement = refine_grasp(scene, grasp)
+                timings["refine_s"] = time.perf_counter() - t1
             result.success = True
             result.message = "grasp found"
             result.style = cand.match.style.name

@@ -64,6 +64,7 @@ class PlanResult:
     attempts : outer iterations of Algorithm 1 over all candidates and levels.
     counts : IK calls, finger samples, checks run, candidates tried.
     timings : seconds per stage (``total_s``, ``force_closure_s``, ...).
+    refinement : with ``planner.refine``: margin before/after, kept, reason, time (refine.py).
     """
 
     success: bool
@@ -93,6 +94,7 @@ class PlanResult:
     timings: dict[str, float] = field(default_factory=dict)
     regions: int = 0
     candidates: list[str] = field(default_factory=list)
+    refinement: dict[str, Any] | None = None
 
     @property
     def kind(self) -> str | None:
@@ -147,6 +149,7 @@ class PlanResult:
             "counts": dict(self.counts),
             "timings": {k: float(v) for k, v in self.timings.items()},
             "candidates": list(self.candidates),
+            "refinement": None if self.refinement is None else _plain(self.refinement),
         }
 
     def write_json(self, path: str | Path) -> Path:

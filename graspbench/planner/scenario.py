@@ -79,6 +79,10 @@ DEFAULTS: dict[str, Any] = {
         "cost_weight": 10.0,  # [rad/m] eq. (3) against the wrist norm
         "exact_check": True,  # also run socp on the accepted grasp
         "max_time": 20.0,  # [s] give up after this long
+        "refine": False,  # maximise the ellipsoid margin of the accepted grasp (refine.py)
+        "refine_radius": 0.005,  # [m] trust region of each contact on its tangent plane
+        "refine_iterations": 50,  # Ipopt iterations of the refinement
+        "refine_halvings": 3,  # a rejected refinement is retried with the radius halved
     },
     "expect": {},
 }
