@@ -6,10 +6,12 @@ from pathlib import Path
 
 import casadi as ca
 import numpy as np
+import pandas as pd
 import pytest
 import trimesh
 
 import graspbench.methods as methods
+from graspbench.planner.dataset import run_experiment
 from graspbench.planner.planner import build_world, plan
 from graspbench.planner.refine import margin_expression
 from graspbench.planner.scenario import load_scenario
@@ -81,3 +83,17 @@ def test_casadi_margin_equals_the_check(waist, variant):
     q = methods.evaluate(cs, "ellipsoid", **opts)
     expr = margin_expression(ca.DM(cs.positions.T), cs, opts, q.extras.get("combination"))
     assert float(ca.evalf(expr)) == pytest.approx(q.margin, rel=1e-9, abs=1e-9)
+
+
+def test_planner_experiment_reports_what_refinement_gains(tmp_path):
+    table = run_experiment(
+        "experiments/planner_refine.yaml",
+        ["dataset.scenarios=[experiments/scenarios/can_waist.yaml]", "dataset.poses=1"],
+        out=tmp_path / "refine",
+    )
+    assert "refined_kept" in table and "median_margin_gain" in table
+    rows = pd.read_csv(tmp_path / "refine.csv")
+    assert len(rows) == 1 and bool(rows["success"][0])
+    # the can_waist grasp is refined and kept (see test above): a positive gain, time recorded
+    assert bool(rows["refine_kept"][0]) and rows["refine_gain"][0] > 0
+    assert rows["refine_s"][0] > 0

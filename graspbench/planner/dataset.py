@@ -70,6 +70,20 @@ def _merge(a: dict[str, Any], b: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
+def _refinement_columns(r: Any) -> dict[str, Any]:
+    """Refinement record of a plan as table columns (NaN/None when refinement was off)."""
+    info = None if r is None else r.refinement
+    if not info:
+        return {"refine_kept": None, "refine_gain": np.nan, "refine_s": np.nan}
+    after = info.get("margin_after")
+    gain = float(after) - float(info["margin_before"]) if info.get("kept") and after else 0.0
+    return {
+        "refine_kept": bool(info.get("kept")),
+        "refine_gain": gain,
+        "refine_s": float(info.get("time_s", np.nan)),
+    }
+
+
 def planner_cases(params: Mapping[str, Any], seed: int) -> list[tuple[str, ContactSet, dict]]:
     """Grasps planned for seeded object poses of some scenarios.
 
@@ -199,6 +213,7 @@ def run_experiment(
                         "force_closure_s": np.nan if r is None else r.timings["force_closure_s"],
                         "checks": 0 if r is None else r.counts.get("checks", 0),
                         "exact_force_closure": None if r is None else r.exact_force_closure,
+                        **_refinement_columns(r),
                         "error": err,
                     }
                 )
@@ -216,6 +231,12 @@ def run_experiment(
     )
     false_accept = ok.assign(bad=ok["exact_force_closure"].eq(False)).groupby("method")["bad"].sum()
     summary["accepted_but_not_fc"] = summary["method"].map(false_accept).fillna(0).astype(int)
+    refined = df[df["refine_kept"].notna()]
+    if len(refined):  # planner.refine was on: what the refinement gained and cost, per check
+        by = refined.groupby("method")
+        summary["refined_kept"] = summary["method"].map(by["refine_kept"].sum()).astype("Int64")
+        summary["median_margin_gain"] = summary["method"].map(by["refine_gain"].median())
+        summary["median_refine_ms"] = summary["method"].map(1e3 * by["refine_s"].median())
     target = Path(out or cfg["out"])
     target.parent.mkdir(parents=True, exist_ok=True)
     df.to_csv(target.with_suffix(".csv"), index=False)

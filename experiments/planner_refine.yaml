@@ -1,0 +1,18 @@
+# What the optional refinement (planner.refine: casadi/Ipopt on the ellipsoid margin, kept only
+# if socp passes and the margin rose) gains and costs: the can scenarios, seeded poses, ellipsoid.
+# Run: graspbench plan --experiment experiments/planner_refine.yaml   (under a minute)
+name: planner_refine
+seed: 0
+methods: [ellipsoid]
+options:
+  ellipsoid: {variant: two, threshold: 0.01}  # the authors' plugin, as the scenarios use it
+dataset:
+  scenarios:
+    - experiments/scenarios/can_breast.yaml
+    - experiments/scenarios/can_waist.yaml
+    - experiments/scenarios/can_heavy.yaml
+  poses: 3
+  jitter_xy: 0.03
+  jitter_yaw: 3.14159
+  set: {planner: {max_time: 6.0, refine: true}}
+out: results/planner/planner_refine
