@@ -30,8 +30,8 @@ from graspbench.quality import Quality
 
 FAMILIES = ("exact", "polyhedral", "approximate")
 
-# evaluate() builds its result field by field (1 us less than dataclasses.replace) only while
-# Quality has exactly these fields; any other Quality falls back to replace.
+# evaluate() copies the check's result field by field (1 us less than dataclasses.replace) only
+# while Quality has exactly these fields and no __slots__; otherwise it falls back to replace.
 _FAST_REPLACE = tuple(f.name for f in fields(Quality)) == (
     "force_closure",
     "margin",
@@ -42,7 +42,8 @@ _FAST_REPLACE = tuple(f.name for f in fields(Quality)) == (
     "extras",
     "force",
     "contacts",
-)
+) and not hasattr(Quality, "__slots__")
+_new_object = object.__new__
 
 
 @dataclass(frozen=True)
@@ -201,18 +202,15 @@ def evaluate(contacts: ContactSet, method: str, **options: Any) -> Quality:
     except Exception as error:  # a library failed: translate, keep the cause
         raise SolverError(f"method {method!r} failed: {type(error).__name__}: {error}") from error
     elapsed = (time.perf_counter_ns() - start) * 1e-9
-    if _FAST_REPLACE and type(q) is Quality:  # as ``replace`` below, without introspection
-        return Quality(
-            force_closure=q.force_closure,
-            margin=q.margin,
-            method=method,
-            options=opts,
-            status=q.status,
-            solve_time=elapsed,
-            extras=q.extras,
-            force=q.force,
-            contacts=cs,
+    if _FAST_REPLACE and type(q) is Quality:
+        # A new Quality with the check's fields and these four, as ``replace`` below, but
+        # without re-running the frozen dataclass's __init__ (nine object.__setattr__ calls and
+        # the validation ``q`` already passed): 0.5 us instead of 1.7 us per call.
+        out = _new_object(Quality)
+        out.__dict__.update(
+            q.__dict__, method=method, options=opts, solve_time=elapsed, contacts=cs
         )
+        return out
     return replace(q, method=method, options=opts, solve_time=elapsed, contacts=cs)
 
 

@@ -339,12 +339,12 @@ def _single_one(
         trace = mat[0, 0] + mat[1, 1] + mat[2, 2] + mat[3, 3] + mat[4, 4] + mat[5, 5]
         # sigma_min/sigma_max of G >= sqrt(lam_min/lam_max of M) * (smallest/largest semi-axis)
         # * min(gamma, 1/gamma)
-        lam_ratio = 1.0 / (float(inv_flat @ inv_flat) * float(trace))
+        lam_ratio = 1.0 / (blas.ddot(inv_flat, inv_flat) * float(trace))
         gamma = cs.torque_scale
         bound = math.sqrt(lam_ratio) * min(positive) * min(gamma, 1.0 / gamma)
         if info == 0 and bound > _CERTIFY * max(positive):
-            y = d @ rinv  # R^-T d
-            return True, scale * scale * float(y @ y)
+            y = blas.dtrmv(rinv, d, trans=1)  # R^-T d
+            return True, scale * scale * float(blas.ddot(y, y))
     g_unit = g_one * (axes > 0)
     g_unit[3:] *= cs.torque_scale
     if not _exact_rank6(g_unit):
