@@ -19,7 +19,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import sparse
 from scipy.spatial import ConvexHull, QhullError
 
 from graspbench.contacts import ContactSet
@@ -173,11 +172,9 @@ def inside_tolerance(points: FloatArray) -> float:
 def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
     """Distance from the origin to ``conv(points)`` and the convex weights of the nearest point.
 
-    Solves the second-order cone program ``min s  s.t.  |P^T lam| <= s, sum lam = 1, lam >= 0``
-    with Clarabel (the norm itself, not its square, so small distances keep their accuracy),
-    then returns ``|P^T lam|`` for the weights clipped to be non-negative and renormalised: the
-    reported distance is attained by a point of the hull (never below the exact distance, above
-    it by at most the solver tolerance, about 1e-9).
+    The weights come from :func:`min_norm_weights` (tolerances 1e-10); the reported distance
+    ``|P^T lam|`` is attained by a point of the hull (never below the exact distance, above it by
+    at most the solver tolerance, about 1e-9).
 
     Parameters
     ----------
@@ -193,16 +190,42 @@ def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
     SolverError
         If Clarabel does not solve the problem.
     """
-    import clarabel  # local: only the not-force-closure branch needs it
+    from graspbench.methods._clarabel import settings
+
+    if points.shape[0] == 1:
+        return float(np.linalg.norm(points[0])), np.ones(1)
+    lam = min_norm_weights(points, settings(1e-10, 1e-10, 1e-10), "distance to the hull")
+    return float(np.linalg.norm(points.T @ lam)), lam
+
+
+def min_norm_weights(points: FloatArray, settings: Any, what: str) -> FloatArray:
+    """Convex weights ``lam`` of the point of ``conv(points)`` nearest the origin.
+
+    Solves the second-order cone program ``min s  s.t.  |P^T lam| <= s, sum lam = 1, lam >= 0``
+    with Clarabel (the norm itself, not its square, so small distances keep their accuracy) and
+    returns the weights clipped to be non-negative and renormalised, so that ``P^T lam`` lies in
+    the hull.
+
+    Parameters
+    ----------
+    points : (N, d) the points.
+    settings : Clarabel settings (:func:`graspbench.methods._clarabel.settings`).
+    what : names the caller's problem in the error message.
+
+    Raises
+    ------
+    SolverError
+        If Clarabel raises or does not solve the problem.
+    """
+    import clarabel  # local: l1_hull registers without Clarabel; only this branch needs it
+
+    from graspbench.methods._clarabel import Csc, solve
 
     n_pts, dim = points.shape
-    if n_pts == 1:
-        return float(np.linalg.norm(points[0])), np.ones(1)
     nv = n_pts + 1  # x = [lam, s]
-    q = np.zeros(nv)
-    q[-1] = 1.0
+    q = [0.0] * n_pts + [1.0]
     # rows of b - A x: sum lam = 1 (zero cone), lam >= 0 (N), (s, P^T lam) in SOC (1 + d);
-    # A written column by column in CSC form (a dense-to-sparse conversion costs more than the
+    # A written column by column in CSC form as lists (scipy's matrices cost more than the
     # solve): column j of lam has 1 at row 0, -1 at row 1 + j, -P[j] at rows 2 + N ...
     per = 2 + dim
     rows = np.empty((n_pts, per), dtype=np.int64)
@@ -213,32 +236,28 @@ def distance_to_hull(points: FloatArray) -> tuple[float, FloatArray]:
     vals[:, 0] = 1.0
     vals[:, 1] = -1.0
     vals[:, 2:] = -points
-    indptr = np.append(np.arange(0, per * n_pts + 1, per), per * n_pts + 1)
     n_rows = 2 + n_pts + dim
-    a = sparse.csc_matrix(
-        (np.append(vals.ravel(), -1.0), np.append(rows.ravel(), 1 + n_pts), indptr),
-        shape=(n_rows, nv),
+    a = Csc(
+        vals.ravel().tolist() + [-1.0],  # the last column: s at the cone's first row
+        rows.ravel().tolist() + [1 + n_pts],
+        list(range(0, per * n_pts + 1, per)) + [per * n_pts + 1],
+        (n_rows, nv),
     )
-    b = np.zeros(n_rows)
-    b[0] = 1.0
+    b = [1.0] + [0.0] * (n_rows - 1)
     cones = [
         clarabel.ZeroConeT(1),
         clarabel.NonnegativeConeT(n_pts),
         clarabel.SecondOrderConeT(1 + dim),
     ]
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_gap_abs = 1e-10
-    settings.tol_gap_rel = 1e-10
-    settings.tol_feas = 1e-10
-    solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, a, b, cones, settings)
-    sol = solver.solve()
+    try:
+        sol = solve(Csc.zeros(nv), q, a, b, cones, settings)
+    except Exception as error:  # pragma: no cover - Clarabel raising is unexpected
+        raise SolverError(f"{what}: Clarabel failed on {n_pts} points: {error}") from error
     if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
-        raise SolverError(f"distance to the hull of {n_pts} points: Clarabel {sol.status}")
+        raise SolverError(f"{what} of {n_pts} points: Clarabel {sol.status}")
     lam = np.maximum(np.asarray(sol.x[:n_pts], dtype=float), 0.0)
     total = float(lam.sum())
-    lam = lam / total if total > 0 else np.full(n_pts, 1.0 / n_pts)
-    return float(np.linalg.norm(points.T @ lam)), lam
+    return lam / total if total > 0 else np.full(n_pts, 1.0 / n_pts)
 
 
 __all__ = [
@@ -252,6 +271,7 @@ __all__ = [
     "convex_hull",
     "distance_to_hull",
     "facet_distance",
+    "min_norm_weights",
     "inside_epsilon",
     "inside_tolerance",
 ]

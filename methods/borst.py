@@ -36,16 +36,15 @@ from __future__ import annotations
 
 from typing import Any
 
-import clarabel
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import sparse
 from scipy.spatial import ConvexHull, QhullError
 
 from graspbench.contacts import ContactSet
-from graspbench.exceptions import SolverError
 from graspbench.methods import MethodSpec
+from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._common import check_choice, check_float, check_int, decided
+from graspbench.methods._hull import min_norm_weights
 from graspbench.quality import DEGENERATE, INACCURATE, OPTIMAL, RANK_DEFICIENT, Quality
 from graspbench.wrench import grasp_rank, primitive_wrenches
 
@@ -152,25 +151,20 @@ class SupportOracle:
         return np.sum(np.where(active, h, 0.0), axis=1), np.einsum("dm,dmk->dk", active, w)
 
 
+#: Clarabel settings of the nearest-point SOCP
+_SETTINGS = clarabel_settings(1e-11, 1e-10, 1e-11, presolve=False)
+
 #: the first support queries: the 12 signed wrench axes
 _DIRECTIONS = np.vstack([np.eye(6), -np.eye(6)])
-
-
-def _settings() -> Any:
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_gap_abs = 1e-11
-    settings.tol_gap_rel = 1e-10
-    settings.tol_feas = 1e-11
-    settings.presolve_enable = False
-    return settings
 
 
 def nearest_point(points: FloatArray) -> tuple[float, FloatArray, FloatArray]:
     """Point of ``conv(points)`` nearest the origin, by an SOCP (Clarabel).
 
-    ``min t  s.t.  |x| <= t,  x = points^T lambda,  lambda >= 0,  sum lambda = 1`` (the norm
-    itself, not its square, so that small distances keep their accuracy).
+    ``min t  s.t.  |points^T lambda| <= t,  lambda >= 0,  sum lambda = 1`` (the norm itself,
+    not its square, so that small distances keep their accuracy), by
+    :func:`graspbench.methods._hull.min_norm_weights` with tolerances 1e-11 (feasibility,
+    absolute gap) and 1e-10 (relative gap).
 
     Parameters
     ----------
@@ -183,35 +177,7 @@ def nearest_point(points: FloatArray) -> tuple[float, FloatArray, FloatArray]:
         weights, so it lies in the hull).
     lam : (N,) its convex weights.
     """
-    n_pts, dim = points.shape
-    nv = n_pts + dim + 1  # [lambda, x, t]
-    a_eq = np.zeros((dim + 1, nv))
-    a_eq[:dim, :n_pts] = points.T
-    a_eq[:dim, n_pts : n_pts + dim] = -np.eye(dim)
-    a_eq[dim, :n_pts] = 1.0
-    a_pos = np.zeros((n_pts, nv))
-    a_pos[:, :n_pts] = -np.eye(n_pts)
-    a_soc = np.zeros((dim + 1, nv))
-    a_soc[0, -1] = -1.0
-    a_soc[1:, n_pts : n_pts + dim] = -np.eye(dim)
-    a = sparse.csc_matrix(np.vstack([a_eq, a_pos, a_soc]))
-    b = np.concatenate([np.zeros(dim), [1.0], np.zeros(n_pts + dim + 1)])
-    cones = [
-        clarabel.ZeroConeT(dim + 1),
-        clarabel.NonnegativeConeT(n_pts),
-        clarabel.SecondOrderConeT(dim + 1),
-    ]
-    q = np.zeros(nv)
-    q[-1] = 1.0
-    try:
-        solver = clarabel.DefaultSolver(sparse.csc_matrix((nv, nv)), q, a, b, cones, _settings())
-        sol = solver.solve()
-    except Exception as error:  # pragma: no cover - Clarabel raising is unexpected
-        raise SolverError(f"borst: nearest-point SOCP failed: {error}") from error
-    if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
-        raise SolverError(f"borst: nearest-point SOCP ended with status {sol.status}")
-    lam = np.maximum(np.asarray(sol.x[:n_pts], dtype=float), 0.0)
-    lam /= lam.sum()
+    lam = min_norm_weights(points, _SETTINGS, "borst: nearest-point SOCP")
     x = points.T @ lam
     return float(np.linalg.norm(x)), x, lam
 

@@ -49,6 +49,7 @@ from scipy import sparse
 from graspbench.contacts import ContactSet
 from graspbench.exceptions import OptionError, SolverError
 from graspbench.methods import MethodSpec
+from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._common import check_choice, check_float, check_int
 from graspbench.quality import (
     INACCURATE,
@@ -177,14 +178,7 @@ def _direct_data(
 
 
 def _settings(tol: float, max_iter: int) -> Any:
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_gap_abs = tol
-    settings.tol_gap_rel = tol
-    settings.tol_feas = tol
-    settings.max_iter = max_iter
-    settings.presolve_enable = False
-    return settings
+    return clarabel_settings(tol, tol, tol, max_iter=max_iter, presolve=False)
 
 
 def _clarabel_solve(

@@ -25,11 +25,13 @@ from typing import Any
 
 import clarabel
 import numpy as np
-from scipy import sparse
 from scipy.linalg import lapack
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
+from graspbench.methods._clarabel import Csc as _Csc
+from graspbench.methods._clarabel import settings as clarabel_settings
+from graspbench.methods._clarabel import solve as _solve
 from graspbench.methods._common import check_float, check_int, decided
 from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import (
@@ -48,28 +50,6 @@ _INFEASIBLE = {
     clarabel.SolverStatus.PrimalInfeasible,
     clarabel.SolverStatus.AlmostPrimalInfeasible,
 }
-
-
-class _Csc:
-    """The five attributes through which Clarabel reads a CSC matrix (no scipy overhead)."""
-
-    __slots__ = ("data", "has_canonical_format", "indices", "indptr", "nnz", "shape")
-
-    def __init__(
-        self, data: list[float], indices: list[int], indptr: list[int], shape: tuple[int, int]
-    ) -> None:
-        self.data = data
-        self.indices = indices
-        self.indptr = indptr
-        self.nnz = len(data)
-        self.shape = shape
-        self.has_canonical_format = True
-
-    def scipy(self) -> sparse.csc_matrix:
-        """The same matrix as a scipy CSC matrix."""
-        return sparse.csc_matrix(
-            (np.asarray(self.data, dtype=float), self.indices, self.indptr), shape=self.shape
-        )
 
 
 def _kinds(cs: ContactSet) -> tuple[bool, tuple[tuple[bool, bool], ...]]:
@@ -238,34 +218,13 @@ def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]
     return p.scipy(), np.array(q), a.scipy(), np.array(b), list(cones), st.n
 
 
-@lru_cache(maxsize=32)
 def _settings(tol: float, max_iter: int) -> Any:
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_gap_abs = tol
-    settings.tol_gap_rel = tol
-    settings.tol_feas = tol
-    settings.max_iter = max_iter
-    settings.presolve_enable = False
-    # Off: 25 us less per solve, and on 1,500 varied grasps (rank-deficient, frictionless, soft)
-    # the same verdicts, s* within 1e-8, and infeasibility found in 5-6 iterations on the 13
-    # rank-deficient grasps with frictionless contacts where, with refinement, Clarabel hit
-    # max_iter, stalled (InsufficientProgress) or stopped AlmostPrimalInfeasible.
-    settings.iterative_refinement_enable = False
-    return settings
-
-
-_light_csc = [True]  # False once a Clarabel build refuses the scipy-free matrices
-
-
-def _solve(p: _Csc, q: list[float], a: _Csc, b: list[float], cones: list[Any], st: Any) -> Any:
-    """Build and solve with Clarabel; scipy matrices if this Clarabel reads only scipy's."""
-    if _light_csc[0]:
-        try:
-            return clarabel.DefaultSolver(p, q, a, b, cones, st).solve()
-        except (AttributeError, TypeError):
-            _light_csc[0] = False
-    return clarabel.DefaultSolver(p.scipy(), q, a.scipy(), b, cones, st).solve()
+    # Iterative refinement off: 25 us less per solve, and on 1,500 varied grasps (rank-deficient,
+    # frictionless, soft) the same verdicts, s* within 1e-8, and infeasibility found in 5-6
+    # iterations on the 13 rank-deficient grasps with frictionless contacts where, with
+    # refinement, Clarabel hit max_iter, stalled (InsufficientProgress) or stopped
+    # AlmostPrimalInfeasible.
+    return clarabel_settings(tol, tol, tol, max_iter=max_iter, presolve=False, refinement=False)
 
 
 def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:

@@ -8,7 +8,7 @@ import pytest
 from grasps import FORM_CLOSURE_BOX_N, FORM_CLOSURE_BOX_P
 
 import graspbench as gb
-from graspbench.methods import socp
+from graspbench.methods import _clarabel, socp
 from graspbench.wrench import grasp_matrix, grasp_rank
 
 BOX_P, BOX_N = FORM_CLOSURE_BOX_P, FORM_CLOSURE_BOX_N
@@ -232,14 +232,14 @@ def test_falls_back_to_scipy_matrices_when_clarabel_wants_them(monkeypatch):
     def picky(p, q, a, b, cones, settings):
         calls.append(type(a).__name__)
         if not hasattr(a, "tocsc"):
-            raise AttributeError("'_Csc' object has no attribute 'tocsc'")
+            raise AttributeError("'Csc' object has no attribute 'tocsc'")
         return real(p, q, a, b, cones, settings)
 
-    monkeypatch.setattr(socp, "_light_csc", [True])
+    monkeypatch.setattr(_clarabel, "_light_csc", [True])
     monkeypatch.setattr(socp.clarabel, "DefaultSolver", picky)
     q = gb.evaluate(ring(3, 0.5), "socp")
     assert q.margin == pytest.approx(0.5, abs=1e-7)
-    assert calls == ["_Csc", "csc_matrix"]
-    assert socp._light_csc == [False]
+    assert calls == ["Csc", "csc_matrix"]
+    assert _clarabel._light_csc == [False]
     gb.evaluate(ring(3, 0.5), "socp")
     assert calls[-1] == "csc_matrix"

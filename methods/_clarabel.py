@@ -1,0 +1,89 @@
+"""Clarabel's Python API fed without scipy in the hot paths (not a check).
+
+Clarabel reads a CSC matrix through six attributes; building a ``scipy.sparse.csc_matrix`` for
+it (index-dtype checks, format checks, pruning) costs about 50 us per matrix, more than many of
+the small solves here. :class:`Csc` carries the same attributes as plain lists, and
+:func:`solve` falls back to scipy matrices, once and for the rest of the process, if an
+installed Clarabel reads only scipy's.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import lru_cache
+from typing import Any
+
+import clarabel
+import numpy as np
+from scipy import sparse
+
+
+class Csc:
+    """The attributes through which Clarabel reads a CSC matrix (no scipy overhead)."""
+
+    __slots__ = ("data", "has_canonical_format", "indices", "indptr", "nnz", "shape")
+
+    def __init__(
+        self,
+        data: Sequence[float],
+        indices: Sequence[int],
+        indptr: Sequence[int],
+        shape: tuple[int, int],
+    ) -> None:
+        self.data = data
+        self.indices = indices
+        self.indptr = indptr
+        self.nnz = len(data)
+        self.shape = shape
+        self.has_canonical_format = True
+
+    @classmethod
+    def zeros(cls, n: int) -> Csc:
+        """The n x n zero matrix (a linear objective's P)."""
+        return cls([], [], [0] * (n + 1), (n, n))
+
+    def scipy(self) -> sparse.csc_matrix:
+        """The same matrix as a scipy CSC matrix."""
+        return sparse.csc_matrix(
+            (np.asarray(self.data, dtype=float), self.indices, self.indptr), shape=self.shape
+        )
+
+
+@lru_cache(maxsize=32)
+def settings(
+    tol_gap_abs: float,
+    tol_gap_rel: float,
+    tol_feas: float,
+    *,
+    max_iter: int = 200,
+    presolve: bool = True,
+    refinement: bool = True,
+) -> Any:
+    """Quiet Clarabel settings with these tolerances, built once per combination.
+
+    The object is shared between calls: read it, never change it.
+    """
+    out = clarabel.DefaultSettings()
+    out.verbose = False
+    out.tol_gap_abs = tol_gap_abs
+    out.tol_gap_rel = tol_gap_rel
+    out.tol_feas = tol_feas
+    out.max_iter = max_iter
+    out.presolve_enable = presolve
+    out.iterative_refinement_enable = refinement
+    return out
+
+
+_light_csc = [True]  # False once a Clarabel build refuses the scipy-free matrices
+
+
+def solve(
+    p: Csc, q: Sequence[float], a: Csc, b: Sequence[float], cones: list[Any], settings: Any
+) -> Any:
+    """Build and solve with Clarabel; scipy matrices if this Clarabel reads only scipy's."""
+    if _light_csc[0]:
+        try:
+            return clarabel.DefaultSolver(p, q, a, b, cones, settings).solve()
+        except (AttributeError, TypeError):
+            _light_csc[0] = False
+    return clarabel.DefaultSolver(p.scipy(), q, a.scipy(), b, cones, settings).solve()
