@@ -9,9 +9,9 @@ options:
   linf_hull: {edges: 4}  # 4^m Minkowski points; 7 envelope contacts exceed its guard
 dataset:
   scenarios:
-    - experiments/scenarios/can_breast.yaml
-    - experiments/scenarios/can_waist.yaml
-    - experiments/scenarios/can_heavy.yaml
+    - scenarios/can_breast.yaml
+    - scenarios/can_waist.yaml
+    - scenarios/can_heavy.yaml
   poses: 3
   jitter_xy: 0.03
   jitter_yaw: 3.14159

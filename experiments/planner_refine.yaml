@@ -8,9 +8,9 @@ options:
   ellipsoid: {variant: two, threshold: 0.01}  # the authors' plugin, as the scenarios use it
 dataset:
   scenarios:
-    - experiments/scenarios/can_breast.yaml
-    - experiments/scenarios/can_waist.yaml
-    - experiments/scenarios/can_heavy.yaml
+    - scenarios/can_breast.yaml
+    - scenarios/can_waist.yaml
+    - scenarios/can_heavy.yaml
   poses: 3
   jitter_xy: 0.03
   jitter_yaw: 3.14159

@@ -152,15 +152,17 @@ def test_planner_dataset_takes_the_planner_cases(monkeypatch: pytest.MonkeyPatch
     fake = types.ModuleType("graspbench.planner.dataset")
     seen: dict[str, Any] = {}
 
-    def planner_cases(params: dict[str, Any], seed: int) -> list[tuple[str, ContactSet, dict]]:
-        seen.update(params=params, seed=seed)
+    def planner_cases(
+        params: dict[str, Any], seed: int, base_dir: Path | None = None
+    ) -> list[tuple[str, ContactSet, dict]]:
+        seen.update(params=params, seed=seed, base_dir=base_dir)
         cs = ContactSet([[0.0, 0, 0.05], [0, 0, -0.05]], [[0, 0, -1], [0, 0, 1]], friction=0.5)
         return [("can-0", cs, {"scenario": "can", "style": "pinch"})]
 
     fake.planner_cases = planner_cases  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "graspbench.planner.dataset", fake)
     cfg = validate_config(_base(seed=9, dataset={"kind": "planner", "params": {"poses": 2}}))
-    (case,) = build_dataset(cfg.dataset, cfg.seed, Path("."))
-    assert seen == {"params": {"poses": 2}, "seed": 9}
+    (case,) = build_dataset(cfg.dataset, cfg.seed, Path("exp"))
+    assert seen == {"params": {"poses": 2}, "seed": 9, "base_dir": Path("exp")}
     assert case.id == "can-0" and case.descriptors["source"] == "planner"
     assert case.descriptors["style"] == "pinch" and case.contacts.m == 2

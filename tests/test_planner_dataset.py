@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -10,7 +11,12 @@ import pytest
 import graspbench as gb
 from graspbench.cli import main
 from graspbench.exceptions import ConfigError
-from graspbench.planner.dataset import load_experiment, planner_cases, run_experiment
+from graspbench.planner.dataset import (
+    load_experiment,
+    planner_cases,
+    run_experiment,
+    scenario_path,
+)
 
 CAN = "experiments/scenarios/can_waist.yaml"
 
@@ -59,3 +65,22 @@ def test_plan_command_writes_json(tmp_path, capsys):
     assert doc["style"].startswith("fingertip3") and doc["fallback"] == "arm"
     assert "can_waist: success" in capsys.readouterr().out
     assert main(["plan", "no/such.yaml"]) == 2
+
+
+def test_scenario_paths_are_read_beside_the_experiment_file_first(tmp_path, monkeypatch):
+    here = Path.cwd()
+    (tmp_path / "scen.yaml").write_text("name: mine\n")
+    assert scenario_path("scen.yaml", tmp_path) == tmp_path / "scen.yaml"
+    assert scenario_path(CAN) == here / CAN  # the working directory next
+    with pytest.raises(ConfigError, match=r"'nowhere.yaml' does not exist \(looked in: .*exp"):
+        scenario_path("nowhere.yaml", tmp_path / "exp")
+    # the committed experiment names its scenarios relative to itself: it runs from any folder
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "pm"
+    run_experiment(
+        here / "experiments/planner_methods.yaml",
+        {"methods": ["socp"], "dataset": {"poses": 1, "scenarios": ["scenarios/can_waist.yaml"]}},
+        out=out,
+    )
+    rows = pd.read_csv(out.with_suffix(".csv"))
+    assert rows["scenario"].tolist() == ["can_waist"] and bool(rows["success"].iloc[0])

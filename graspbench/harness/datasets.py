@@ -356,8 +356,12 @@ def file_cases(cfg: FileDataset, base_dir: Path) -> list[Case]:
     return cases
 
 
-def planner_dataset(cfg: PlannerDataset, seed: int) -> list[Case]:
-    """Cases made by the planner (``graspbench.planner.dataset.planner_cases``)."""
+def planner_dataset(cfg: PlannerDataset, seed: int, base_dir: Path | None = None) -> list[Case]:
+    """Cases made by the planner (``graspbench.planner.dataset.planner_cases``).
+
+    Relative scenario paths are looked up in ``base_dir`` (the experiment file's folder), then
+    in the working directory.
+    """
     try:
         from graspbench.planner.dataset import planner_cases
     except ImportError as error:
@@ -367,7 +371,7 @@ def planner_dataset(cfg: PlannerDataset, seed: int) -> list[Case]:
         ) from None
     cases = []
     try:
-        made = planner_cases(dict(cfg.params), seed)
+        made = planner_cases(dict(cfg.params), seed, base_dir)
     except GraspbenchError as error:
         raise ConfigError(f"dataset.params: the planner refused them: {error}") from None
     for case_id, cs, descriptors in made:
@@ -398,7 +402,7 @@ def build_dataset(cfg: Any, seed: int, base_dir: Path, part: int = 0) -> list[Ca
     elif isinstance(cfg, FileDataset):
         cases = file_cases(cfg, base_dir)
     elif isinstance(cfg, PlannerDataset):
-        cases = planner_dataset(cfg, seed)
+        cases = planner_dataset(cfg, seed, base_dir)
     else:  # pragma: no cover - the config admits only these kinds
         raise ConfigError(f"dataset: unknown kind {type(cfg).__name__}")
     ids = [c.id for c in cases]

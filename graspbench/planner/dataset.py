@@ -28,13 +28,39 @@ DEFAULT_SCENARIOS = [
 ]
 
 _PARAMS = {
-    "scenarios": DEFAULT_SCENARIOS,  # scenario files (relative to the working directory)
+    "scenarios": DEFAULT_SCENARIOS,  # scenario files (see scenario_path for relative ones)
     "poses": 3,  # seeded object poses per scenario
     "jitter_xy": 0.03,  # half-width [m] of the uniform object position offset
     "jitter_yaw": 3.14159,  # half-width [rad] of the uniform yaw
     "method": None,  # force-closure check of the planner (default: each scenario's)
     "set": {},  # overrides merged into every scenario (same keys as --set)
 }
+
+
+def scenario_path(path: str | Path, base_dir: str | Path | None = None) -> Path:
+    """Where a scenario file named in an experiment lies.
+
+    A relative path is looked up first in ``base_dir`` (the experiment file's folder, as the
+    harness reads relative dataset files) and then in the working directory.
+
+    Raises
+    ------
+    ConfigError
+        When neither place holds the file (both places are named).
+    """
+    given = Path(path)
+    if given.is_absolute():
+        tried = [given]
+    else:
+        tried = ([Path(base_dir) / given] if base_dir is not None else []) + [Path.cwd() / given]
+    for candidate in tried:
+        if candidate.is_file():
+            return candidate
+    raise ConfigError(
+        f"scenario file {str(path)!r} does not exist (looked in: "
+        + ", ".join(str(c) for c in tried)
+        + ")"
+    )
 
 
 def _params(params: Mapping[str, Any]) -> dict[str, Any]:
@@ -84,7 +110,9 @@ def _refinement_columns(r: Any) -> dict[str, Any]:
     }
 
 
-def planner_cases(params: Mapping[str, Any], seed: int) -> list[tuple[str, ContactSet, dict]]:
+def planner_cases(
+    params: Mapping[str, Any], seed: int, base_dir: str | Path | None = None
+) -> list[tuple[str, ContactSet, dict]]:
     """Grasps planned for seeded object poses of some scenarios.
 
     Parameters
@@ -92,6 +120,8 @@ def planner_cases(params: Mapping[str, Any], seed: int) -> list[tuple[str, Conta
     params : ``scenarios`` (list of YAML paths), ``poses`` (per scenario), ``jitter_xy`` [m],
         ``jitter_yaw`` [rad], ``method`` (the planner's check), ``set`` (overrides).
     seed : the experiment seed (poses and the planner's samples derive from it).
+    base_dir : the experiment file's folder: relative scenario paths are looked up there first,
+        then in the working directory (:func:`scenario_path`).
 
     Returns
     -------
@@ -104,7 +134,7 @@ def planner_cases(params: Mapping[str, Any], seed: int) -> list[tuple[str, Conta
     p = _params(params)
     out = []
     for path in p["scenarios"]:
-        base = load_scenario(path, p["set"])
+        base = load_scenario(scenario_path(path, base_dir), p["set"])
         for k in range(int(p["poses"])):
             over = pose_overrides(base, k, seed, p)
             r = plan(_merge(base, over), method=p["method"])
@@ -186,10 +216,12 @@ def run_experiment(
         raise ConfigError(f"methods: {unknown} not installed; installed: {available_methods()}")
     p = _params(cfg["dataset"])
     rows = []
-    plan(load_scenario(p["scenarios"][0], p["set"]))  # warm-up: models and meshes load once
+    folder = Path(path).resolve().parent
+    files = [scenario_path(s, folder) for s in p["scenarios"]]
+    plan(load_scenario(files[0], p["set"]))  # warm-up: models and meshes load once
     start = time.perf_counter()
-    for path_s in p["scenarios"]:
-        base = load_scenario(path_s, p["set"])
+    for file in files:
+        base = load_scenario(file, p["set"])
         for k in range(int(p["poses"])):
             over = pose_overrides(base, k, int(cfg["seed"]), p)
             for name in names:
