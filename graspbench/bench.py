@@ -22,6 +22,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
+from pathlib import Path
 from statistics import median
 from typing import Any
 
@@ -464,6 +465,15 @@ def _run(args: argparse.Namespace) -> int:
     if args.min_time < 0:
         raise OptionError(f"--min-time: {args.min_time} must be >= 0 [s]")
     methods = None if args.methods is None else [s for s in args.methods.split(",") if s]
+    out = None
+    if args.json:  # checked before the run, so that a bad path costs no measurement
+        out = Path(args.json)
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as error:
+            raise OptionError(f"--json {args.json}: cannot create its folder ({error})") from None
+        if out.is_dir():
+            raise OptionError(f"--json {args.json}: is a folder, expected a file name")
     console = Console(stderr=True)
     result = run_bench(
         methods=methods,
@@ -477,9 +487,10 @@ def _run(args: argparse.Namespace) -> int:
         progress=lambda msg: console.log(msg),
     )
     print_report(result)
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump(result, handle, indent=2)
+    if out is not None:
+        tmp = out.with_name(out.name + ".tmp")
+        tmp.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+        tmp.replace(out)  # atomic: an old file is replaced whole or not at all
     return 0
 
 

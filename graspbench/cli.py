@@ -60,6 +60,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"graspbench {args.command}: interrupted", file=sys.stderr)
         return 130
+    except OSError as error:  # a file that cannot be read or written: say which, no traceback
+        where = f" {error.filename}" if error.filename else ""
+        reason = error.strerror or error
+        print(f"graspbench {args.command}: error:{where}: {reason}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

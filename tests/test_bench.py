@@ -46,7 +46,7 @@ def test_run_bench_structure():
 
 
 def test_bench_command_writes_json(tmp_path, capsys):
-    target = tmp_path / "bench.json"
+    target = tmp_path / "new" / "folder" / "bench.json"  # folders made before the run
     code = main(
         ["bench", "--methods", "ellipsoid", "--sizes", "3", "--grasps", "2", "--repeats", "1",
          "--budget", "0.05", "--min-time", "0", "--batch-size", "20", "--json", str(target)]
@@ -55,6 +55,18 @@ def test_bench_command_writes_json(tmp_path, capsys):
     data = json.loads(target.read_text())
     assert list(data["methods"]) == ["ellipsoid"]
     assert "ellipsoid" in capsys.readouterr().out
+    assert not list(target.parent.glob("*.tmp"))
+
+
+def test_bench_command_refuses_an_unwritable_json_path_before_measuring(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code = main(["bench", "--methods", "ellipsoid", "--json", str(blocker / "out.json")])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "--json" in err and "cannot create its folder" in err
+    assert main(["bench", "--methods", "ellipsoid", "--json", str(tmp_path)]) == 2
+    assert "is a folder" in capsys.readouterr().err
 
 
 def test_bench_command_rejects_unknown_method_and_bad_sizes(capsys):

@@ -84,3 +84,13 @@ def test_scenario_paths_are_read_beside_the_experiment_file_first(tmp_path, monk
     )
     rows = pd.read_csv(out.with_suffix(".csv"))
     assert rows["scenario"].tolist() == ["can_waist"] and bool(rows["success"].iloc[0])
+
+
+def test_plan_command_names_a_file_it_cannot_write(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code = main(["plan", CAN, "--method", "socp", "--json", str(blocker / "r.json")])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("graspbench plan: error:") and str(blocker) in err
+    assert "Traceback" not in err
