@@ -135,6 +135,28 @@ def test_set_overrides_and_bad_keys():
         plan(path("can_waist"), ["options.socp={bogus: 1}"], method="socp")
 
 
+@pytest.mark.parametrize(
+    ("override", "needle"),
+    [
+        ("planner.seed=abc", r"planner.seed must be an integer >= 0, got 'abc'"),
+        ("planner.seed=-1", r"planner.seed must be an integer >= 0"),
+        ("planner.refine=maybe", r"planner.refine must be true or false"),
+        ("contact.friction=-0.1", r"contact.friction must be a number >= 0"),
+        ("contact.fmax=0", r"contact.fmax must be a number > 0"),
+        ("object.mass=0", r"object.mass must be a mass > 0"),
+        ("object.xy=[0.4]", r"object.xy must be 2 numbers"),
+        ("planner.palm_offset=[0.01, -1, 0]", r"planner.palm_offset must be 3 numbers >= 0"),
+        ("environment.height=tall", r"environment.height must be a number > 0"),
+        ("planner.fallbacks=[arm, jump]", r"planner.fallbacks must be a non-empty list"),
+        ("planner.fallbacks=[]", r"planner.fallbacks must be a non-empty list"),
+        ("planner.attempts=true", r"planner.attempts must be an integer >= 1"),
+    ],
+)
+def test_bad_scenario_values_name_the_key_and_the_value(override, needle):
+    with pytest.raises(ConfigError, match=needle):
+        load_scenario(path("can_waist"), [override])
+
+
 def test_floating_hand_is_reproducible():
     over = ["robot=floating_hdh", "environment.height=0.72"]
     a, b = plan(path("can_waist"), over), plan(path("can_waist"), over)

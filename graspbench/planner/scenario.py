@@ -25,6 +25,7 @@ from typing import Any
 import yaml
 
 from graspbench.exceptions import ConfigError
+from graspbench.planner.wholebody import LEVELS
 
 DEFAULTS: dict[str, Any] = {
     "name": "scenario",
@@ -160,7 +161,80 @@ def load_scenario(
     return cfg
 
 
+def _is_number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+# key path -> (test, what the value must be); None values are allowed where the default is None
+_NUMBER_RULES: dict[str, tuple[Any, str]] = {
+    "object.mass": (lambda v: v is None or (_is_number(v) and v > 0), "a mass > 0 [kg] or null"),
+    "object.yaw": (_is_number, "a number [rad]"),
+    "object.max_regions": (lambda v: _is_int(v) and v >= 1, "an integer >= 1"),
+    "object.region": (lambda v: v is None or (_is_int(v) and v >= 0), "an integer >= 0 or null"),
+    "contact.friction": (lambda v: _is_number(v) and v >= 0, "a number >= 0"),
+    "contact.torsional_friction": (
+        lambda v: v is None or (_is_number(v) and v >= 0),
+        "a number >= 0 [m] or null",
+    ),
+    "contact.fmax": (lambda v: _is_number(v) and v > 0, "a number > 0 [N]"),
+    "contact.torque_scale": (lambda v: _is_number(v) and v > 0, "a number > 0 [1/m]"),
+    "planner.seed": (lambda v: _is_int(v) and v >= 0, "an integer >= 0"),
+    "planner.refine_iterations": (lambda v: _is_int(v) and v >= 1, "an integer >= 1"),
+    "planner.refine_halvings": (lambda v: _is_int(v) and v >= 0, "an integer >= 0"),
+    "planner.exact_check": (lambda v: isinstance(v, bool), "true or false"),
+    "planner.refine": (lambda v: isinstance(v, bool), "true or false"),
+}
+for _key in ("height", "distance", "shelf_height", "clearance", "depth", "width"):
+    _NUMBER_RULES[f"environment.{_key}"] = (lambda v: _is_number(v) and v > 0, "a number > 0 [m]")
+for _key in ("finger_offset", "open", "finger_ik_tol", "precontact", "penetration",
+             "cost_weight", "refine_radius"):  # fmt: skip
+    _NUMBER_RULES[f"planner.{_key}"] = (lambda v: _is_number(v) and v >= 0, "a number >= 0")
+
+_VECTOR_RULES = {  # key path -> (length, lower bound or None)
+    "object.xy": (2, None),
+    "environment.size": (2, 0.0),
+    "planner.palm_offset": (3, 0.0),
+}
+
+
 def _validate(cfg: dict[str, Any], where: str) -> None:
+    for key, (test, what) in _NUMBER_RULES.items():
+        section, name = key.split(".")
+        value = cfg[section][name]
+        if not test(value):
+            raise ConfigError(f"{where}: {key} must be {what}, got {value!r}")
+    for key, (length, low) in _VECTOR_RULES.items():
+        section, name = key.split(".")
+        value = cfg[section][name]
+        ok = isinstance(value, list | tuple) and len(value) == length
+        ok = ok and all(_is_number(v) and (low is None or v >= low) for v in value)
+        if not ok:
+            bound = "" if low is None else f" >= {low:g}"
+            raise ConfigError(f"{where}: {key} must be {length} numbers{bound}, got {value!r}")
+    fallbacks = cfg["planner"]["fallbacks"]
+    if (
+        not isinstance(fallbacks, list | tuple)
+        or not fallbacks
+        or any(f not in LEVELS for f in fallbacks)
+    ):
+        raise ConfigError(
+            f"{where}: planner.fallbacks must be a non-empty list of {list(LEVELS)},"
+            f" got {fallbacks!r}"
+        )
+    styles = cfg["planner"]["styles"]
+    if styles is not None and (
+        not isinstance(styles, list | tuple) or not all(isinstance(x, str) for x in styles)
+    ):
+        raise ConfigError(f"{where}: planner.styles must be a list of style names or null")
+    for key in ("robot",):
+        if not isinstance(cfg[key], str):
+            raise ConfigError(f"{where}: {key} must be a name, got {cfg[key]!r}")
+    if not isinstance(cfg["object"]["name"], str):
+        raise ConfigError(f"{where}: object.name must be a name or a mesh path")
     env = cfg["environment"]["kind"]
     if env not in ("table", "fridge", "none"):
         raise ConfigError(f"{where}: environment.kind {env!r} not in ['table', 'fridge', 'none']")
@@ -168,10 +242,10 @@ def _validate(cfg: dict[str, Any], where: str) -> None:
         raise ConfigError(f"{where}: contact.model {cfg['contact']['model']!r} not point|soft")
     p = cfg["planner"]
     for key in ("candidates", "per_style", "attempts", "arm_samples", "finger_samples"):
-        if not isinstance(p[key], int) or p[key] < 1:
+        if not _is_int(p[key]) or p[key] < 1:
             raise ConfigError(f"{where}: planner.{key} must be an integer >= 1, got {p[key]!r}")
     for key in ("step", "threshold", "max_time"):
-        if not isinstance(p[key], int | float) or p[key] <= 0:
+        if not _is_number(p[key]) or p[key] <= 0:
             raise ConfigError(f"{where}: planner.{key} must be > 0, got {p[key]!r}")
     if not isinstance(cfg["method"], str):
         raise ConfigError(f"{where}: method must be a check name, got {cfg['method']!r}")
