@@ -171,6 +171,20 @@ def _split(cs: ContactSet) -> Any:
     return gm.matrix
 
 
+def _s_value(prob: Any, s: Any) -> float:
+    """s* of a solved cvxpy problem; -inf when it is infeasible (as ``socp`` reports), else nan."""
+    if s.value is not None:
+        return float(s.value)
+    return float("-inf") if str(prob.status).startswith("infeasible") else float("nan")
+
+
+def _gap(a: float, b: float) -> float:
+    """|a - b|, 0 when both are -inf (both infeasible), inf when only one is."""
+    if np.isneginf(a) and np.isneginf(b):
+        return 0.0
+    return float(abs(a - b)) if np.isfinite(a) and np.isfinite(b) else float("inf")
+
+
 def socp_cvxpy_fresh(cs: ContactSet) -> float:
     """s* of the force-closure SOCP of ``DESIGN.md`` built and solved anew in cvxpy (Clarabel)."""
     import cvxpy as cp
@@ -184,7 +198,7 @@ def socp_cvxpy_fresh(cs: ContactSet) -> float:
         cons.append(cp.SOC(float(cs.friction[i]) * f[3 * i] - s, f[3 * i + 1 : 3 * i + 3]))
     prob = cp.Problem(cp.Maximize(s), cons)
     prob.solve(solver=cp.CLARABEL)
-    return float("nan") if s.value is None else float(s.value)
+    return _s_value(prob, s)
 
 
 @lru_cache(maxsize=16)
@@ -209,7 +223,7 @@ def socp_cvxpy_cached(cs: ContactSet) -> float:
     g.value = _split(cs)
     mu.value = np.asarray(cs.friction)
     prob.solve(solver=cp.CLARABEL)
-    return float("nan") if s.value is None else float(s.value)
+    return _s_value(prob, s)
 
 
 def socp_comparison(
@@ -221,14 +235,9 @@ def socp_comparison(
     def s_api(cs: ContactSet) -> float:
         return float(evaluate(cs, "socp").extras["s_star"])
 
-    gap = max(
-        (
-            max(abs(s_api(cs) - socp_cvxpy_fresh(cs)), abs(s_api(cs) - socp_cvxpy_cached(cs)))
-            for cs in grasps
-            if np.isfinite(s_api(cs))
-        ),
-        default=float("nan"),
-    )
+    values = [(s_api(cs), socp_cvxpy_fresh(cs), socp_cvxpy_cached(cs)) for cs in grasps]
+    gap = max((max(_gap(a, b), _gap(a, c)) for a, b, c in values), default=float("nan"))
+    infeasible = sum(1 for a, _, _ in values if np.isneginf(a))
     api = time_calls(s_api, grasps, repeats, budget, min_time)
     fresh = time_calls(socp_cvxpy_fresh, grasps, repeats, budget, min_time)
     cached = time_calls(socp_cvxpy_cached, grasps, repeats, budget, min_time)
@@ -240,6 +249,8 @@ def socp_comparison(
         "ratio_new": fresh.median / api.median,
         "ratio_cached": cached.median / api.median,
         "max_s_gap": gap,
+        "grasps": len(values),
+        "infeasible": infeasible,
     }
 
 
@@ -408,7 +419,11 @@ def print_report(result: dict[str, Any]) -> None:
         t.add_row("cvxpy, cached problem", _us(s["cvxpy_cached_problem"]["median_us"]),
                   _us(s["cvxpy_cached_problem"]["p90_us"]), f"{s['ratio_cached']:.1f}")  # fmt: skip
         console.print(t)
-        console.print(f"largest |s* gap| between the formulations: {s['max_s_gap']:.1e}")
+        console.print(
+            f"largest |s* gap| between the formulations: {s['max_s_gap']:.1e} over"
+            f" {s['grasps']} grasps, {s['infeasible']} of them infeasible (s* = -inf; the gap is"
+            " inf if the formulations disagree on that)"
+        )
     if "l1_hull_vs_qhull" in result:
         console.print(
             "[bold]l1_hull vs qhull[/] (scipy ConvexHull) on the same primitive wrenches \\[us]"

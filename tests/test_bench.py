@@ -8,7 +8,13 @@ import numpy as np
 import pytest
 
 import graspbench as gb
-from graspbench.bench import run_bench, socp_cvxpy_cached, socp_cvxpy_fresh, sphere_grasps
+from graspbench.bench import (
+    run_bench,
+    socp_comparison,
+    socp_cvxpy_cached,
+    socp_cvxpy_fresh,
+    sphere_grasps,
+)
 from graspbench.cli import main
 
 
@@ -25,6 +31,14 @@ def test_cvxpy_formulations_match_clarabel_api():
         if np.isfinite(s):
             assert socp_cvxpy_fresh(cs) == pytest.approx(s, abs=1e-6)
             assert socp_cvxpy_cached(cs) == pytest.approx(s, abs=1e-6)
+
+
+def test_infeasible_grasps_agree_across_formulations():
+    grasps = sphere_grasps(1, 3, seed=0)  # one contact: never an internal force
+    out = socp_comparison(grasps, repeats=1, budget=0.05)
+    assert out["infeasible"] == 3 and out["grasps"] == 3
+    assert out["max_s_gap"] == 0.0
+    assert socp_cvxpy_fresh(grasps[0]) == float("-inf")
 
 
 def test_run_bench_structure():
