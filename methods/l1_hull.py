@@ -20,6 +20,12 @@ Margin (signed, wrench units of one newton of total normal force):
 A cheap certificate skips qhull when it can: if every primitive wrench has a positive dot product
 with their centroid, the origin is outside and only the distance is computed.
 
+Size guard: a 6-D hull's facet count grows steeply with the number of points (on a 4-contact
+grasp: 5,800 facets at 64 points, 195,000 at 256 points and 3 s, and at 1,024 points qhull ends
+in a topology error after minutes). Above ``max_points`` (default 1,000) primitive wrenches the
+check raises :class:`graspbench.ProblemTooLarge` before qhull; ``borst`` with ``edges=k``
+computes the same polytope's epsilon without building the hull.
+
 Rank G < 6 never passes (status ``rank_deficient``, no qhull call). A point set that is not
 full-dimensional although G has rank 6 (fewer than 7 points, all on one affine hyperplane) is
 ``degenerate``: not force closure, margin ``-dist``. qhull is never reached with a flat set, and a
@@ -35,8 +41,9 @@ from typing import Any
 import numpy as np
 
 from graspbench.contacts import ContactSet
-from graspbench.exceptions import SolverError
+from graspbench.exceptions import ProblemTooLarge, SolverError
 from graspbench.methods import MethodSpec
+from graspbench.methods._common import check_int
 from graspbench.methods._hull import (
     affine_rank,
     check_edges,
@@ -62,7 +69,10 @@ def _outside(points: np.ndarray, status: str, extras: dict[str, Any]) -> Quality
     return Quality(False, -dist, status=status, extras=extras)
 
 
-def run(cs: ContactSet, *, edges: int = 8) -> Quality:
+MAX_POINTS = 1000
+
+
+def run(cs: ContactSet, *, edges: int = 8, max_points: int = MAX_POINTS) -> Quality:
     """Signed L1 epsilon of ``cs`` with ``edges`` generators per friction cone."""
     points = primitive_points(cs, edges)
     rank = wrench_rank(cs)
@@ -76,6 +86,13 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
         # every point strictly on the centroid's side of a plane through 0: the origin is
         # outside, so qhull is not needed for the (distance) answer
         return _outside(points, OPTIMAL, extras)
+    if points.shape[0] > max_points:
+        raise ProblemTooLarge(
+            f"l1_hull: {cs.m} contacts with edges={edges} give {points.shape[0]:,} primitive"
+            f" wrenches, above max_points={max_points:,} (a 6-D hull of that many points can"
+            " take minutes); raise the option max_points, lower edges, or use"
+            f" borst with edges={edges} (the same epsilon without the hull)"
+        )
     hull = convex_hull(points)
     if hull is None:
         return _outside(points, DEGENERATE, extras)
@@ -90,6 +107,11 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
     return Quality(False, -dist, status=OPTIMAL, extras=extras)
 
 
+def _check(options: dict[str, Any]) -> None:
+    check_edges(options)
+    check_int(options, "max_points", 1)
+
+
 SPEC = MethodSpec(
     name="l1_hull",
     family="polyhedral",
@@ -97,6 +119,6 @@ SPEC = MethodSpec(
     margin="signed epsilon_L1: ball radius inside conv(primitive wrenches), else -distance",
     reference="Ferrari & Canny 1992 (L1 GWS); qhull, Barber, Dobkin & Huhdanpaa 1996",
     run=run,
-    options={"edges": 8},
-    check_options=check_edges,
+    options={"edges": 8, "max_points": MAX_POINTS},
+    check_options=_check,
 )

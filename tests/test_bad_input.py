@@ -183,10 +183,29 @@ def test_bad_edges(method: str, edges: object) -> None:
         gb.evaluate(cs, method=method, edges=edges)
 
 
-def test_bad_max_points() -> None:
+@pytest.mark.parametrize("method", ["linf_hull", "l1_hull"])
+def test_bad_max_points(method: str) -> None:
     cs = gb.ContactSet(P3, N3)
     with pytest.raises(gb.OptionError, match="max_points: 0 must be an integer >= 1"):
-        gb.evaluate(cs, method="linf_hull", max_points=0)
+        gb.evaluate(cs, method=method, max_points=0)
+
+
+def test_l1_hull_refuses_a_hull_beyond_max_points_and_names_borst() -> None:
+    th = 2 * np.pi * np.arange(4) / 4
+    p = np.c_[np.cos(th), np.sin(th), 0.3 * np.cos(2 * th)] * 0.05
+    cs = gb.ContactSet(p, -p, friction=0.5)  # force closure: qhull would be needed
+    with pytest.raises(gb.ProblemTooLarge) as info:
+        gb.evaluate(cs, method="l1_hull", edges=256)
+    text = str(info.value)
+    assert "1,024 primitive wrenches" in text and "max_points=1,000" in text
+    assert "borst with edges=256" in text
+    with pytest.raises(gb.ProblemTooLarge, match="max_points=100 "):
+        gb.evaluate(cs, method="l1_hull", edges=32, max_points=100)
+    assert gb.evaluate(cs, method="l1_hull", edges=32, max_points=128).force_closure
+    # a grasp decided without qhull (here every wrench has f_z = -1: a flat set) is answered
+    away = gb.ContactSet(p * [1, 1, 0] + [0, 0, 0.05], np.tile([0, 0, -1.0], (4, 1)), friction=0.5)
+    q = gb.evaluate(away, method="l1_hull", edges=256)
+    assert (q.force_closure, q.status) == (False, "degenerate") and q.margin < 0
 
 
 def test_evaluate_rejects_non_contact_sets() -> None:
