@@ -27,11 +27,7 @@ with ``t* < 0`` some weights are negative, no force inside the cones exists, and
 
 from __future__ import annotations
 
-import contextlib
-import os
-import sys
 import threading
-from collections.abc import Iterator
 from typing import Any
 
 import highspy
@@ -40,6 +36,8 @@ import numpy as np
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import decided
+from graspbench.methods._highs import run as run_highs
+from graspbench.methods._highs import thread_highs
 from graspbench.methods._hull import check_edges, primitive_points, unit_ring, wrench_rank
 from graspbench.quality import (
     INFEASIBLE,
@@ -60,39 +58,15 @@ _INFEASIBLE = {
 }
 
 
-@contextlib.contextmanager
-def _quiet_stdout() -> Iterator[None]:
-    """Silence C-level stdout (HiGHS prints a banner when the first instance is built)."""
-    try:
-        sys.stdout.flush()
-        fd = sys.__stdout__.fileno() if sys.__stdout__ is not None else 1
-        saved = os.dup(fd)
-    except (OSError, ValueError, AttributeError):
-        yield
-        return
-    try:
-        with open(os.devnull, "w") as devnull:
-            os.dup2(devnull.fileno(), fd)
-            yield
-    finally:
-        os.dup2(saved, fd)
-        os.close(saved)
-
-
 def _highs() -> highspy.Highs:
     """One silent HiGHS instance per thread, reused across calls."""
-    h = getattr(_local, "highs", None)
-    if h is None:
-        with _quiet_stdout():
-            h = highspy.Highs()
-        h.silent()
-        h.setOptionValue("presolve", "off")
-        # one thread: waking HiGHS's worker pool costs 3-4x the whole solve of 7 rows
-        h.setOptionValue("threads", 1)
+    # one thread (thread_highs): waking HiGHS's worker pool costs 3-4x the whole solve of 7 rows
+    return thread_highs(
+        "lp",
+        presolve="off",
         # unit normal forces and gamma-scaled torques: already well scaled (about 10 % faster)
-        h.setOptionValue("simplex_scale_strategy", 0)
-        _local.highs = h
-    return h
+        simplex_scale_strategy=0,
+    )
 
 
 def _template(n_pts: int) -> highspy.HighsLp:
@@ -174,8 +148,7 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
     extras: dict[str, Any] = {"rank": rank, "points": n_pts}
     h = _highs()
     h.passModel(_lp(points))
-    h.run()
-    status = h.getModelStatus()
+    status = run_highs(h)
     if status in _INFEASIBLE:
         extras["t_star"] = float("-inf")
         return Quality(

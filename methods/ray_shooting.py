@@ -37,6 +37,8 @@ import numpy as np
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_float, check_int, decided
+from graspbench.methods._highs import run as run_highs
+from graspbench.methods._highs import thread_highs
 from graspbench.quality import (
     INFEASIBLE,
     OPTIMAL,
@@ -92,12 +94,10 @@ def shoot_ray(
     lp.a_matrix_.start_ = np.arange(0, (dim + 1) * (n_pts + 2), dim + 1, dtype=np.int32)
     lp.a_matrix_.index_ = np.tile(np.arange(dim + 1, dtype=np.int32), n_pts + 1)
     lp.a_matrix_.value_ = a.T.ravel()
-    h = highspy.Highs()
-    h.setOptionValue("output_flag", False)
-    h.setOptionValue("presolve", "off")  # a 7-row LP: presolve costs more (~0.1 ms) than it saves
+    # a 7-row LP: presolve costs more (~0.1 ms) than it saves
+    h = thread_highs("ray_shooting", presolve="off")
     h.passModel(lp)
-    h.run()
-    model_status = h.getModelStatus()
+    model_status = run_highs(h)
     if model_status == highspy.HighsModelStatus.kInfeasible:
         return INFEASIBLE, float("nan"), None
     if model_status != highspy.HighsModelStatus.kOptimal:
