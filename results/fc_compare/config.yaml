@@ -60,8 +60,10 @@ methods:
   max_contacts: 3
 - name: l1_hull
   edges: 4
+  max_points: 1000
 - name: l1_hull
   edges: 8
+  max_points: 1000
 - name: lp
   edges: 4
 - name: lp
