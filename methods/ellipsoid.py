@@ -59,7 +59,10 @@ here (``threshold=0.01``). What it gets wrong: E2 reaches the cone's apex (its n
 ``[0, fmax]``) with a mu-independent tangential semi-axis ``fmax``, so it leaves the cone near the
 apex for every mu, and at its equator (radius fmax at normal force 0.5 fmax) for every mu < 2. It
 uses tangential force even at frictionless contacts. It therefore claims closure that the exact
-test rejects (``tests/test_ellipsoid.py`` shows such a grasp). Point contacts only.
+test rejects (``tests/test_ellipsoid.py`` shows such a grasp). Point contacts only. The 2^m
+choices limit it to m <= 20 contacts (:data:`MAX_COMBINATIONS`; m = 20 takes about 6 s and 1 GB);
+beyond, it raises :class:`graspbench.ProblemTooLarge`. The batch form works through its grasps
+in chunks of at most 2^18 combinations.
 """
 
 from __future__ import annotations
@@ -74,7 +77,7 @@ from numpy.typing import NDArray
 from scipy.linalg import blas, lapack
 
 from graspbench.contacts import ContactBatch, ContactSet
-from graspbench.exceptions import OptionError
+from graspbench.exceptions import OptionError, ProblemTooLarge
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_choice, check_float
 from graspbench.methods._linalg import SKEW as _SKEW
@@ -87,6 +90,9 @@ _EYE3 = np.eye(3)
 _EYE6 = np.eye(6)
 #: a rank-6 certificate needs sigma_min / sigma_max of G above RANK_TOL with this safety factor
 _CERTIFY = 1e3 * RANK_TOL
+#: variant two evaluates all 2^m combinations of the two ellipsoids: at most this many per grasp
+MAX_COMBINATIONS = 2**20
+_BATCH_SYSTEMS = 2**18  # 6 x 6 systems held at once by the batch form of variant two
 _TANGENTIAL = 1.0 / math.sqrt(2.0)
 _ALPHA = 0.5
 _DEFAULTS = (_ALPHA, _TANGENTIAL, 0.0)  # alpha, tangential, threshold
@@ -199,6 +205,16 @@ class _Problem:
         self.tc = None if torsion is None else _torsion_wrenches(normals, gamma)
         self.torsion = torsion
 
+    def rows(self, sl: slice) -> _Problem:
+        """The same problem for the grasps ``sl`` only (views, no copies)."""
+        out = object.__new__(_Problem)
+        out.m = self.m
+        out.gu, out.fmax, out.friction = self.gu[sl], self.fmax[sl], self.friction[sl]
+        out.target = self.target[sl]
+        out.tc = None if self.tc is None else self.tc[sl]
+        out.torsion = None if self.torsion is None else self.torsion[sl]
+        return out
+
     def g_unit(self, k: int) -> FloatArray:
         """(6, 3m [+ m]) grasp matrix over the wrench basis of grasp k (zero unused columns)."""
         mask = np.ones((self.m, 3))
@@ -242,10 +258,13 @@ class _Problem:
         nw = self.gu[:, :, :, 2]  # (b, m, 6) wrench of each normal
         combos = tuple(product((0, 1), repeat=m))
         idx = np.array(combos, dtype=int)  # (c, m)
-        ar = np.arange(m)
-        m_mat = per[:, ar, idx].sum(axis=2)  # (b, c, 6, 6)
-        centre = heights[idx][None, :, :, None] * nw[:, None, :, :]  # (b, c, m, 6)
-        d = self.target[:, None, :] - fm[:, :, None] * centre.sum(axis=2)
+        # summed contact by contact: gathering all m terms at once held (b, c, m, 6, 6) floats
+        # (5.8 GB at m = 20)
+        m_mat = np.zeros((b, len(combos), 6, 6))
+        for i in range(m):
+            m_mat += per[:, i, idx[:, i]]
+        centre = np.einsum("cm,bmk->bck", heights[idx], nw)  # (b, c, 6)
+        d = self.target[:, None, :] - fm[:, :, None] * centre
         return m_mat, d, combos
 
 
@@ -406,6 +425,23 @@ def _two(
     prob: _Problem, threshold: float
 ) -> tuple[NDArray[np.bool_], FloatArray, list[str], list[tuple[int, ...]]]:
     """Variant two over the stacked grasps: the best of the 2^m combinations each."""
+    if 2**prob.m > MAX_COMBINATIONS:
+        raise ProblemTooLarge(
+            f"ellipsoid variant='two': {prob.m} contacts give 2^{prob.m} = {2**prob.m:,}"
+            f" ellipsoid combinations per grasp, above {MAX_COMBINATIONS:,} (m <= 20; m = 20 takes"
+            " about 6 s and 1 GB); use variant='one' (one ellipsoid per contact, no limit)"
+        )
+    b = prob.friction.shape[0]
+    per_chunk = max(1, _BATCH_SYSTEMS // 2**prob.m)
+    if b > per_chunk:  # bounded memory: (chunk, 2^m, 6, 6) systems at a time
+        starts = range(0, b, per_chunk)
+        parts = [_two(prob.rows(slice(i, i + per_chunk)), threshold) for i in starts]
+        return (
+            np.concatenate([p[0] for p in parts]),
+            np.concatenate([p[1] for p in parts]),
+            [x for p in parts for x in p[2]],
+            [x for p in parts for x in p[3]],
+        )
     m_mat, d, combos = prob.two()
     b = m_mat.shape[0]
     rank6 = np.array([_exact_rank6(prob.g_unit(k)) for k in range(b)], dtype=bool)

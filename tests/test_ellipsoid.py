@@ -383,3 +383,30 @@ def test_variant_two_refuses_soft_fingers():
         gb.evaluate(cs, "ellipsoid", variant="two")
     with pytest.raises(gb.OptionError, match="point contacts only"):
         gb.evaluate_batch(gb.ContactBatch([cs]), "ellipsoid", variant="two")
+
+
+def test_variant_two_refuses_more_combinations_than_it_can_hold() -> None:
+    rng = np.random.default_rng(4)
+    p = rng.normal(size=(21, 3))
+    p *= 0.05 / np.linalg.norm(p, axis=1, keepdims=True)
+    cs = gb.ContactSet(p, -p, friction=0.5)
+    with pytest.raises(gb.ProblemTooLarge, match=r"21 contacts give 2\^21 = 2,097,152"):
+        gb.evaluate(cs, "ellipsoid", variant="two")
+    assert gb.evaluate(cs, "ellipsoid").force_closure  # variant one has no such limit
+
+
+def test_variant_two_batch_in_chunks_equals_the_single_form() -> None:
+    from graspbench.methods import ellipsoid
+
+    rng = np.random.default_rng(8)
+    m = 12  # 4,096 combinations: 64 grasps per chunk, so 70 grasps take two chunks
+    assert ellipsoid._BATCH_SYSTEMS // 2**m < 70
+    sets = []
+    for _ in range(70):
+        p = rng.normal(size=(m, 3))
+        p *= 0.05 / np.linalg.norm(p, axis=1, keepdims=True)
+        sets.append(gb.ContactSet(p, -p + 0.4 * rng.normal(size=(m, 3)), friction=0.4))
+    batch = gb.evaluate_batch(sets, "ellipsoid", variant="two")
+    single = [gb.evaluate(cs, "ellipsoid", variant="two") for cs in sets]
+    assert np.allclose(batch.margin, [q.margin for q in single], rtol=1e-12, atol=1e-12)
+    assert batch.force_closure.tolist() == [q.force_closure for q in single]
