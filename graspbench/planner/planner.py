@@ -25,6 +25,7 @@ from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import select_styles
 from graspbench.planner.styles import load_styles
 from graspbench.planner.wholebody import levels_for
+from graspbench.robots.balance import balance_margin
 
 _HANDS = {"talos_hdh": "hdh", "floating_hdh": "hdh", "hdh": "hdh"}
 
@@ -166,6 +167,8 @@ def plan(
             result.face, result.rotation = cand.face, cand.rotation
             result.fallback = level
             result.squat = grasp.squat
+            if robot.feet:  # static balance at the final posture (the whole body demands it)
+                result.balance_margin = balance_margin(robot, grasp.q)
             result.palm_pose = grasp.palm_pose
             result.q = grasp.q
             result.contacts = grasp.contacts

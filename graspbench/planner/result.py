@@ -52,6 +52,9 @@ class PlanResult:
     region, face, rotation : OCP region, box face and quarter turn of the accepted palm pose.
     fallback : ``"arm"``, ``"waist"`` or ``"squat"``.
     squat : shoulder lowering [m] when squatting.
+    balance_margin : [m] how far the centre of mass lies inside the support polygon of the feet
+        at the final posture (None for a robot without feet); the waist and squat levels accept
+        only postures with a margin >= 0 (``graspbench.robots.balance``).
     palm_pose : (4, 4) world pose of the palm.
     object_pose : (4, 4) world pose of the object.
     q : (nq,) the configuration, couplings applied.
@@ -78,6 +81,7 @@ class PlanResult:
     rotation: int | None = None
     fallback: str | None = None
     squat: float = 0.0
+    balance_margin: float | None = None
     palm_pose: FloatArray | None = None
     object_pose: FloatArray | None = None
     q: FloatArray | None = None
@@ -137,6 +141,7 @@ class PlanResult:
             "rotation": self.rotation,
             "fallback": self.fallback,
             "squat": float(self.squat),
+            "balance_margin": self.balance_margin,
             "palm_pose": arr(self.palm_pose),
             "object_pose": arr(self.object_pose),
             "joints": {k: float(v) for k, v in self.joints.items()},

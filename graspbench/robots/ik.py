@@ -26,6 +26,7 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from graspbench.exceptions import ModelError
+from graspbench.robots import balance
 from graspbench.robots.collision import check_pose
 
 FloatArray = NDArray[np.float64]
@@ -486,20 +487,25 @@ def whole_body_ik(
     max_iterations: int = 150,
     restarts: int = 20,
     seed: int = 0,
+    min_balance_margin: float | None = 0.0,
 ) -> IKResult:
     """Palm pose IK with the arm, the torso (twist, bend) and a squat, feet fixed.
 
     The virtual shoulder-height joint is the pelvis height (moving the whole upper body
     vertically, within ``[-max_squat_depth, 0]`` of ``q_init``'s height); once the upper body
     reaches the target, :func:`legs_ik` turns that height into leg joint angles with both
-    feet at their ``q_init`` poses.
+    feet at their ``q_init`` poses. A solution counts as a success only if the robot also stands
+    statically balanced: its centre of mass at least ``min_balance_margin`` [m] inside the
+    support polygon of its soles (:func:`graspbench.robots.balance.balance_margin`; None: not
+    checked, only reported).
 
     Returns
     -------
     IKResult
         ``extras``: ``squat_depth`` [m] (>= 0, how far the pelvis went down), ``leg_angles``
-        (joint name -> [rad]), ``torso_angles``, ``foot_errors`` (side -> pose error), and
-        ``joints`` (the upper-body joints used).
+        (joint name -> [rad]), ``torso_angles``, ``foot_errors`` (side -> pose error),
+        ``com`` (3,) [m] and ``balance_margin`` [m] at the solution, ``balanced``, and ``joints``
+        (the upper-body joints used).
     """
     q = robot.check_q(q_init)
     target = _check_pose(target_pose)
@@ -520,9 +526,12 @@ def whole_body_ik(
     # the legs do not move the pelvis, so the palm error is unchanged; recheck anyway
     pe, re = _pose_errors(pin.SE3(robot.frame_pose(q_legs, frame)), target)
     leg_names = [j for side in robot.leg_joints.values() for j in side]
+    q_out = robot.apply_couplings(q_legs)
+    margin = balance.balance_margin(robot, q_out)
+    balanced = min_balance_margin is None or margin >= min_balance_margin
     return IKResult(
-        success=bool(pe < tol_position and re < tol_rotation and feet_ok),
-        q=robot.apply_couplings(q_legs),
+        success=bool(pe < tol_position and re < tol_rotation and feet_ok and balanced),
+        q=q_out,
         position_error=pe,
         rotation_error=re,
         iterations=total,
@@ -533,6 +542,9 @@ def whole_body_ik(
             "torso_angles": {j: float(q_legs[robot.q_index(j)]) for j in robot.torso_joints},
             "foot_errors": foot_errors,
             "feet_on_floor": feet_ok,
+            "com": balance.center_of_mass(robot, q_out),
+            "balance_margin": margin,
+            "balanced": balanced,
             "attempts": attempt,
             "joints": names,
         },

@@ -1,0 +1,128 @@
+"""Static balance of a standing humanoid: centre of mass over the support polygon of its feet.
+
+The seed paper's whole-body fallback adds "joints which can move without losing humanoid body
+balance" (Harada et al., section 3.4). Standing still on both feet, a humanoid is statically
+balanced when the ground projection of its centre of mass lies inside the support polygon, the
+convex hull of its soles. This module measures that for the robots with feet (Talos):
+
+- :func:`sole_corners`: the sole's rectangle in the sole frame, from the foot link's collision
+  mesh (its bounding box in x and y; Talos: 0.221 m x 0.134 m);
+- :func:`support_polygon`: the convex hull (counter-clockwise, world x-y) of both soles at q;
+- :func:`center_of_mass`: the whole-body centre of mass (pinocchio), world frame [m];
+- :func:`balance_margin`: the signed distance [m] of the centre of mass's projection from the
+  polygon's boundary, > 0 inside.
+
+A static criterion only: no dynamics (ZMP), no object mass, no friction at the feet.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import NDArray
+
+from graspbench.exceptions import ModelError
+
+FloatArray = NDArray[np.float64]
+
+
+def _require_feet(robot: Any) -> None:
+    if not getattr(robot, "feet", None):
+        raise ModelError(f"robot {robot.name!r} has no feet: balance applies to humanoids only")
+
+
+_SOLES: dict[tuple[int, str], tuple[Any, FloatArray]] = {}  # (id(model), side) -> (model, xy)
+
+
+def _sole_rectangle(robot: Any, side: str) -> FloatArray:
+    model, geometry = robot.model, robot.geometry
+    frame = model.frames[model.getFrameId(robot.feet[side])]
+    joint = frame.parentJoint
+    sole_inv = frame.placement.inverse()  # joint frame -> sole frame
+    points = []
+    for obj in geometry.geometryObjects:
+        if obj.parentJoint != joint:
+            continue
+        geom = obj.geometry
+        geom.computeLocalAABB()
+        lo, hi = np.asarray(geom.aabb_local.min_), np.asarray(geom.aabb_local.max_)
+        for corner in np.array(np.meshgrid(*zip(lo, hi, strict=True))).T.reshape(-1, 3):
+            points.append(sole_inv.act(obj.placement.act(corner)))
+    if not points:
+        raise ModelError(f"robot {robot.name!r}: no collision geometry on the {side} foot")
+    xy = np.asarray(points)[:, :2]
+    (x0, y0), (x1, y1) = xy.min(axis=0), xy.max(axis=0)
+    out = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
+    out.setflags(write=False)
+    return out
+
+
+def sole_corners(robot: Any, side: str) -> FloatArray:
+    """(4, 2) corners [m] of the ``side`` sole's rectangle in its sole frame (x forward)."""
+    _require_feet(robot)
+    if side not in robot.feet:
+        raise ModelError(f"robot {robot.name!r}: no foot {side!r}; feet: {sorted(robot.feet)}")
+    key = (id(robot.model), side)
+    if key not in _SOLES:  # the model is kept with its entry, so its id stays unique
+        _SOLES[key] = (robot.model, _sole_rectangle(robot, side))
+    return _SOLES[key][1]
+
+
+def _hull_ccw(points: FloatArray) -> FloatArray:
+    """Convex hull of 2-D points, counter-clockwise (Andrew's monotone chain)."""
+    pts = sorted({(float(x), float(y)) for x, y in points})
+
+    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list[tuple[float, float]] = []
+    upper: list[tuple[float, float]] = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def support_polygon(robot: Any, q: Any) -> FloatArray:
+    """(K, 2) vertices [m], counter-clockwise, of the convex hull of both soles at ``q``."""
+    _require_feet(robot)
+    corners = []
+    for side, frame in robot.feet.items():
+        pose = robot.frame_pose(q, frame)
+        local = np.c_[sole_corners(robot, side), np.zeros(4)]
+        corners.append((local @ pose[:3, :3].T + pose[:3, 3])[:, :2])
+    return _hull_ccw(np.vstack(corners))
+
+
+def center_of_mass(robot: Any, q: Any) -> FloatArray:
+    """(3,) whole-body centre of mass [m] in the world frame at ``q``."""
+    data = robot.data if robot.data is not None else robot.model.createData()  # 1.8 ms to make
+    return np.asarray(pin.centerOfMass(robot.model, data, robot.check_q(q)), dtype=float).copy()
+
+
+def balance_margin(robot: Any, q: Any) -> float:
+    """Signed distance [m] of the centre of mass from the support polygon's boundary, in x-y.
+
+    Positive inside (statically balanced, by how much), negative outside (by how far).
+    """
+    poly = support_polygon(robot, q)
+    c = center_of_mass(robot, q)[:2]
+    edges = np.roll(poly, -1, axis=0) - poly
+    normals = np.c_[-edges[:, 1], edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]  # inward
+    signed = np.einsum("ij,ij->i", c - poly, normals)
+    if np.all(signed >= 0.0):
+        return float(signed.min())
+    # outside: the distance to the nearest point of the polygon's boundary
+    t = np.clip(np.einsum("ij,ij->i", c - poly, edges) / np.einsum("ij,ij->i", edges, edges), 0, 1)
+    nearest = poly + t[:, None] * edges
+    return -float(np.min(np.linalg.norm(nearest - c, axis=1)))
+
+
+__all__ = ["balance_margin", "center_of_mass", "sole_corners", "support_polygon"]

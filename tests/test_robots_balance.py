@@ -1,0 +1,78 @@
+"""Static balance: the centre of mass over the support polygon of Talos's soles."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import graspbench.robots as robots
+from graspbench.exceptions import ModelError
+from graspbench.planner.planner import plan
+from graspbench.robots import balance, ik
+
+
+@pytest.fixture(scope="module")
+def talos():
+    return robots.load("talos_hdh")
+
+
+def test_sole_rectangle_comes_from_the_foot_mesh(talos):
+    corners = balance.sole_corners(talos, "left")
+    length, width = np.ptp(corners, axis=0)
+    assert length == pytest.approx(0.221, abs=0.002) and width == pytest.approx(0.134, abs=0.002)
+    np.testing.assert_allclose(balance.sole_corners(talos, "right"), corners, atol=1e-6)
+
+
+def test_half_sitting_support_polygon_and_margin(talos):
+    poly = balance.support_polygon(talos, talos.q0)
+    assert poly.shape == (4, 2)  # two parallel soles side by side: one rectangle
+    x0, y0 = poly.min(axis=0)
+    x1, y1 = poly.max(axis=0)
+    feet_y = [talos.frame_pose(talos.q0, f)[1, 3] for f in talos.feet.values()]
+    assert y1 - y0 == pytest.approx(max(feet_y) - min(feet_y) + 0.134, abs=0.003)
+    com = balance.center_of_mass(talos, talos.q0)
+    assert 0.8 < com[2] < 1.0  # a standing humanoid's pelvis height
+    # the margin is the centre of mass's distance to the nearest edge of that rectangle
+    expected = min(com[0] - x0, x1 - com[0], com[1] - y0, y1 - com[1])
+    assert balance.balance_margin(talos, talos.q0) == pytest.approx(expected, abs=1e-9)
+
+
+def test_margin_is_invariant_to_moving_the_whole_robot(talos):
+    q = talos.q0.copy()
+    q[:2] += [0.7, -0.4]  # free-flyer x, y: robot and feet move together
+    assert balance.balance_margin(talos, q) == pytest.approx(
+        balance.balance_margin(talos, talos.q0), abs=1e-9
+    )
+
+
+def test_margin_outside_is_minus_the_distance(talos, monkeypatch):
+    poly = balance.support_polygon(talos, talos.q0)
+    corner = poly[np.argmax(poly.sum(axis=1))]  # the front-left corner (largest x + y)
+    monkeypatch.setattr(balance, "center_of_mass", lambda r, q: np.r_[corner + [0.03, 0.04], 0])
+    assert balance.balance_margin(talos, talos.q0) == pytest.approx(-0.05, abs=1e-9)
+
+
+def test_robots_without_feet_are_refused():
+    with pytest.raises(ModelError, match="no feet"):
+        balance.balance_margin(robots.load("floating_hdh"), robots.load("floating_hdh").q0)
+
+
+def test_whole_body_ik_requires_balance_and_reports_it(talos):
+    palm = talos.frame_pose(talos.q0, talos.palm_frame)
+    target = palm.copy()
+    target[:3, 3] += [0.05, 0.0, -0.2]
+    res = ik.whole_body_ik(talos, talos.q0, target, restarts=3)
+    assert res.success and res.extras["balanced"]
+    margin = res.extras["balance_margin"]
+    assert margin == pytest.approx(balance.balance_margin(talos, res.q), abs=1e-12) and margin > 0
+    strict = ik.whole_body_ik(talos, talos.q0, target, restarts=0, min_balance_margin=1.0)
+    assert not strict.success and not strict.extras["balanced"]
+    assert strict.position_error < 1e-3  # it reached the pose, but would not stand on it
+
+
+@pytest.mark.parametrize("name", ["can_heavy", "fridge_bottle", "vase"])
+def test_whole_body_plans_stand_balanced(name):
+    r = plan(f"experiments/scenarios/{name}.yaml")
+    assert r.success and r.fallback in ("waist", "squat")
+    assert r.balance_margin is not None and r.balance_margin >= 0.0
+    assert r.to_dict()["balance_margin"] == r.balance_margin
