@@ -1,6 +1,6 @@
 # Force-closure checks inside the planner: every installed check plans the same seeded object
 # poses (pose 0 is the scenario's own; the others move the object by up to 3 cm and turn it).
-# Run: graspbench plan --experiment experiments/planner_methods.yaml   (about 5 minutes)
+# Run: graspbench plan --experiment experiments/planner_methods.yaml   (about 3 minutes)
 name: planner_methods
 seed: 0
 methods: all
@@ -12,7 +12,9 @@ dataset:
     - scenarios/can_breast.yaml
     - scenarios/can_waist.yaml
     - scenarios/can_heavy.yaml
-  poses: 3
+    - scenarios/fridge_bottle.yaml
+    - scenarios/vase.yaml
+  poses: 5
   jitter_xy: 0.03
   jitter_yaw: 3.14159
   set: {planner: {max_time: 6.0}}
