@@ -133,3 +133,39 @@ def test_committed_styles_are_what_the_hand_geometry_gives():
         got = np.array(list(rec["posture"].values()))
         want = np.array(list(stored[name]["posture"].values()))
         np.testing.assert_allclose(got, want, atol=1e-4)
+
+
+def test_bodies_of_revolution_carry_their_axis_and_boxes_do_not():
+    can = ocp_from_mesh(objects.load("can_350ml").mesh)
+    assert can.axis_of_revolution is not None
+    assert abs(can.axis_of_revolution[2]) == pytest.approx(1.0, abs=1e-9)
+    box = ocp_from_mesh(objects.load("box").mesh)
+    assert box.axis_of_revolution is None and box.turned_to([1.0, 0.0, 0.0]) is box
+
+
+@pytest.mark.parametrize("yaw", [0.0, 0.3, 0.7854, 1.8907, -1.1223, 3.0])
+def test_a_turned_can_gets_the_same_world_box_whatever_its_yaw(yaw):
+    can = ocp_from_mesh(objects.load("can_350ml").mesh)
+    pose = np.eye(4)
+    c, s = np.cos(yaw), np.sin(yaw)
+    pose[:3, :3] = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+    pose[:3, 3] = [0.5, -0.2, 0.8]
+    forward = pose[:3, :3].T @ np.array([1.0, 0.0, 0.0])
+    world = can.turned_to(forward).transformed(pose)
+    # every box axis is a world axis up to sign: side faces look along world +-x and +-y
+    assert np.allclose(np.abs(world.rotation).max(axis=0), 1.0, atol=1e-9)
+    np.testing.assert_allclose(world.edges, can.edges)
+    np.testing.assert_allclose(world.center, pose[:3, :3] @ can.center + pose[:3, 3], atol=1e-12)
+    np.testing.assert_allclose(world.axis_of_revolution, pose[:3, :3] @ can.axis_of_revolution)
+    if yaw == 0.0:
+        assert can.turned_to(forward) is can  # an unturned object keeps its box exactly
+
+
+def test_the_turned_fridge_bottle_is_planned():
+    from graspbench.planner.planner import plan
+
+    # pose 1 of experiments/planner_methods.yaml: with the box turned with the bottle, every
+    # palm candidate hit the shelf walls and the plan failed
+    over = {"object": {"xy": [0.5734, -0.1166], "yaw": 1.8907}, "planner": {"seed": 1}}
+    r = plan("experiments/scenarios/fridge_bottle.yaml", over, method="socp")
+    assert r.success and r.fallback == "squat" and r.exact_force_closure

@@ -13,6 +13,7 @@ the environment (the table the object stands on, a shelf, ...).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
@@ -64,6 +65,9 @@ class OCP:
     edges : (3,) full edge lengths [m], decreasing.
     region : index of the region of the object (0 for an object that is not split).
     free : (6,) whether each face is offered to the palm.
+    axis_of_revolution : (3,) unit axis when the surface covariance has two equal eigenvalues
+        (a body of revolution: can, bottle, vase), else None. About that axis PCA fixes no
+        orientation; :meth:`turned_to` chooses one.
     """
 
     center: FloatArray
@@ -71,6 +75,7 @@ class OCP:
     edges: FloatArray
     region: int = 0
     free: tuple[bool, ...] = field(default=(True,) * 6)
+    axis_of_revolution: FloatArray | None = None
 
     @property
     def pose(self) -> FloatArray:
@@ -110,9 +115,39 @@ class OCP:
     def transformed(self, pose: ArrayLike) -> OCP:
         """The box expressed in another frame: ``pose`` (4, 4) maps this frame to that one."""
         t = np.asarray(pose, dtype=float)
+        axis = self.axis_of_revolution
         return replace(
-            self, center=t[:3, :3] @ self.center + t[:3, 3], rotation=t[:3, :3] @ self.rotation
+            self,
+            center=t[:3, :3] @ self.center + t[:3, 3],
+            rotation=t[:3, :3] @ self.rotation,
+            axis_of_revolution=None if axis is None else t[:3, :3] @ axis,
         )
+
+    def turned_to(self, direction: ArrayLike) -> OCP:
+        """A body of revolution's box turned about its axis so that its faces meet ``direction``.
+
+        The box is turned by the smallest angle (at most 45 degrees) that makes one of its side
+        faces normal to ``direction`` projected on the plane across the axis, so the choice
+        does not depend on how the object happens to be turned about its axis. Any other box,
+        or a direction along the axis, is returned unchanged.
+        """
+        a = self.axis_of_revolution
+        if a is None:
+            return self
+        d = np.asarray(direction, dtype=float)
+        d = d - (d @ a) * a
+        if np.linalg.norm(d) < 1e-9:
+            return self
+        d /= np.linalg.norm(d)
+        along = int(np.argmax(np.abs(self.rotation.T @ a)))
+        c = self.rotation[:, (along + 1) % 3]  # a side-face normal
+        phi = math.atan2(float(np.cross(c, d) @ a), float(c @ d))  # turns c onto d
+        theta = (phi + math.pi / 4) % (math.pi / 2) - math.pi / 4  # the nearest quarter turn
+        if abs(theta) < 1e-12:
+            return self
+        k = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+        turn = np.eye(3) + math.sin(theta) * k + (1.0 - math.cos(theta)) * (k @ k)  # Rodrigues
+        return replace(self, rotation=turn @ self.rotation)
 
     def contains(self, points: ArrayLike, tol: float = 1e-9) -> NDArray[np.bool_]:
         """(k,) whether each of (k, 3) points lies in the box (with tolerance ``tol`` [m])."""
@@ -200,13 +235,24 @@ def surface_moments(mesh: trimesh.Trimesh) -> tuple[FloatArray, FloatArray]:
     return mean, cov
 
 
+def _revolution_axis(values: FloatArray, vectors: FloatArray) -> FloatArray | None:
+    """The eigenvector apart when exactly two eigenvalues coincide (within ``_DEGENERATE``)."""
+    scale = max(float(np.max(values)), 1e-18)
+    close = [abs(values[i] - values[j]) <= _DEGENERATE * scale for i, j in ((0, 1), (1, 2), (0, 2))]
+    if sum(close) != 1:  # none equal, or all three (a sphere: no axis either)
+        return None
+    apart = {0: 2, 1: 0, 2: 1}[close.index(True)]
+    return np.asarray(vectors[:, apart], dtype=float)
+
+
 def ocp_from_mesh(mesh: trimesh.Trimesh, region: int = 0) -> OCP:
     """The OCP of a mesh: eigenvectors of its exact surface covariance, extents of its vertices."""
     mean, cov = surface_moments(mesh)
     values, vectors = np.linalg.eigh(cov)
-    return _axes_box(
+    box = _axes_box(
         _canonical_axes(values, vectors), mean, np.asarray(mesh.vertices, dtype=float), region
     )
+    return replace(box, axis_of_revolution=_revolution_axis(values, vectors))
 
 
 def _segment_profile(radius: FloatArray, k: int) -> list[int]:

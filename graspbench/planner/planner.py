@@ -71,8 +71,13 @@ def build_world(cfg: dict[str, Any]) -> dict[str, Any]:
 def object_boxes(cfg: dict[str, Any], world: dict[str, Any]) -> tuple[list[OCP], list[OCP]]:
     """OCP boxes of the object in its own frame and in the world (free faces marked)."""
     o = cfg["object"]
-    boxes = split_regions(world["object"].mesh, int(o["max_regions"]))
-    placed = [b.transformed(world["object_pose"]) for b in boxes]
+    pose = np.asarray(world["object_pose"], dtype=float)
+    # a body of revolution's box has no orientation of its own about its axis: face the
+    # robot's forward direction (world x), whatever the object's yaw
+    forward = pose[:3, :3].T @ np.array([1.0, 0.0, 0.0])
+    regions = split_regions(world["object"].mesh, int(o["max_regions"]))
+    boxes = [b.turned_to(forward) for b in regions]
+    placed = [b.transformed(pose) for b in boxes]
     env = [e.fcl_object for e in world["env_objects"]]
     world_boxes = mark_touching(placed, env)
     if o.get("region") is not None:
