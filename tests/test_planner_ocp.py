@@ -141,6 +141,10 @@ def test_bodies_of_revolution_carry_their_axis_and_boxes_do_not():
     assert abs(can.axis_of_revolution[2]) == pytest.approx(1.0, abs=1e-9)
     box = ocp_from_mesh(objects.load("box").mesh)
     assert box.axis_of_revolution is None and box.turned_to([1.0, 0.0, 0.0]) is box
+    # equal moments are not enough: a square prism's faces fix its box
+    assert ocp_from_mesh(trimesh.creation.box([0.06, 0.06, 0.2])).axis_of_revolution is None
+    cylinder = trimesh.creation.cylinder(radius=0.03, height=0.2, sections=32)
+    assert ocp_from_mesh(cylinder).axis_of_revolution is not None
 
 
 @pytest.mark.parametrize("yaw", [0.0, 0.3, 0.7854, 1.8907, -1.1223, 3.0])

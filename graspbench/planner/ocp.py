@@ -249,10 +249,26 @@ def ocp_from_mesh(mesh: trimesh.Trimesh, region: int = 0) -> OCP:
     """The OCP of a mesh: eigenvectors of its exact surface covariance, extents of its vertices."""
     mean, cov = surface_moments(mesh)
     values, vectors = np.linalg.eigh(cov)
-    box = _axes_box(
-        _canonical_axes(values, vectors), mean, np.asarray(mesh.vertices, dtype=float), region
-    )
-    return replace(box, axis_of_revolution=_revolution_axis(values, vectors))
+    vertices = np.asarray(mesh.vertices, dtype=float)
+    box = _axes_box(_canonical_axes(values, vectors), mean, vertices, region)
+    axis = _revolution_axis(values, vectors)
+    if axis is not None and not _round_about(box, axis, vertices):
+        axis = None  # equal moments but not round (a square prism): its faces fix the box
+    return replace(box, axis_of_revolution=axis)
+
+
+def _round_about(box: OCP, axis: FloatArray, vertices: FloatArray, tol: float = 0.02) -> bool:
+    """Whether the vertices' extents across ``axis`` stay the box's at every turn about it."""
+    along = int(np.argmax(np.abs(box.rotation.T @ axis)))
+    iu, iv = (along + 1) % 3, (along + 2) % 3
+    u, v = box.rotation[:, iu], box.rotation[:, iv]
+    width = max(float(box.edges[iu]), float(box.edges[iv]), 1e-12)
+    for theta in (math.pi / 8, math.pi / 4, 3 * math.pi / 8):
+        c, s = math.cos(theta), math.sin(theta)
+        for w, edge in ((c * u + s * v, box.edges[iu]), (c * v - s * u, box.edges[iv])):
+            if abs(float(np.ptp(vertices @ w)) - float(edge)) > tol * width:
+                return False
+    return True
 
 
 def _segment_profile(radius: FloatArray, k: int) -> list[int]:
