@@ -145,8 +145,7 @@ class OCP:
         theta = (phi + math.pi / 4) % (math.pi / 2) - math.pi / 4  # the nearest quarter turn
         if abs(theta) < 1e-12:
             return self
-        k = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
-        turn = np.eye(3) + math.sin(theta) * k + (1.0 - math.cos(theta)) * (k @ k)  # Rodrigues
+        turn = trimesh.transformations.rotation_matrix(theta, a)[:3, :3]
         return replace(self, rotation=turn @ self.rotation)
 
     def contains(self, points: ArrayLike, tol: float = 1e-9) -> NDArray[np.bool_]:
@@ -155,18 +154,23 @@ class OCP:
         return np.all(np.abs(local) <= 0.5 * self.edges + tol, axis=1)
 
 
-def _canonical_axes(values: FloatArray, vectors: FloatArray) -> FloatArray:
-    """Eigenvectors with degenerate subspaces aligned with the frame axes (deterministic)."""
-    order = np.argsort(values)[::-1]
-    values, vectors = values[order], vectors[:, order].copy()
+def _degenerate_groups(values: FloatArray) -> list[list[int]]:
+    """Indices of decreasing ``values`` grouped where neighbours coincide (``_DEGENERATE``)."""
     scale = max(float(values[0]), 1e-18)
     groups: list[list[int]] = [[0]]
-    for i in (1, 2):
+    for i in range(1, len(values)):
         if abs(values[i] - values[groups[-1][-1]]) <= _DEGENERATE * scale:
             groups[-1].append(i)
         else:
             groups.append([i])
-    for g in groups:
+    return groups
+
+
+def _canonical_axes(values: FloatArray, vectors: FloatArray) -> FloatArray:
+    """Eigenvectors with degenerate subspaces aligned with the frame axes (deterministic)."""
+    order = np.argsort(values)[::-1]
+    values, vectors = values[order], vectors[:, order].copy()
+    for g in _degenerate_groups(values):
         if len(g) == 1:
             continue
         basis = vectors[:, g]
@@ -236,13 +240,13 @@ def surface_moments(mesh: trimesh.Trimesh) -> tuple[FloatArray, FloatArray]:
 
 
 def _revolution_axis(values: FloatArray, vectors: FloatArray) -> FloatArray | None:
-    """The eigenvector apart when exactly two eigenvalues coincide (within ``_DEGENERATE``)."""
-    scale = max(float(np.max(values)), 1e-18)
-    close = [abs(values[i] - values[j]) <= _DEGENERATE * scale for i, j in ((0, 1), (1, 2), (0, 2))]
-    if sum(close) != 1:  # none equal, or all three (a sphere: no axis either)
+    """The eigenvector apart when exactly two eigenvalues coincide (:func:`_degenerate_groups`)."""
+    order = np.argsort(values)[::-1]
+    groups = _degenerate_groups(values[order])
+    if sorted(len(g) for g in groups) != [1, 2]:  # none equal, or all three (a sphere)
         return None
-    apart = {0: 2, 1: 0, 2: 1}[close.index(True)]
-    return np.asarray(vectors[:, apart], dtype=float)
+    (apart,) = next(g for g in groups if len(g) == 1)
+    return np.asarray(vectors[:, order[apart]], dtype=float)
 
 
 def ocp_from_mesh(mesh: trimesh.Trimesh, region: int = 0) -> OCP:

@@ -188,6 +188,10 @@ _NUMBER_RULES: dict[str, tuple[Any, str]] = {
     "planner.exact_check": (lambda v: isinstance(v, bool), "true or false"),
     "planner.refine": (lambda v: isinstance(v, bool), "true or false"),
 }
+for _key in ("candidates", "per_style", "attempts", "arm_samples", "finger_samples"):
+    _NUMBER_RULES[f"planner.{_key}"] = (lambda v: _is_int(v) and v >= 1, "an integer >= 1")
+for _key in ("step", "threshold", "max_time"):
+    _NUMBER_RULES[f"planner.{_key}"] = (lambda v: _is_number(v) and v > 0, "> 0")
 for _key in ("height", "distance", "shelf_height", "clearance", "depth", "width"):
     _NUMBER_RULES[f"environment.{_key}"] = (lambda v: _is_number(v) and v > 0, "a number > 0 [m]")
 for _key in ("finger_offset", "open", "finger_ik_tol", "precontact", "penetration",
@@ -230,9 +234,8 @@ def _validate(cfg: dict[str, Any], where: str) -> None:
         not isinstance(styles, list | tuple) or not all(isinstance(x, str) for x in styles)
     ):
         raise ConfigError(f"{where}: planner.styles must be a list of style names or null")
-    for key in ("robot",):
-        if not isinstance(cfg[key], str):
-            raise ConfigError(f"{where}: {key} must be a name, got {cfg[key]!r}")
+    if not isinstance(cfg["robot"], str):
+        raise ConfigError(f"{where}: robot must be a name, got {cfg['robot']!r}")
     if not isinstance(cfg["object"]["name"], str):
         raise ConfigError(f"{where}: object.name must be a name or a mesh path")
     env = cfg["environment"]["kind"]
@@ -240,12 +243,5 @@ def _validate(cfg: dict[str, Any], where: str) -> None:
         raise ConfigError(f"{where}: environment.kind {env!r} not in ['table', 'fridge', 'none']")
     if cfg["contact"]["model"] not in ("point", "soft"):
         raise ConfigError(f"{where}: contact.model {cfg['contact']['model']!r} not point|soft")
-    p = cfg["planner"]
-    for key in ("candidates", "per_style", "attempts", "arm_samples", "finger_samples"):
-        if not _is_int(p[key]) or p[key] < 1:
-            raise ConfigError(f"{where}: planner.{key} must be an integer >= 1, got {p[key]!r}")
-    for key in ("step", "threshold", "max_time"):
-        if not _is_number(p[key]) or p[key] <= 0:
-            raise ConfigError(f"{where}: planner.{key} must be > 0, got {p[key]!r}")
     if not isinstance(cfg["method"], str):
         raise ConfigError(f"{where}: method must be a check name, got {cfg['method']!r}")

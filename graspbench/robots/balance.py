@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
+from scipy.spatial import ConvexHull
 
 from graspbench.exceptions import ModelError
 
@@ -70,26 +71,6 @@ def sole_corners(robot: Any, side: str) -> FloatArray:
     return _SOLES[key][1]
 
 
-def _hull_ccw(points: FloatArray) -> FloatArray:
-    """Convex hull of 2-D points, counter-clockwise (Andrew's monotone chain)."""
-    pts = sorted({(float(x), float(y)) for x, y in points})
-
-    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower: list[tuple[float, float]] = []
-    upper: list[tuple[float, float]] = []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1])
-
-
 def support_polygon(robot: Any, q: Any) -> FloatArray:
     """(K, 2) vertices [m], counter-clockwise, of the convex hull of both soles at ``q``."""
     _require_feet(robot)
@@ -98,7 +79,8 @@ def support_polygon(robot: Any, q: Any) -> FloatArray:
         pose = robot.frame_pose(q, frame)
         local = np.c_[sole_corners(robot, side), np.zeros(4)]
         corners.append((local @ pose[:3, :3].T + pose[:3, 3])[:, :2])
-    return _hull_ccw(np.vstack(corners))
+    points = np.vstack(corners)
+    return points[ConvexHull(points).vertices]  # qhull: counter-clockwise in 2-D
 
 
 def center_of_mass(robot: Any, q: Any) -> FloatArray:
@@ -107,13 +89,14 @@ def center_of_mass(robot: Any, q: Any) -> FloatArray:
     return np.asarray(pin.centerOfMass(robot.model, data, robot.check_q(q)), dtype=float).copy()
 
 
-def balance_margin(robot: Any, q: Any) -> float:
+def balance_margin(robot: Any, q: Any, com: FloatArray | None = None) -> float:
     """Signed distance [m] of the centre of mass from the support polygon's boundary, in x-y.
 
-    Positive inside (statically balanced, by how much), negative outside (by how far).
+    Positive inside (statically balanced, by how much), negative outside (by how far). ``com``:
+    the centre of mass at ``q`` when the caller has it already (else computed here).
     """
     poly = support_polygon(robot, q)
-    c = center_of_mass(robot, q)[:2]
+    c = (center_of_mass(robot, q) if com is None else np.asarray(com, dtype=float))[:2]
     edges = np.roll(poly, -1, axis=0) - poly
     normals = np.c_[-edges[:, 1], edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]  # inward
     signed = np.einsum("ij,ij->i", c - poly, normals)

@@ -527,7 +527,8 @@ def whole_body_ik(
     pe, re = _pose_errors(pin.SE3(robot.frame_pose(q_legs, frame)), target)
     leg_names = [j for side in robot.leg_joints.values() for j in side]
     q_out = robot.apply_couplings(q_legs)
-    margin = balance.balance_margin(robot, q_out)
+    com = balance.center_of_mass(robot, q_out)
+    margin = balance.balance_margin(robot, q_out, com)
     balanced = min_balance_margin is None or margin >= min_balance_margin
     return IKResult(
         success=bool(pe < tol_position and re < tol_rotation and feet_ok and balanced),
@@ -542,7 +543,7 @@ def whole_body_ik(
             "torso_angles": {j: float(q_legs[robot.q_index(j)]) for j in robot.torso_joints},
             "foot_errors": foot_errors,
             "feet_on_floor": feet_ok,
-            "com": balance.center_of_mass(robot, q_out),
+            "com": com,
             "balance_margin": margin,
             "balanced": balanced,
             "attempts": attempt,
