@@ -28,7 +28,23 @@ def _frozen(a: NDArray[Any]) -> FloatArray:
     return out
 
 
+def _refuse_complex(value: Any, field: str) -> None:
+    """Refuse complex input: converting it to float would drop the imaginary part silently."""
+    if isinstance(value, complex | np.complexfloating):
+        raise ContactSetError(f"{field}: {value!r} is complex; a real number is needed")
+    try:
+        raw = np.asarray(value)
+    except (TypeError, ValueError):
+        return  # ragged or odd input: the float conversion names it
+    if np.iscomplexobj(raw):
+        raise ContactSetError(
+            f"{field}: complex values (dtype {raw.dtype}, shape {raw.shape}); real numbers are"
+            " needed (the imaginary part would be dropped)"
+        )
+
+
 def _as_float_array(value: ArrayLike, field: str) -> FloatArray:
+    _refuse_complex(value, field)
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as error:
@@ -332,6 +348,7 @@ class ContactSet:
 
 
 def _scalar(value: Any, field: str) -> float:
+    _refuse_complex(value, field)
     try:
         out = float(value)
     except (TypeError, ValueError) as error:

@@ -213,3 +213,27 @@ def test_contact_batch_rejects_mixed_or_empty() -> None:
         gb.ContactBatch([_random_set(0, m=3), soft])
     with pytest.raises(gb.ContactSetError, match="item 1 is str"):
         gb.ContactBatch([_random_set(0, m=3), "not a set"])  # type: ignore[list-item]
+
+
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [
+        ("positions", np.array([[0.05, 0, 0], [-0.05, 0, 0], [0, 0.05, 1e-3j]])),
+        ("normals", [[-1, 0, 0], [1, 0, 0], [0, -1 + 0j, 0]]),
+        ("friction", 0.5 + 0.1j),
+        ("torque_scale", np.complex128(10.0)),
+        ("fmax", 1 + 0j),
+    ],
+)
+def test_complex_input_is_refused_without_a_complex_warning(field: str, value: object) -> None:
+    import warnings
+
+    data: dict[str, object] = {
+        "positions": [[0.05, 0, 0], [-0.05, 0, 0], [0, 0.05, 0]],
+        "normals": [[-1, 0, 0], [1, 0, 0], [0, -1, 0]],
+    }
+    data[field] = value
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a ComplexWarning would fail here
+        with pytest.raises(gb.ContactSetError, match=rf"^{field}: .*complex"):
+            gb.ContactSet(**data)  # type: ignore[arg-type]
