@@ -7,9 +7,9 @@ Hand*, in *The Future of Humanoid Robots* (InTech, 2012), section 3.3.2, eq. (9)
     (f_i - fmax n_i)^T A_i (f_i - fmax n_i) <= 1,   A_i = U_i diag(1/a_t^2, 1/a_t^2, 1/a_n^2) U_i^T
 
 with ``U_i = [t1 t2 n_i]`` (the contact frame), tangential semi-axis ``a_t = c_t mu_i fmax``
-(``tangential`` = c_t, 1/sqrt(2) in the seed) and normal semi-axis ``a_n = alpha fmax``
-(``alpha`` = 0.5 as in the authors' plugin). The set ``{x : sum_i x_i^T A_i x_i <= m}``, mapped by
-the grasp matrix ``G = [I ... I; gamma [p_i - c]x ...]`` (6 x 3m), is the wrench ellipsoid
+(``tangential`` = c_t, 1/sqrt(2) in the seed) and normal semi-axis ``a_n = alpha fmax``. The
+set ``{x : sum_i x_i^T A_i x_i <= m}``, mapped by the grasp matrix
+``G = [I ... I; gamma [p_i - c]x ...]`` (6 x 3m), is the wrench ellipsoid
 
     f(w) = (w - fmax G N)^T (G A^-1 G^T)^-1 (w - fmax G N) <= m,     margin = m - f(w) - delta_f
 
@@ -21,48 +21,86 @@ by the semi-axes, and ``f = |L^-1 d|^2`` with ``L`` its Cholesky factor.
 
 Options (``evaluate(cs, "ellipsoid", **options)``; the batch form takes the same):
 
-- ``alpha`` (0.5): normal semi-axis over fmax; ``tangential`` (1/sqrt(2)): c_t;
+- ``alpha`` (1/sqrt(2)): normal semi-axis over fmax. The seed leaves it open; the authors' code
+  uses fmax/sqrt(2) (its E1 below). 0.5 is the other documented setting (an earlier default
+  here). ``tangential`` (1/sqrt(2)): c_t;
 - ``fmax`` [N] (None: the contact set's ``fmax``): the ellipsoid centres and scale;
 - ``threshold`` (0.0): delta_f, so that by default the margin is positive iff ``w`` lies strictly
-  inside the wrench ellipsoid (the plugin uses 0.01, a safety margin);
+  inside the wrench ellipsoid;
 - ``wrench`` (None = zero): (6,) external wrench on the object, force [N] and torque [N m] about
   ``center`` (torque rows are scaled by gamma here), e.g. gravity ``(0, 0, -m_obj g, 0, 0, 0)``;
-- ``variant`` ("one"): "two" for the authors' plugin (below); ``min_contacts`` (None: 3) only
-  with variant two.
+- ``variant`` ("one"): "two" for the authors' plugin (below); ``rule`` ("all") only with
+  variant two.
 
-``extras``: ``f_value`` (f(w); nan when rank deficient) and ``rank6`` for variant one, the best
-``combination`` (1 or 2 per contact) for variant two.
+``extras``: ``f_value`` (f(w); nan when rank deficient) and ``rank6`` for variant one; for
+variant two ``combination`` (the choice, 1 = E1 or 2 = E2 per contact, that decided the
+verdict: the largest f under "all", the smallest under "any"), ``outside`` (how many of the 2^m
+choices have the wrench outside) and ``rule``.
 
-Facts worth knowing (measured in the tests, not assumed):
+Facts worth knowing (measured, not assumed):
 
-- The ellipsoid lies inside the exact cone iff ``alpha^2 + c_t^2 <= 1`` (0.75 for the defaults),
-  whatever mu; but the set ``sum_i x_i^T A_i x_i <= m`` contains more than the product of the
-  ellipsoids, so the test can err both ways against the exact ``socp``.
+- The ellipsoid lies inside the exact cone iff ``alpha^2 + c_t^2 <= 1``, whatever mu
+  (``tests/test_ellipsoid.py``): at alpha = 0.5 strictly inside (0.75); at the default 1/sqrt(2)
+  exactly inscribed (1.0: it touches the cone along a circle). Either way the set
+  ``sum_i x_i^T A_i x_i <= m`` contains more than the product of the ellipsoids, so the test can
+  err both ways against the exact ``socp``. ``results/fc_compare/report.md`` gives the false
+  positive and false negative rates of both settings with their 95 % Wilson intervals, and
+  ``experiments/ellipsoid_params.yaml`` sweeps alpha and c_t.
 - Rank G < 6 (over the wrench basis of ``DESIGN.md``: the normal alone for mu = 0) is never force
   closure: status ``"rank_deficient"``, margin 0.0. The rank is certified from the Cholesky factor
   when G is well conditioned and decided by the SVD of G (as :func:`graspbench.wrench.grasp_rank`)
-  otherwise; no pseudo-inverse is used.
+  otherwise; no pseudo-inverse is used. This holds for every m: one or two point contacts are
+  always rank deficient, two soft fingers may pass.
 - Soft finger: 4 x 4 ellipsoids over ``(f, tau_n)`` centred at ``(fmax n_i, 0)`` with a torsion
   semi-axis ``a_tau = c_t mu_t fmax`` [N m] (by analogy with the tangential one; the seed has no
   soft finger) and the torsion column ``gamma [0; n_i]`` in G. Inside the 4-D cone under the same
   condition ``alpha^2 + c_t^2 <= 1``.
 
 ``variant="two"`` is the authors' public plugin (kensuke-harada/graspPlugin,
-Grasp/ForceClosureTest.cpp; facts only): two ellipsoids per contact, E1 with semi-axes
-``(0.5 mu fmax, 0.5 mu fmax, 0.5 fmax)`` centred at ``fmax n_i`` and E2 with ``(fmax, fmax,
-0.5 fmax)`` centred at ``0.5 fmax n_i``; all 2^m choices of one ellipsoid per contact are tried
-and the grasp passes if any passes (margin = the largest over the choices). The plugin's planner
-calls it with mu = 0.5, fmax = 5 N, torque scale 5 [1/m], threshold 0.01 and skips grasps of
-fewer than 3 contacts (``min_contacts``, default 3 for this variant; its 1000-grasp comparison
-used torque scale 200). Set those on the ContactSet (``friction``, ``fmax``, ``torque_scale``) and
-here (``threshold=0.01``). What it gets wrong: E2 reaches the cone's apex (its normal extent is
-``[0, fmax]``) with a mu-independent tangential semi-axis ``fmax``, so it leaves the cone near the
-apex for every mu, and at its equator (radius fmax at normal force 0.5 fmax) for every mu < 2. It
-uses tangential force even at frictionless contacts. It therefore claims closure that the exact
-test rejects (``tests/test_ellipsoid.py`` shows such a grasp). Point contacts only. The 2^m
-choices limit it to m <= 20 contacts (:data:`MAX_COMBINATIONS`; m = 20 takes about 6 s and 1 GB);
-beyond, it raises :class:`graspbench.ProblemTooLarge`. The batch form works through its grasps
-in chunks of at most 2^18 combinations.
+Grasp/ForceClosureTest.cpp, ``forceClosureTestEllipsoid``; facts only, restated from its control
+flow). Its matrices hold inverse squared semi-axes, ``diag(1/(mu fmax)^2/(1 - esize),
+1/(mu fmax)^2/(1 - esize), 1/fmax^2/esize)`` with ``esize = 0.5`` and ``diag(1/fmax^2, 1/fmax^2,
+1/(fmax/2)^2)``, so two ellipsoids per contact:
+
+- E1: semi-axes ``(mu fmax/sqrt 2, mu fmax/sqrt 2, fmax/sqrt 2)`` centred at ``fmax n_i``
+  (variant one at alpha = c_t = 1/sqrt 2);
+- E2: semi-axes ``(fmax, fmax, fmax/2)`` centred at ``fmax n_i / 2``.
+
+For each of the 2^m choices c of one ellipsoid per contact it evaluates eq. (10),
+``f_c(w) = d_c^T (G A_c^-1 G^T)^+ d_c``, and compares it with m. Its running value starts at
+1000; a choice with ``f_c >= m`` makes it negative, and once negative an inside choice can no
+longer raise it (``if (ming < temp || ming > 0) ming = temp`` for outside choices, ``if (temp <
+ming) ming = temp`` with ``temp > 0`` for inside ones). So a grasp passes only if EVERY choice
+contains the wrench: ``rule="all"`` (the default) is the plugin as written, with margin
+``min_c (m - f_c(w)) - threshold``. ``rule="any"`` (pass if one choice contains it, margin
+``max_c (m - f_c(w)) - threshold``) is the union reading of the seed's "multiple ellipsoids"
+(section 3.3.2), a reading and not the authors' code; it claims closure that the exact test
+rejects far more often (``results/fc_compare/report.md``), so it is labelled unsafe.
+
+Where this restatement and the plugin part ways, on purpose:
+
+- The plugin's magnitude is a heuristic point-to-ellipse distance
+  (``EvaluateEllipsePointDistance*``) and its planner accepts a value above 0.01; here the
+  margin keeps eq. (10)'s unit, ``m - f_c``, and ``threshold`` applies to that. The verdict at
+  ``threshold=0`` is the plugin's sign.
+- The plugin inverts ``G A_c^-1 G^T`` by a pseudo-inverse (tolerance 1e-10), which would let a
+  rank-deficient grasp pass; here rank G < 6 is never force closure (``DESIGN.md``).
+- The plugin's planner accepts grasps of fewer than 3 contacts without any test (a shortcut for
+  grippers). That is a planner rule (``graspbench.planner``), not this check's: here every grasp
+  is tested, and m < 3 point contacts are rank deficient.
+
+The plugin's soft-finger version (``forceClosureTestEllipsoidSoftFinger``) is ``model="soft"``
+with variant two: 4 x 4 ellipsoids with the torsion column ``gamma [0; n_i]``, torsion semi-axes
+``mu fmax en_i / sqrt 2`` (E1) and ``fmax en_i`` (E2), centred at zero torsion; ``en_i`` is the
+contact set's ``torsional_friction`` [m]. The plugin's planner calls the point version with
+mu = 0.5, fmax = 5 N, torque scale 5 [1/m] and threshold 0.01 (its 1000-grasp comparison used
+torque scale 200): set those on the ContactSet (``friction``, ``fmax``, ``torque_scale``) and
+here (``threshold``). E2 reaches the cone's apex (its normal extent is ``[0, fmax]``) with a
+mu-independent tangential semi-axis ``fmax``, so on its own it leaves the cone near the apex for
+every mu, and at its equator for every mu < 2; it also uses tangential force at frictionless
+contacts. The 2^m choices limit it to m <= 20 contacts (:data:`MAX_COMBINATIONS`); beyond, it
+raises :class:`graspbench.ProblemTooLarge`. The batch form works through its grasps in chunks
+of at most 2^18 combinations.
 """
 
 from __future__ import annotations
@@ -81,7 +119,7 @@ from graspbench.exceptions import OptionError, ProblemTooLarge
 from graspbench.methods import MethodSpec
 from graspbench.methods._common import check_choice, check_float
 from graspbench.methods._linalg import SKEW as _SKEW
-from graspbench.quality import DEGENERATE, OPTIMAL, RANK_DEFICIENT, Quality
+from graspbench.quality import OPTIMAL, RANK_DEFICIENT, Quality
 from graspbench.wrench import RANK_TOL
 
 FloatArray = NDArray[np.float64]
@@ -94,7 +132,11 @@ _CERTIFY = 1e3 * RANK_TOL
 MAX_COMBINATIONS = 2**20
 _BATCH_SYSTEMS = 2**18  # 6 x 6 systems held at once by the batch form of variant two
 _TANGENTIAL = 1.0 / math.sqrt(2.0)
-_ALPHA = 0.5
+_ALPHA = 1.0 / math.sqrt(2.0)
+#: the plugin's E1 and E2 per contact: (tangential over mu fmax, normal over fmax, centre over
+#: fmax, torsion over mu fmax mu_t or fmax mu_t); E2's tangential axis does not scale with mu
+_PLUGIN = ((_TANGENTIAL, _TANGENTIAL, 1.0, _TANGENTIAL), (1.0, 0.5, 0.5, 1.0))
+RULES = ("all", "any")
 _DEFAULTS = (_ALPHA, _TANGENTIAL, 0.0)  # alpha, tangential, threshold
 
 
@@ -243,18 +285,29 @@ class _Problem:
         return h, m_mat, d, _unit_scale(flat)
 
     def two(self) -> tuple[FloatArray, FloatArray, tuple[tuple[int, ...], ...]]:
-        """Per-combination M (b, c, 6, 6) and d (b, c, 6) of the plugin's two ellipsoids."""
+        """Per-combination M (b, c, 6, 6) and d (b, c, 6) of the plugin's E1 and E2.
+
+        Columns per contact and ellipsoid: the frame wrenches scaled by the semi-axes, and for
+        soft fingers the torsion column ``gamma [0; n_i]`` scaled by the torsion semi-axis.
+        """
         b, m = self.friction.shape
         fm = self.fmax[:, None]
-        axes = np.empty((b, m, 2, 3))
-        axes[:, :, 0, :2] = (0.5 * self.friction * fm)[:, :, None]
-        axes[:, :, 0, 2] = 0.5 * fm
-        axes[:, :, 1, :2] = fm[:, :, None]
-        axes[:, :, 1, 2] = 0.5 * fm
+        mu_fm = self.friction * fm
+        soft = self.tc is not None and self.torsion is not None
+        axes = np.empty((b, m, 2, 4 if soft else 3))
+        for e, (tang, normal, _, tors) in enumerate(_PLUGIN):
+            axes[:, :, e, :2] = (tang * (mu_fm if e == 0 else fm))[:, :, None]
+            axes[:, :, e, 2] = normal * fm
+            if soft:
+                en = self.torsion * fm  # type: ignore[operator]
+                axes[:, :, e, 3] = tors * (self.friction * en if e == 0 else en)
+        basis = self.gu
+        if soft:
+            basis = np.concatenate([self.gu, self.tc[:, :, :, None]], axis=3)  # type: ignore[index]
         # per contact and ellipsoid: W U diag(axes^2) U^T W^T, (b, m, 2, 6, 6)
-        hs = self.gu[:, :, None, :, :] * axes[:, :, :, None, :]
+        hs = basis[:, :, None, :, :] * axes[:, :, :, None, :]
         per = hs @ hs.transpose(0, 1, 2, 4, 3)
-        heights = np.array([1.0, 0.5])
+        heights = np.array([_PLUGIN[0][2], _PLUGIN[1][2]])
         nw = self.gu[:, :, :, 2]  # (b, m, 6) wrench of each normal
         combos = tuple(product((0, 1), repeat=m))
         idx = np.array(combos, dtype=int)  # (c, m)
@@ -380,7 +433,7 @@ def _run(
     threshold: float = 0.0,
     wrench: Any = None,
     variant: str = "one",
-    min_contacts: int | None = None,
+    rule: str = "all",
 ) -> Quality:
     """Eq. (10) on one contact set; see the module docstring for every option."""
     m = cs.positions.shape[0]
@@ -389,17 +442,17 @@ def _run(
         rank6, value = _single_one(cs, alpha, tangential, fm, _as_wrench(wrench))
         extras: dict[str, Any] = {"f_value": value, "rank6": rank6}
     else:
-        if cs.model == "soft":
-            raise OptionError("variant='two' (the authors' plugin) takes point contacts only")
-        limit = 3 if min_contacts is None else min_contacts
-        if m < limit:
-            extras = {"skipped": f"{m} contacts < min_contacts={limit}"}
-            return Quality(False, 0.0, status=DEGENERATE, extras=extras)
-        fc, margin, statuses, best = _two(_problem_single(cs, fm, _as_wrench(wrench)), threshold)
+        fc, margin, statuses, deciding, outside = _two(
+            _problem_single(cs, fm, _as_wrench(wrench)), threshold, rule
+        )
         if statuses[0] == RANK_DEFICIENT:
             return Quality(False, 0.0, status=RANK_DEFICIENT, extras={"rank6": False})
-        combo = tuple(1 + c for c in best[0])
-        return Quality(bool(fc[0]), float(margin[0]), extras={"combination": combo})
+        extras = {
+            "combination": tuple(1 + c for c in deciding[0]),
+            "outside": int(outside[0]),
+            "rule": rule,
+        }
+        return Quality(bool(fc[0]), float(margin[0]), extras=extras)
     if not rank6:
         return Quality(False, 0.0, status=RANK_DEFICIENT, extras=extras)
     margin = m - value - threshold
@@ -422,9 +475,13 @@ def _solve_values(m_mat: FloatArray, d: FloatArray, ok: NDArray[np.bool_]) -> Fl
 
 
 def _two(
-    prob: _Problem, threshold: float
-) -> tuple[NDArray[np.bool_], FloatArray, list[str], list[tuple[int, ...]]]:
-    """Variant two over the stacked grasps: the best of the 2^m combinations each."""
+    prob: _Problem, threshold: float, rule: str
+) -> tuple[NDArray[np.bool_], FloatArray, list[str], list[tuple[int, ...]], NDArray[np.int_]]:
+    """Variant two over the stacked grasps: all (or, by ``rule``, one) of the 2^m combinations.
+
+    Returns force closure, margin and status per grasp, the deciding combination (0 = E1,
+    1 = E2 per contact) and how many combinations have the wrench outside (``f_c >= m``).
+    """
     if 2**prob.m > MAX_COMBINATIONS:
         raise ProblemTooLarge(
             f"ellipsoid variant='two': {prob.m} contacts give 2^{prob.m} = {2**prob.m:,}"
@@ -435,21 +492,26 @@ def _two(
     per_chunk = max(1, _BATCH_SYSTEMS // 2**prob.m)
     if b > per_chunk:  # bounded memory: (chunk, 2^m, 6, 6) systems at a time
         starts = range(0, b, per_chunk)
-        parts = [_two(prob.rows(slice(i, i + per_chunk)), threshold) for i in starts]
+        parts = [_two(prob.rows(slice(i, i + per_chunk)), threshold, rule) for i in starts]
         return (
             np.concatenate([p[0] for p in parts]),
             np.concatenate([p[1] for p in parts]),
             [x for p in parts for x in p[2]],
             [x for p in parts for x in p[3]],
+            np.concatenate([p[4] for p in parts]),
         )
     m_mat, d, combos = prob.two()
     b = m_mat.shape[0]
     rank6 = np.array([_exact_rank6(prob.g_unit(k)) for k in range(b)], dtype=bool)
     # each combination's M is positive definite where rank G = 6 (E2 adds tangential columns)
     values = _solve_values(m_mat, d, np.broadcast_to(rank6[:, None], m_mat.shape[:2]))
-    best = np.argmin(np.where(np.isnan(values), np.inf, values), axis=1)
-    fc, margin, statuses = _finish(prob.m, rank6, values[np.arange(b), best], threshold)
-    return fc, margin, statuses, [combos[i] for i in best.tolist()]
+    outside = np.sum(values >= prob.m, axis=1)
+    if rule == "all":  # the plugin: the worst combination decides
+        pick = np.argmax(np.where(np.isnan(values), -np.inf, values), axis=1)
+    else:  # the union reading: the best combination decides
+        pick = np.argmin(np.where(np.isnan(values), np.inf, values), axis=1)
+    fc, margin, statuses = _finish(prob.m, rank6, values[np.arange(b), pick], threshold)
+    return fc, margin, statuses, [combos[i] for i in pick.tolist()], outside
 
 
 def _batch(
@@ -461,7 +523,7 @@ def _batch(
     threshold: float = 0.0,
     wrench: Any = None,
     variant: str = "one",
-    min_contacts: int | None = None,
+    rule: str = "all",
 ) -> tuple[NDArray[np.bool_], FloatArray, list[str]]:
     """Vectorised eq. (10) over a :class:`ContactBatch` (same m and model throughout).
 
@@ -470,14 +532,9 @@ def _batch(
     force_closure : (b,); margin : (b,); statuses : b status strings.
     """
     prob = _problem_batch(batch, fmax, _as_wrench(wrench))
-    b, m = len(batch), batch.m
+    m = batch.m
     if variant == "two":
-        if batch.model == "soft":
-            raise OptionError("variant='two' (the authors' plugin) takes point contacts only")
-        limit = 3 if min_contacts is None else min_contacts
-        if m < limit:
-            return np.zeros(b, dtype=bool), np.zeros(b), [DEGENERATE] * b
-        fc, margin, statuses, _ = _two(prob, threshold)
+        fc, margin, statuses, _, _ = _two(prob, threshold, rule)
         return fc, margin, statuses
     h, m_mat, d, ratio = prob.one(alpha, tangential)
     rank6, values = _batch_values(m_mat, d, ratio)
@@ -492,8 +549,8 @@ def _check(options: dict[str, Any]) -> None:
     if (
         options["wrench"] is None
         and options["fmax"] is None
-        and options["min_contacts"] is None
         and options["variant"] == "one"
+        and options["rule"] == "all"
         and (options["alpha"], options["tangential"], options["threshold"]) == _DEFAULTS
     ):
         return  # the defaults themselves (the common call): nothing to check
@@ -516,26 +573,30 @@ def _check(options: dict[str, Any]) -> None:
             raise OptionError(
                 f"wrench: expected 6 finite numbers (force [N], torque [N m]), got {wrench!r}"
             )
-    mc = options["min_contacts"]
+    check_choice(options, "rule", RULES)
     if options["variant"] == "one":
-        if mc is not None:
-            raise OptionError("min_contacts: only meaningful with variant='two'")
-    else:
-        if mc is not None and (isinstance(mc, bool) or not isinstance(mc, int) or mc < 1):
-            raise OptionError(f"min_contacts: {mc!r} must be an integer >= 1 (or None = 3)")
-        if options["alpha"] != _ALPHA or options["tangential"] != _TANGENTIAL:
+        if options["rule"] != "all":
             raise OptionError(
-                "alpha, tangential: variant='two' uses the plugin's fixed semi-axes; leave them"
-                f" at their defaults (got alpha={options['alpha']!r},"
-                f" tangential={options['tangential']!r})"
+                f"rule: {options['rule']!r} is only meaningful with variant='two' (the plugin's"
+                " 2^m ellipsoid combinations)"
             )
+    elif options["alpha"] != _ALPHA or options["tangential"] != _TANGENTIAL:
+        raise OptionError(
+            "alpha, tangential: variant='two' uses the plugin's fixed semi-axes; leave them"
+            f" at their defaults (got alpha={options['alpha']!r},"
+            f" tangential={options['tangential']!r})"
+        )
 
 
 SPEC = MethodSpec(
     name="ellipsoid",
     family="approximate",
     cones="ellipsoid",
-    margin="m - f(w) - threshold: room left inside the seed's wrench ellipsoid, eq. (10)",
+    margin="m - f(w) - threshold: room left inside the seed's wrench ellipsoid, eq. (10), one"
+    " ellipsoid per contact (alpha = normal axis / fmax). variant=two, the authors' plugin: E1"
+    " (mu fmax/sqrt2, mu fmax/sqrt2, fmax/sqrt2) at fmax n and E2 (fmax, fmax, fmax/2) at"
+    " fmax n/2 per contact; rule=all (the plugin as written): min over the 2^m choices, every"
+    " choice must contain w; rule=any (a union reading, not the plugin; unsafe): max",
     reference="Harada et al. 2012, Grasp Planning for a Humanoid Hand, eq. (9)-(10);"
     " variant two: the authors' graspPlugin ForceClosureTest",
     run=_run,
@@ -546,7 +607,7 @@ SPEC = MethodSpec(
         "threshold": 0.0,
         "wrench": None,
         "variant": "one",
-        "min_contacts": None,
+        "rule": "all",
     },
     check_options=_check,
     batch=_batch,

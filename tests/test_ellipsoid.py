@@ -14,7 +14,7 @@ from graspbench.wrench import grasp_rank
 CT = 1.0 / math.sqrt(2.0)
 
 
-def reference_f(cs, alpha=0.5, tangential=CT, fmax=None, wrench=None, mu_t_axis=True):
+def reference_f(cs, alpha=CT, tangential=CT, fmax=None, wrench=None, mu_t_axis=True):
     """Eq. (10) with plain loops: explicit A_i, its explicit inverse, G A^-1 G^T inverted."""
     fm = cs.fmax if fmax is None else fmax
     m = cs.m
@@ -221,7 +221,9 @@ def test_near_degenerate_grasps_follow_grasp_rank():
         seen.add(full)
         assert (q.status == "optimal") == full
         assert bq.status[k] == q.status
-        assert bq.margin[k] == pytest.approx(q.margin, rel=1e-6, abs=1e-9)
+        # cond(H) reaches 4e8 at eps = 1e-10: both forms agree (and match a 50-digit
+        # evaluation) to about cond(H) * 1e-16 * f ~ 1e-7, not better
+        assert bq.margin[k] == pytest.approx(q.margin, rel=1e-6, abs=1e-6)
     assert seen == {True, False}
 
 
@@ -236,7 +238,7 @@ def test_frictionless_form_closure_box():
     # independent: M = sum a_n^2 v v^T (a flat ellipsoid), d = -fmax sum v
     pairs = zip(p, n, strict=True)
     v = np.vstack([np.r_[ni, np.cross(pi, ni) * cs.torque_scale] for pi, ni in pairs])
-    a_n = 0.5
+    a_n = CT  # alpha fmax with fmax = 1
     mat = a_n**2 * v.T @ v
     d = -v.sum(axis=0)
     assert q.extras["f_value"] == pytest.approx(d @ np.linalg.solve(mat, d), rel=1e-9)
@@ -282,75 +284,227 @@ def test_ellipsoid_inside_cone_iff_alpha2_plus_ct2_le_1():
         assert bool(np.all(f_t <= mu * f_n + 1e-12)) == inside
 
 
-def test_variant_two_second_ellipsoid_leaves_the_cone():
+def plugin_combination_values(cs, wrench=None):
+    """f_c(w) for each of the 2^m choices, written from the plugin's matrices directly.
+
+    The plugin stores INVERSE SQUARED semi-axes: E1 diag(1/(mu fmax)^2/(1 - 0.5),
+    1/(mu fmax)^2/(1 - 0.5), 1/fmax^2/0.5) centred at fmax n, E2 diag(1/fmax^2, 1/fmax^2,
+    1/(fmax/2)^2) centred at fmax n / 2; soft fingers add 1/(mu fmax en)^2/(1 - 0.5) (E1) and
+    1/(fmax en)^2 (E2) on the torsion column gamma [0; n].
+    """
+    fm, m, mu = cs.fmax, cs.m, cs.friction
+    soft = cs.model == "soft"
+    k = 4 if soft else 3
+    g = np.zeros((6, k * m))
+    for i in range(m):
+        r = cs.positions[i] - cs.center
+        for j in range(3):
+            g[:3, k * i + j] = np.eye(3)[j]
+            g[3:, k * i + j] = cs.torque_scale * np.cross(r, np.eye(3)[j])
+        if soft:
+            g[3:, k * i + 3] = cs.torque_scale * cs.normals[i]
+    w = np.zeros(6) if wrench is None else -np.asarray(wrench, dtype=float)
+    w[3:] *= cs.torque_scale
+    out = {}
+    for combo in np.ndindex(*(2,) * m):
+        a = np.zeros((k * m, k * m))
+        centre = np.zeros(k * m)
+        for i, c in enumerate(combo):
+            if c == 0:
+                inv_sq = [1 / (mu[i] * fm) ** 2 / 0.5] * 2 + [1 / fm**2 / 0.5]
+            else:
+                inv_sq = [1 / fm**2, 1 / fm**2, 1 / (fm / 2) ** 2]
+            u = np.eye(k)
+            u[:3, :3] = cs.frames[i]
+            if soft:
+                en = cs.torsional_friction[i]
+                inv_sq.append(1 / (mu[i] * fm * en) ** 2 / 0.5 if c == 0 else 1 / (fm * en) ** 2)
+            a[k * i : k * i + k, k * i : k * i + k] = u @ np.diag(inv_sq) @ u.T
+            centre[k * i : k * i + 3] = (1.0 if c == 0 else 0.5) * fm * cs.normals[i]
+        d = w - g @ centre
+        out[tuple(1 + c for c in combo)] = float(d @ np.linalg.inv(g @ np.linalg.inv(a) @ g.T) @ d)
+    return out
+
+
+def plugin_running_value(values, m):
+    """The plugin's running result over the choices, its control flow restated (the distance
+    magnitudes replaced by m - f_c, which has the same sign): negative as soon as one choice has
+    the wrench outside, and an inside choice can never raise it again."""
+    ming = 1000.0
+    for f in values:
+        if f >= m:  # outside
+            temp = -(f - m)
+            if ming < temp or ming > 0:
+                ming = temp
+        else:
+            temp = m - f
+            if temp <= 0:
+                temp = 1000.0
+            if temp < ming:
+                ming = temp
+    return ming
+
+
+def test_plugin_ellipsoids_have_the_plugins_semi_axes():
+    """Points on E1 and E2 of one contact, built from hand-written semi-axes, lie on the
+    boundary of the check's own per-contact ellipsoids (x^T A x = 1 with A from its M)."""
+    from graspbench.methods import ellipsoid
+
+    fm, mu, en = 5.0, 0.4, 0.02
+    n = np.array([0.0, 0.6, -0.8])
+    cs = gb.ContactSet(
+        [[0.0, -0.03, 0.04]],
+        [n],
+        mu,
+        model="soft",
+        torsional_friction=en,
+        fmax=fm,
+        torque_scale=1.0,
+    )
+    prob = ellipsoid._problem_single(cs, None, None)
+    m_mat, d, combos = prob.two()
+    t1, t2 = cs.frames[0][:, 0], cs.frames[0][:, 1]
+    semi = {
+        (0,): ([mu * fm / np.sqrt(2)] * 2 + [fm / np.sqrt(2)], mu * fm * en / np.sqrt(2), 1.0),
+        (1,): ([fm, fm, fm / 2], fm * en, 0.5),
+    }
+    for k, combo in enumerate(combos):
+        axes, a_tau, height = semi[combo]
+        centre = height * fm * n
+        # the check's centre wrench: d = -fmax * (centre height) * G n
+        np.testing.assert_allclose(-d[0, k][:3], centre, atol=1e-12)
+        # M = W A^-1 W^T over the one contact, W the wrench map of a force f and a torsion
+        # tau at p: [f; p x f + tau n] (6 x 4, rank 4): A^-1 = W^+ M W^+T
+        w = np.zeros((6, 4))
+        w[:3, :3] = np.eye(3)
+        p = cs.positions[0]
+        for j in range(3):
+            w[3:, j] = np.cross(p, np.eye(3)[j])
+        w[3:, 3] = n
+        a_inv = np.linalg.pinv(w) @ m_mat[0, k] @ np.linalg.pinv(w).T  # (4, 4): A^-1
+        a = np.linalg.inv(a_inv)
+        for s, direction in ((axes[0], t1), (axes[1], t2), (axes[2], n)):
+            x = np.r_[s * direction, 0.0]
+            assert x @ a @ x == pytest.approx(1.0, rel=1e-9)
+        x = np.array([0.0, 0.0, 0.0, a_tau])
+        assert x @ a @ x == pytest.approx(1.0, rel=1e-9)
+
+
+def test_plugin_e1_is_inscribed_and_e2_leaves_the_cone():
     fmax = 5.0
+    u = np.linspace(-1, 1, 4001)
     for mu in (0.5, 1.0, 3.0):
-        # E2: centre 0.5 fmax n, semi-axes (fmax, fmax, 0.5 fmax); boundary points:
-        u = np.linspace(-1, 1, 4001)
+        # E2: centre 0.5 fmax n, semi-axes (fmax, fmax, 0.5 fmax)
         f_n = 0.5 * fmax + 0.5 * fmax * u
         f_t = fmax * np.sqrt(1 - u**2)
         assert np.any(f_t > mu * f_n + 1e-9)  # outside the cone, near the apex for every mu
-        if mu < 2:  # and at its equator
-            assert fmax > mu * 0.5 * fmax
-        # E1 (centre fmax n, semi-axes 0.5 (mu fmax, mu fmax, fmax)) stays inside
-        g_n = fmax + 0.5 * fmax * u
-        g_t = 0.5 * mu * fmax * np.sqrt(1 - u**2)
-        assert np.all(g_t <= mu * g_n + 1e-12)
+        # E1: centre fmax n, semi-axes (mu fmax, mu fmax, fmax) / sqrt 2: inside, touching
+        g_n = fmax + fmax / np.sqrt(2) * u
+        g_t = mu * fmax / np.sqrt(2) * np.sqrt(1 - u**2)
+        assert np.all(g_t <= mu * g_n + 1e-9)
+        assert np.min(mu * g_n - g_t) == pytest.approx(0.0, abs=1e-4 * mu * fmax)
 
 
-def test_variant_two_false_positive_against_exact():
-    """Normals tilted 1 rad off the contact plane need mu >= tan(1) = 1.56; mu = 0.5."""
-    cs = ring(3, mu=0.5, beta=1.0, fmax=5.0, torque_scale=5.0)
-    exact = gb.evaluate(cs, "socp")
-    assert not exact.force_closure
-    two = gb.evaluate(cs, "ellipsoid", variant="two", threshold=0.01)
-    assert two.force_closure  # the plugin's test claims closure: a false positive
-    assert two.extras["combination"] == (2, 2, 2)  # ... through the second ellipsoid
-    assert not gb.evaluate(cs, "ellipsoid").force_closure  # the one-ellipsoid model rejects it
-
-
-def test_variant_two_margin_is_best_combination():
+@pytest.mark.parametrize("soft", [False, True])
+def test_variant_two_is_the_plugins_control_flow(soft):
+    """On random grasps: the verdict is the sign of the plugin's running value, the margin
+    min_c (m - f_c) under "all" and max_c under "any", f_c from the plugin's own matrices."""
     rng = np.random.default_rng(21)
-    cs = random_grasp(rng, 3)
-    q = gb.evaluate(cs, "ellipsoid", variant="two")
-    # independent: loop over the 8 combinations with explicit inverses of A_i^-1 blocks
-    fm = cs.fmax
-    best = -np.inf
-    for combo in np.ndindex(2, 2, 2):
-        g = np.zeros((6, 9))
-        a_inv = np.zeros((9, 9))
-        centre = np.zeros(9)
-        for i, c in enumerate(combo):
-            r = cs.positions[i] - cs.center
-            for j in range(3):
-                e = np.eye(3)[j]
-                g[:3, 3 * i + j] = e
-                g[3:, 3 * i + j] = cs.torque_scale * np.cross(r, e)
-            axes = [0.5 * cs.friction[i] * fm] * 2 + [0.5 * fm] if c == 0 else [fm, fm, 0.5 * fm]
-            u = cs.frames[i]
-            a_inv[3 * i : 3 * i + 3, 3 * i : 3 * i + 3] = u @ np.diag(np.square(axes)) @ u.T
-            centre[3 * i : 3 * i + 3] = (1.0 if c == 0 else 0.5) * fm * cs.normals[i]
-        d = -g @ centre
-        best = max(best, 3 - float(d @ np.linalg.inv(g @ a_inv @ g.T) @ d))
-    assert q.margin == pytest.approx(best, rel=1e-9)
+    seen = {"all_fails_any_passes": 0, "both_pass": 0}
+    for _ in range(25):
+        m = int(rng.integers(3, 6))
+        cs = random_grasp(rng, m, soft=soft)
+        if soft:
+            cs = gb.ContactSet(
+                cs.positions,
+                cs.normals,
+                cs.friction,
+                model="soft",
+                torsional_friction=cs.torsional_friction,
+                fmax=5.0,
+            )
+        values = plugin_combination_values(cs)
+        q_all = gb.evaluate(cs, "ellipsoid", variant="two")
+        q_any = gb.evaluate(cs, "ellipsoid", variant="two", rule="any")
+        assert q_all.force_closure == (plugin_running_value(values.values(), m) > 0)
+        worst = max(values, key=values.get)
+        best = min(values, key=values.get)
+        assert q_all.margin == pytest.approx(m - values[worst], rel=1e-8, abs=1e-9)
+        assert q_any.margin == pytest.approx(m - values[best], rel=1e-8, abs=1e-9)
+        assert q_all.extras["combination"] == worst
+        assert q_any.extras["combination"] == best
+        assert q_all.extras["outside"] == sum(f >= m for f in values.values())
+        assert q_any.force_closure == any(f < m for f in values.values())
+        if q_any.force_closure and not q_all.force_closure:
+            seen["all_fails_any_passes"] += 1
+        if q_all.force_closure:
+            seen["both_pass"] += 1
+    assert seen["all_fails_any_passes"] > 0 and seen["both_pass"] > 0
 
 
-def test_variant_two_min_contacts_and_batch():
+def test_one_choice_passes_another_fails_all_rejects_any_accepts():
+    """Three contacts at 120 degrees, normals tilted 1 rad out of their plane: force closure
+    needs mu >= tan(1) = 1.56, and mu = 0.5 here. E2 at every contact (2, 2, 2) contains the
+    zero wrench, E1 at every contact (1, 1, 1) does not (by hand: the three E2 centres cancel
+    in force and torque only in the plane, and the E1 ones push along z)."""
+    cs = ring(3, mu=0.5, beta=1.0, fmax=5.0, torque_scale=5.0)
+    values = plugin_combination_values(cs)
+    assert values[(2, 2, 2)] < 3 <= values[(1, 1, 1)]
+    assert not gb.evaluate(cs, "socp").force_closure
+    all_ = gb.evaluate(cs, "ellipsoid", variant="two", threshold=0.01)
+    any_ = gb.evaluate(cs, "ellipsoid", variant="two", rule="any", threshold=0.01)
+    assert not all_.force_closure  # the plugin as written rejects it (right)
+    assert all_.extras["combination"] == (1, 1, 1) and all_.extras["outside"] == 4
+    assert all_.margin == pytest.approx(3 - values[(1, 1, 1)] - 0.01, rel=1e-9)
+    assert any_.force_closure  # the union reading claims closure: a false positive
+    assert any_.extras["combination"] == (2, 2, 2)
+    assert any_.margin == pytest.approx(3 - values[(2, 2, 2)] - 0.01, rel=1e-9)
+    assert not gb.evaluate(cs, "ellipsoid").force_closure  # variant one rejects it too
+
+
+def test_variant_two_few_contacts_are_tested_not_skipped():
+    """The plugin's planner skips grasps of < 3 contacts; the check does not: two point
+    contacts are rank deficient, two soft fingers pressing hard enough pass."""
     p = np.array([[0.05, 0, 0], [-0.05, 0, 0]])
-    pair = gb.ContactSet(p, -p, 0.5)
-    skipped = gb.evaluate(pair, "ellipsoid", variant="two")
-    assert (skipped.force_closure, skipped.status, skipped.margin) == (False, "degenerate", 0.0)
-    assert gb.evaluate(pair, "ellipsoid", variant="two", min_contacts=2).status == (
-        "rank_deficient"
-    )
+    pair = gb.evaluate(gb.ContactSet(p, -p, 0.5), "ellipsoid", variant="two")
+    assert (pair.force_closure, pair.status, pair.margin) == (False, "rank_deficient", 0.0)
+    one = gb.evaluate(gb.ContactSet(p[:1], -p[:1], 0.5), "ellipsoid", variant="two")
+    assert (one.force_closure, one.status) == (False, "rank_deficient")
+    soft = gb.ContactSet(p, -p, 0.8, model="soft", torsional_friction=0.05)
+    q = gb.evaluate(soft, "ellipsoid", variant="two")
+    assert q.status == "optimal"
+    assert q.margin == pytest.approx(2 - max(plugin_combination_values(soft).values()), rel=1e-9)
+
+
+@pytest.mark.parametrize("rule", ["all", "any"])
+@pytest.mark.parametrize("soft", [False, True])
+def test_variant_two_batch_equals_single(rule, soft):
     rng = np.random.default_rng(8)
-    sets = [random_grasp(rng, 4) for _ in range(40)]
-    bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid", variant="two", threshold=0.01)
-    single = [gb.evaluate(cs, "ellipsoid", variant="two", threshold=0.01) for cs in sets]
+    sets = [random_grasp(rng, 4, soft=soft) for _ in range(30)]
+    kw = {"variant": "two", "rule": rule, "threshold": 0.01}
+    bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid", **kw)
+    single = [gb.evaluate(cs, "ellipsoid", **kw) for cs in sets]
     np.testing.assert_allclose(bq.margin, [q.margin for q in single], rtol=1e-9, atol=1e-9)
-    assert bq.force_closure.sum() > sum(
-        q.force_closure for q in (gb.evaluate(cs, "ellipsoid") for cs in sets)
-    )
+    assert bq.force_closure.tolist() == [q.force_closure for q in single]
+
+
+def test_variant_two_any_accepts_at_least_what_all_accepts():
+    rng = np.random.default_rng(9)
+    sets = [random_grasp(rng, 4) for _ in range(60)]
+    all_ = gb.evaluate_batch(sets, "ellipsoid", variant="two")
+    any_ = gb.evaluate_batch(sets, "ellipsoid", variant="two", rule="any")
+    assert np.all(any_.margin >= all_.margin)
+    assert any_.force_closure.sum() > all_.force_closure.sum()
+
+
+def test_variant_two_counts_every_combination():
+    rng = np.random.default_rng(10)
+    cs = random_grasp(rng, 5)
+    from graspbench.methods import ellipsoid
+
+    m_mat, d, combos = ellipsoid._problem_single(cs, None, None).two()
+    assert m_mat.shape == (1, 32, 6, 6) and len(set(combos)) == 32
+    assert len(plugin_combination_values(cs)) == 32
 
 
 @pytest.mark.parametrize(
@@ -366,8 +520,9 @@ def test_variant_two_min_contacts_and_batch():
         ({"wrench": [1.0, 2.0]}, "wrench"),
         ({"wrench": [0, 0, np.nan, 0, 0, 0]}, "wrench"),
         ({"wrench": "heavy"}, "wrench"),
-        ({"min_contacts": 3}, "min_contacts"),
-        ({"variant": "two", "min_contacts": 0}, "min_contacts"),
+        ({"min_contacts": 3}, "accepted options"),
+        ({"rule": "any"}, "rule"),
+        ({"variant": "two", "rule": "some"}, "rule"),
         ({"variant": "two", "alpha": 0.3}, "alpha"),
         ({"gamma": 1.0}, "accepted options"),
     ],
@@ -375,14 +530,6 @@ def test_variant_two_min_contacts_and_batch():
 def test_bad_options_raise(options, needle):
     with pytest.raises(gb.OptionError, match=needle):
         gb.evaluate(ring(3), "ellipsoid", **options)
-
-
-def test_variant_two_refuses_soft_fingers():
-    cs = ring(3, model="soft", torsional_friction=0.01)
-    with pytest.raises(gb.OptionError, match="point contacts only"):
-        gb.evaluate(cs, "ellipsoid", variant="two")
-    with pytest.raises(gb.OptionError, match="point contacts only"):
-        gb.evaluate_batch(gb.ContactBatch([cs]), "ellipsoid", variant="two")
 
 
 def test_variant_two_refuses_more_combinations_than_it_can_hold() -> None:
