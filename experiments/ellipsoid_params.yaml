@@ -10,8 +10,8 @@ dataset:
     - {kind: boundary, n: 40, deltas: [0.05, 0.2]}
 methods:
   - {name: socp}
-  - {name: ellipsoid, alpha: [0.2, 0.3, 0.5, 0.7, 1.0], tangential: [0.5, 0.7071067811865476, 1.0]}
-  - {name: ellipsoid, variant: two}
+  - {name: ellipsoid, alpha: [0.2, 0.3, 0.5, 0.7071067811865476, 1.0], tangential: [0.5, 0.7071067811865476, 1.0]}
+  - {name: ellipsoid, variant: two, rule: [all, any]}   # the plugin as written; the union reading
 ground_truth: {exact_epsilon: false}
 timing: {repeats: 3}
 output: results/ellipsoid_params

@@ -23,7 +23,11 @@ methods:
   - {name: linf_hull, edges: 4, max_contacts: 3}
   - {name: l1_hull, edges: [4, 8]}
   - {name: lp, edges: [4, 8, 16]}
-  - {name: ellipsoid, variant: [one, two]}
+  # the seed's eq. (10), one ellipsoid per contact, at the authors' alpha (1/sqrt 2, the default)
+  # and at 0.5; the authors' plugin (two ellipsoids per contact) as written (rule: all) and the
+  # union reading of "multiple ellipsoids" (rule: any) side by side
+  - {name: ellipsoid, variant: one, alpha: [0.5, 0.7071067811865476]}
+  - {name: ellipsoid, variant: two, rule: [all, any]}
   - {name: all}            # every other installed check, with its defaults
 ground_truth:
   exact_epsilon: auto      # exact-cone epsilon from borst when it is installed

@@ -131,6 +131,7 @@ _CERTIFY = 1e3 * RANK_TOL
 #: variant two evaluates all 2^m combinations of the two ellipsoids: at most this many per grasp
 MAX_COMBINATIONS = 2**20
 _BATCH_SYSTEMS = 2**18  # 6 x 6 systems held at once by the batch form of variant two
+_CHUNK = 4096  # grasps per pass of the frame-free batch form of variant one (arrays in cache)
 _TANGENTIAL = 1.0 / math.sqrt(2.0)
 _ALPHA = 1.0 / math.sqrt(2.0)
 #: the plugin's E1 and E2 per contact: (tangential over mu fmax, normal over fmax, centre over
@@ -163,50 +164,6 @@ def _torsion_wrenches(normals: FloatArray, gamma: FloatArray) -> FloatArray:
     out = np.zeros((*normals.shape[:2], 6))
     out[:, :, 3:] = normals * gamma[:, None, None]
     return out
-
-
-def _unit_scale(axes: FloatArray) -> FloatArray:
-    """(b,) ratio of the smallest to the largest positive semi-axis (for the rank certificate)."""
-    pos = np.where(axes > 0, axes, np.inf)
-    return np.asarray(np.min(pos, axis=-1) / np.max(axes, axis=-1))
-
-
-def _certified(m_mat: FloatArray, scale_ratio: FloatArray) -> NDArray[np.bool_]:
-    """(b,) True where rank G = 6 is certain from the eigenvalues of ``M = H H^T``.
-
-    ``H = G_unit diag(axes)``, so sigma_min/sigma_max(G_unit) >= sqrt(lam_min/lam_max) times the
-    ratio of the extreme positive semi-axes; eigenvalue errors are ~1e-16 lam_max, far below the
-    certificate threshold.
-    """
-    lam = np.linalg.eigvalsh(m_mat)
-    top = lam[..., -1]
-    ratio = np.sqrt(np.clip(lam[..., 0], 0.0, None) / np.where(top > 0, top, 1.0))
-    return np.asarray((top > 0) & (ratio * scale_ratio > _CERTIFY))
-
-
-def _batch_values(
-    m_mat: FloatArray, d: FloatArray, scale_ratio: FloatArray
-) -> tuple[NDArray[np.bool_], FloatArray]:
-    """(b,) rank-6 certificates and ``d^T M^-1 d`` (nan where not certified).
-
-    Fast path: one batched inverse; ``1 / trace(M^-1)`` bounds the smallest eigenvalue from
-    below and ``trace(M)`` the largest from above (an inaccurate inverse of a nearly singular M
-    is large, so it never certifies). A batch holding an exactly singular M (LAPACK refuses to
-    invert it) takes the eigenvalue path instead. Either way uncertified grasps are decided by
-    the caller with the SVD of G.
-    """
-    try:
-        inv = np.linalg.inv(m_mat)
-    except np.linalg.LinAlgError:
-        rank6 = _certified(m_mat, scale_ratio)
-        return rank6, _solve_values(m_mat, d, rank6)
-    tr = np.trace(m_mat, axis1=-2, axis2=-1)
-    tr_inv = np.trace(inv, axis1=-2, axis2=-1)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        ratio = 1.0 / np.sqrt(tr * tr_inv)
-        rank6 = np.isfinite(tr_inv) & (tr_inv > 0) & (tr > 0) & (ratio * scale_ratio > _CERTIFY)
-        values = ((inv @ d[..., None])[..., 0] * d).sum(axis=-1)
-    return rank6, np.where(rank6, values, np.nan)
 
 
 def _exact_rank6(g_unit: FloatArray) -> bool:
@@ -266,8 +223,8 @@ class _Problem:
             cols = np.hstack([cols, (self.tc[k] * (self.torsion[k] > 0)[:, None]).T])
         return np.asarray(cols)
 
-    def one(self, alpha: float, tangential: float) -> tuple[FloatArray, ...]:
-        """H (b, 6, k), M (b, 6, 6), d (b, 6) and the semi-axis ratio (b,) of eq. (10)."""
+    def one(self, alpha: float, tangential: float) -> tuple[FloatArray, FloatArray]:
+        """H (b, 6, k) and d (b, 6) of eq. (10): ``f = d^T (H H^T)^-1 d``."""
         b, m = self.friction.shape
         at = tangential * self.friction * self.fmax[:, None]  # (b, m)
         axes = np.empty((b, m, 3))
@@ -275,14 +232,11 @@ class _Problem:
         axes[:, :, 1] = at
         axes[:, :, 2] = alpha * self.fmax[:, None]
         h = (self.gu * axes[:, :, None, :]).transpose(0, 2, 1, 3).reshape(b, 6, 3 * m)
-        flat = axes.reshape(b, 3 * m)
         if self.tc is not None and self.torsion is not None:
             atau = tangential * self.torsion * self.fmax[:, None]
             h = np.concatenate([h, (self.tc * atau[:, :, None]).transpose(0, 2, 1)], axis=2)
-            flat = np.concatenate([flat, atau], axis=1)
-        m_mat = h @ h.transpose(0, 2, 1)
         d = self.target - self.fmax[:, None] * self.gu[:, :, :, 2].sum(axis=1)
-        return h, m_mat, d, _unit_scale(flat)
+        return h, d
 
     def two(self) -> tuple[FloatArray, FloatArray, tuple[tuple[int, ...], ...]]:
         """Per-combination M (b, c, 6, 6) and d (b, c, 6) of the plugin's E1 and E2.
@@ -335,16 +289,25 @@ def _problem_single(cs: ContactSet, fmax: float | None, wrench: FloatArray | Non
     )
 
 
-def _problem_batch(batch: ContactBatch, fmax: float | None, wrench: FloatArray | None) -> _Problem:
+def _problem_batch(
+    batch: ContactBatch,
+    fmax: float | None,
+    wrench: FloatArray | None,
+    rows: NDArray[np.intp] | None = None,
+) -> _Problem:
+    """The stacked problem of a batch, or of its grasps ``rows`` only."""
+    sel: Any = slice(None) if rows is None else rows
+    tors = batch.torsional_friction
+    fm = batch.fmax[sel] if fmax is None else np.full(len(batch.fmax[sel]), float(fmax))
     return _Problem(
-        batch.positions,
-        batch.normals,
-        batch.frames,
-        batch.center,
-        batch.torque_scale,
-        batch.friction,
-        batch.torsional_friction,
-        batch.fmax if fmax is None else np.full(len(batch), float(fmax)),
+        batch.positions[sel],
+        batch.normals[sel],
+        batch.frames[sel],
+        batch.center[sel],
+        batch.torque_scale[sel],
+        batch.friction[sel],
+        None if tors is None else tors[sel],
+        fm,
         wrench,
     )
 
@@ -514,6 +477,130 @@ def _two(
     return fc, margin, statuses, [combos[i] for i in pick.tolist()], outside
 
 
+def _cholesky_values(
+    mat: list[list[FloatArray]], d: list[FloatArray]
+) -> tuple[FloatArray, FloatArray]:
+    """``d^T M^-1 d`` and ``trace(M^-1)`` of b stacked 6 x 6 systems, unrolled over the entries.
+
+    ``mat[i][j]`` (i <= j) and ``d[i]`` are (b,) arrays; every operation works on all b grasps
+    at once (the Python loops run once per batch, not per grasp). Cholesky ``M = R^T R``,
+    ``R^-1`` by back substitution, ``f = |R^-T d|^2`` and ``trace(M^-1) = |R^-1|_F^2``. A pivot
+    that is not positive gives nan in both (the caller then decides the rank exactly).
+    """
+    r: list[list[Any]] = [[None] * 6 for _ in range(6)]
+    for j in range(6):
+        acc = mat[j][j].copy()
+        for k in range(j):
+            acc -= r[k][j] * r[k][j]
+        np.sqrt(np.where(acc > 0.0, acc, np.nan), out=acc)
+        r[j][j] = acc
+        inv = 1.0 / acc
+        for col in range(j + 1, 6):
+            e = mat[j][col].copy()
+            for k in range(j):
+                e -= r[k][j] * r[k][col]
+            e *= inv
+            r[j][col] = e
+    rinv: list[list[Any]] = [[None] * 6 for _ in range(6)]
+    for i in range(6):
+        rinv[i][i] = 1.0 / r[i][i]
+    for j in range(1, 6):
+        for i in range(j - 1, -1, -1):
+            e = rinv[i][i] * r[i][j]
+            for k in range(i + 1, j):
+                e += rinv[i][k] * r[k][j]
+            rinv[i][j] = -e * rinv[j][j]
+    value = np.zeros_like(d[0])
+    tr_inv = np.zeros_like(d[0])
+    for j in range(6):
+        y = rinv[0][j] * d[0]
+        tr_inv += rinv[0][j] * rinv[0][j]
+        for k in range(1, j + 1):
+            y += rinv[k][j] * d[k]
+            tr_inv += rinv[k][j] * rinv[k][j]
+        value += y * y
+    return value, tr_inv
+
+
+def _frame_free_one(
+    positions: FloatArray,
+    normals: FloatArray,
+    center: FloatArray,
+    gamma: FloatArray,
+    friction: FloatArray,
+    torsion: FloatArray | None,
+    fm: FloatArray,
+    alpha: float,
+    tangential: float,
+    wrench: FloatArray | None,
+) -> tuple[NDArray[np.bool_], FloatArray]:
+    """Rank-6 certificates and f(w) of variant one for a batch, without contact frames.
+
+    ``A_i^-1 = a_t^2 I + (a_n^2 - a_t^2) n_i n_i^T``, so with the wrench map ``W_i = [I; S_i]``
+    (``S_i = [r_i]x``, ``r_i = gamma (p_i - c)``) and ``u_i = W_i n_i = [n_i; r_i x n_i]``,
+
+        M = sum_i a_t,i^2 W_i W_i^T + (a_n^2 - a_t,i^2) u_i u_i^T
+
+    (soft fingers add ``a_tau,i^2 t_i t_i^T`` with ``t_i = [0; gamma n_i]``)
+
+    with ``W_i W_i^T = [[I, -S_i], [S_i, |r_i|^2 I - r_i r_i^T]]``. Arrays are laid out
+    (component, contact, grasp), so each of the 21 entries of M is a few contiguous vector
+    operations over the grasps; :func:`_cholesky_values` then solves all systems together. The
+    same numbers as :meth:`_Problem.one` up to rounding; rank certificate as
+    :func:`_batch_values` (``1 / (trace(M) trace(M^-1))`` bounds lam_min / lam_max from below).
+    """
+    n = np.ascontiguousarray(normals.transpose(2, 1, 0))  # (3, m, b)
+    r = (positions - center[:, None, :]).transpose(2, 1, 0) * gamma
+    v = [r[1] * n[2] - r[2] * n[1], r[2] * n[0] - r[0] * n[2], r[0] * n[1] - r[1] * n[0]]
+    u = [n[0], n[1], n[2], *v]
+    a_t = tangential * friction.T * fm  # (m, b)
+    at2 = a_t * a_t
+    a_n = alpha * fm
+    c = a_n * a_n - at2
+    cu = [c * x for x in u]
+    ar = [at2 * x for x in r]  # a_t^2 r_i, per component
+    q = [x.sum(axis=0) for x in ar]
+    s_at2 = at2.sum(axis=0)
+    r2 = sum((ar[k] * r[k]).sum(axis=0) for k in range(3))
+    axes = [a_t, a_n[None, :]]
+    tors: list[FloatArray] | None = None
+    if torsion is not None:
+        a_tau = tangential * torsion.T * fm
+        axes.append(a_tau)
+        ta = a_tau * a_tau * (gamma * gamma)
+        tors = [ta * x for x in n]
+    mat: list[list[Any]] = [[None] * 6 for _ in range(6)]
+    for i in range(6):
+        for j in range(i, 6):
+            e = (cu[i] * u[j]).sum(axis=0)
+            if i == j and i < 3:
+                e += s_at2
+            elif i < 3 <= j:  # top right: sum a_t^2 S_i^T = -[q]x, entry (i, k) = eps_ikl q_l
+                k = j - 3
+                if i != k:
+                    e += q[3 - i - k] if (k - i) % 3 == 1 else -q[3 - i - k]
+            elif i >= 3:
+                e -= (ar[i - 3] * r[j - 3]).sum(axis=0)
+                if i == j:
+                    e += r2
+                if tors is not None:
+                    e += (tors[i - 3] * n[j - 3]).sum(axis=0)
+            mat[i][j] = e
+    d = [x.sum(axis=0) * -fm for x in u]  # w - fmax G N with w = -wrench (torques scaled)
+    if wrench is not None:
+        for k in range(6):
+            d[k] -= wrench[k] * (1.0 if k < 3 else gamma)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        values, tr_inv = _cholesky_values(mat, d)
+        tr = mat[0][0] + mat[1][1] + mat[2][2] + mat[3][3] + mat[4][4] + mat[5][5]
+        pos = [np.where(a > 0, a, np.inf).min(axis=0) for a in axes]
+        top = [a.max(axis=0) for a in axes]
+        scale = np.minimum.reduce(pos) / np.maximum.reduce(top)
+        ratio = 1.0 / np.sqrt(tr * tr_inv)
+        rank6 = np.isfinite(tr_inv) & (tr_inv > 0) & (tr > 0) & (ratio * scale > _CERTIFY)
+    return rank6, np.where(rank6, values, np.nan)
+
+
 def _batch(
     batch: ContactBatch,
     *,
@@ -531,17 +618,39 @@ def _batch(
     -------
     force_closure : (b,); margin : (b,); statuses : b status strings.
     """
-    prob = _problem_batch(batch, fmax, _as_wrench(wrench))
     m = batch.m
     if variant == "two":
-        fc, margin, statuses, _, _ = _two(prob, threshold, rule)
+        fc, margin, statuses, _, _ = _two(
+            _problem_batch(batch, fmax, _as_wrench(wrench)), threshold, rule
+        )
         return fc, margin, statuses
-    h, m_mat, d, ratio = prob.one(alpha, tangential)
-    rank6, values = _batch_values(m_mat, d, ratio)
-    for k in np.flatnonzero(~rank6).tolist():  # ill-conditioned: decide the rank exactly
-        if _exact_rank6(prob.g_unit(k)):
-            rank6[k] = True
-            values[k] = _svd_value(h[k], d[k])
+    fm = batch.fmax if fmax is None else np.full(len(batch), float(fmax))
+    tors = batch.torsional_friction
+    w = _as_wrench(wrench)
+    rank6 = np.empty(len(batch), dtype=bool)
+    values = np.empty(len(batch))
+    for i in range(0, len(batch), _CHUNK):  # chunks that stay in cache
+        sl = slice(i, i + _CHUNK)
+        rank6[sl], values[sl] = _frame_free_one(
+            batch.positions[sl],
+            batch.normals[sl],
+            batch.center[sl],
+            batch.torque_scale[sl],
+            batch.friction[sl],
+            None if tors is None else tors[sl],
+            fm[sl],
+            alpha,
+            tangential,
+            w,
+        )
+    rest = np.flatnonzero(~rank6)
+    if rest.size:  # not certified (ill-conditioned or rank deficient): decide the rank exactly
+        prob = _problem_batch(batch, fmax, _as_wrench(wrench), rest)
+        h, d = prob.one(alpha, tangential)
+        for j, k in enumerate(rest.tolist()):
+            if _exact_rank6(prob.g_unit(j)):
+                rank6[k] = True
+                values[k] = _svd_value(h[j], d[j])
     return _finish(m, rank6, values, threshold)
 
 

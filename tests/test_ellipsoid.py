@@ -274,6 +274,34 @@ def test_batch_equals_single(m, soft):
     assert 0 < bq.force_closure.sum() < len(sets) or m == 2
 
 
+@pytest.mark.parametrize("soft", [False, True])
+def test_frame_free_batch_equals_single_across_chunks(monkeypatch, soft):
+    """The batch form builds M without contact frames, in chunks: the same margins (1e-10)
+    and statuses as the single form, rank-deficient and frictionless grasps mixed in, at
+    non-default alpha, c_t, fmax and wrench, across chunk boundaries."""
+    from graspbench.methods import ellipsoid
+
+    monkeypatch.setattr(ellipsoid, "_CHUNK", 7)
+    rng = np.random.default_rng(77)
+    sets = [random_grasp(rng, 4, soft=soft, mu=rng.choice([0.0, 0.6], size=4)) for _ in range(40)]
+    p = np.array([[0.05, 0, 0], [-0.05, 0, 0], [0.05, 0, 0], [-0.05, 0, 0]])
+    sets.insert(
+        13,
+        gb.ContactSet(
+            p, -p, 0.5, **({"model": "soft", "torsional_friction": 0.01} if soft else {})
+        ),
+    )
+    for options in (
+        {},
+        {"alpha": 0.5, "tangential": 0.6, "fmax": 3.0, "wrench": [0, 0, -1, 0.01, 0, 0]},
+    ):
+        bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid", **options)
+        single = [gb.evaluate(cs, "ellipsoid", **options) for cs in sets]
+        assert list(bq.status) == [q.status for q in single]
+        assert ("rank_deficient" in bq.status) == (not soft)  # soft: torsion gives rank 6
+        np.testing.assert_allclose(bq.margin, [q.margin for q in single], rtol=1e-10, atol=1e-10)
+
+
 def test_ellipsoid_inside_cone_iff_alpha2_plus_ct2_le_1():
     """The one-ellipsoid model is inside the exact cone for the defaults (0.75 <= 1)."""
     mu = 0.4

@@ -18,6 +18,7 @@ Values given with ``--set`` are parsed as YAML (``--set planner.seed=3``, ``--se
 from __future__ import annotations
 
 import copy
+import math
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -161,8 +162,8 @@ def load_scenario(
     return cfg
 
 
-def _is_number(value: Any) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool)
+def _is_number(value: Any) -> bool:  # finite: NaN and inf are refused with the key named
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
 
 
 def _is_int(value: Any) -> bool:
