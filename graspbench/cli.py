@@ -57,8 +57,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except GraspbenchError as error:
         print(f"graspbench {args.command}: error: {error}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print(f"graspbench {args.command}: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as error:  # Ctrl-C, or SIGTERM/SIGHUP during a run
+        why = f" ({error})" if str(error) else ""
+        print(f"graspbench {args.command}: interrupted{why}", file=sys.stderr)
         return 130
     except OSError as error:  # a file that cannot be read or written: say which, no traceback
         where = f" {error.filename}" if error.filename else ""

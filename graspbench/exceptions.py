@@ -35,6 +35,14 @@ class ConfigError(GraspbenchError, ValueError):
     """An experiment or scenario file is invalid: names the file, key path and accepted values."""
 
 
+class ResultsError(GraspbenchError, ValueError):
+    """A results folder or table is missing, unreadable or lacks columns: names the file."""
+
+
+class OutputLocked(GraspbenchError, RuntimeError):
+    """Another run holds the output folder: the message names its pid and start time."""
+
+
 class ModelError(GraspbenchError, ValueError):
     """A robot, hand, object or mesh could not be loaded or is invalid."""
 
@@ -50,7 +58,9 @@ __all__ = [
     "MethodNotFound",
     "ModelError",
     "OptionError",
+    "OutputLocked",
     "PlanningError",
     "ProblemTooLarge",
+    "ResultsError",
     "SolverError",
 ]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -14,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from graspbench.exceptions import GraspbenchError  # noqa: E402
 from graspbench.harness.report import add_labels, read_timing, summarize  # noqa: E402
 from graspbench.harness.results import read_results  # noqa: E402
 
@@ -77,5 +79,13 @@ def cli(main: Callable[[Path, Path | None], Path | None], doc: str | None) -> No
     parser.add_argument("results_dir", type=Path, help="a results folder (results.csv)")
     parser.add_argument("--out", type=Path, default=None, help="default RESULTS_DIR/figures")
     args = parser.parse_args()
-    path = main(args.results_dir, args.out)
+    try:
+        path = main(args.results_dir, args.out)
+    except GraspbenchError as error:  # a missing folder, a garbage table: named, no traceback
+        print(f"{Path(sys.argv[0]).name}: error: {error}", file=sys.stderr)
+        raise SystemExit(2) from None
+    except OSError as error:  # the figure cannot be written
+        print(f"{Path(sys.argv[0]).name}: error: {error.filename}: {error.strerror}",
+              file=sys.stderr)  # fmt: skip
+        raise SystemExit(2) from None
     print(path if path is not None else "nothing to draw for these results")

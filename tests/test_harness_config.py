@@ -94,7 +94,19 @@ def test_unknown_method_and_option() -> None:
 
 def test_missing_required_keys() -> None:
     msg = _error({"name": "t"})
-    assert "dataset: required key is missing" in msg and "output" in msg
+    assert msg.endswith("dataset: required key is missing")  # output is optional
+
+
+def test_the_output_folder_defaults_to_an_ignored_run_folder() -> None:
+    from graspbench.harness.config import validate_config
+    from graspbench.harness.runner import output_folder
+
+    config = validate_config({"name": "t", "dataset": {"kind": "random"}})
+    assert config.output.dir is None
+    assert output_folder(config, None) == Path("runs/t")
+    assert output_folder(config, "results/t") == Path("results/t")
+    named = validate_config({"name": "t", "dataset": {"kind": "random"}, "output": "elsewhere"})
+    assert output_folder(named, None) == Path("elsewhere")
 
 
 def test_set_overrides_with_yaml_values(tmp_path: Path) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -95,7 +96,10 @@ def test_report_sections_and_figures(finished: tuple[Path, Path, pd.DataFrame]) 
                     "## Accuracy by number of contacts", "## Accuracy by friction coefficient",
                     "## Median time by number of contacts", "## Definitions"):  # fmt: skip
         assert section in report
-    assert "| socp tol=1e-08 | 100.0% | 0.0% | 0.0% | 1.000 |" in report
+    row = re.search(r"\| socp tol=1e-08 \| 100.0% \[(\d+\.\d), 100.0\] \|"
+                    r" 0.0% \[0.0, (\d+\.\d)\] \| 0.0% \[0.0, (\d+\.\d)\] \| 1.000 \|",
+                    report)  # fmt: skip
+    assert row is not None and 60 < float(row[1]) < 100 and float(row[2]) > 1
     assert (out / "figures" / "accuracy_vs_time.png").stat().st_size > 10_000
     assert (out / "figures" / "margin_vs_exact.png").exists() == ("l1_hull" in available_methods())
     config = yaml.safe_load((out / "config.yaml").read_text())

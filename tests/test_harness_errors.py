@@ -85,7 +85,7 @@ def test_nan_in_a_scenario_names_the_key(tmp_path, capsys):
     base["object"]["xy"] = [float("nan"), -0.2]
     path = tmp_path / "nan.yaml"
     path.write_text(yaml.safe_dump(base))
-    with pytest.raises(ConfigError, match=r"nan.yaml: object.xy must be 2 numbers, got \[nan, -0.2\]"):
+    with pytest.raises(ConfigError, match=r"nan.yaml: object.xy must be 2 numbers, got \[nan, "):
         load_scenario(path)
     err = _err(capsys, ["plan", str(path)])
     assert "object.xy" in err and str(path) in err

@@ -58,7 +58,20 @@ def test_report_has_one_title_per_table() -> None:
     text = build_report(_frame(), TimingConfig(), "unit")
     assert text.count("## Summary") == 1 and "## Failures" in text
     assert "| slow | refused | 1 |" in text
-    assert "| fast k=4 | 60.0% | 33.3% | 50.0% |" in text
+    # every rate with its 95 % Wilson interval: 3 of 5, 1 of 3, 1 of 2
+    assert "| fast k=4 | 60.0% [23.1, 88.2] | 33.3% [6.1, 79.2] | 50.0% [9.5, 90.5] |" in text
+
+
+def test_wilson_interval_matches_the_textbook_values() -> None:
+    from graspbench.harness.report import wilson
+
+    lo, hi = wilson(0, 300)  # "0 %" from 300 cases: anything up to 1.26 %
+    assert lo == pytest.approx(0.0, abs=1e-12) and hi == pytest.approx(0.012643, abs=1e-6)
+    assert wilson(15, 300) == pytest.approx((0.030532, 0.080847), abs=1e-6)
+    assert wilson(300, 300)[1] == 1.0 and wilson(300, 300)[0] == pytest.approx(
+        1 - 0.012643, abs=1e-6
+    )
+    assert all(x != x for x in wilson(0, 0))
 
 
 def test_labels_show_only_the_swept_options() -> None:

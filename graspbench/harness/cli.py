@@ -24,7 +24,16 @@ def register(sub: Any) -> None:
         help="override a config key (value read as YAML); repeatable, e.g. --set dataset.n=20",
     )
     p.add_argument("--rerun", action="store_true", help="recompute every row (no resume)")
-    p.add_argument("--output", default=None, help="results folder (default: output.dir)")
+    p.add_argument(
+        "--retry-crashed",
+        action="store_true",
+        help="compute the rows recorded as crashed again (the process died twice in them)",
+    )
+    p.add_argument(
+        "--output",
+        default=None,
+        help="results folder (default: output.dir of the file, else runs/NAME)",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
@@ -41,7 +50,12 @@ def _run(args: argparse.Namespace) -> int:
     from graspbench.harness.runner import run_experiment
 
     run_experiment(
-        args.config, args.overrides, rerun=args.rerun, output=args.output, progress=not args.quiet
+        args.config,
+        args.overrides,
+        rerun=args.rerun,
+        retry_crashed=args.retry_crashed,
+        output=args.output,
+        progress=not args.quiet,
     )
     return 0
 
@@ -49,16 +63,14 @@ def _run(args: argparse.Namespace) -> int:
 def _report(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from graspbench.exceptions import ConfigError
     from graspbench.harness.report import print_summary, read_timing, wide_console, write_report
     from graspbench.harness.results import read_results
 
     directory = Path(args.results_dir)
-    if not (directory / "results.csv").exists():
-        raise ConfigError(f"{directory}: no results.csv here (run `graspbench run CONFIG` first)")
+    frame = read_results(directory)  # a missing or garbage table: ResultsError naming the file
+    timing, _ = read_timing(directory)
     console = wide_console()
     path = write_report(directory, console=console, figures=not args.no_figures)
-    timing, _ = read_timing(directory)
-    print_summary(read_results(directory), timing, console)
+    print_summary(frame, timing, console)
     console.print(f"report: {path}")
     return 0

@@ -7,7 +7,6 @@ An experiment file has the top-level keys ``name``, ``seed``, ``dataset``, ``met
     seed: 7
     dataset: {kind: file, path: my_grasps.json}
     methods: [{name: socp}, {name: ellipsoid, alpha: [0.3, 0.5]}, {name: l1_hull, edges: [4, 8]}]
-    output: results/mine
 
 A list under a method option expands into a sweep (the product over every listed option);
 ``methods: all`` means every installed check with its defaults, and an entry ``{name: all}`` in
@@ -213,14 +212,15 @@ class OutputConfig(_Strict):
 
     Attributes
     ----------
-    dir : results folder: results.csv, results.parquet, report.md, config.yaml, figures/.
+    dir : results folder: results.csv, results.parquet, report.md, config.yaml, figures/
+        (default ``runs/<name>``, a folder git ignores; ``--output`` overrides both).
     checkpoint_seconds : [s] the table is rewritten at least this often during a run.
     checkpoint_rows : ... or after this many new rows.
     parquet : also write results.parquet.
     figures : draw the figures at the end of the run.
     """
 
-    dir: str
+    dir: str | None = None
     checkpoint_seconds: float = Field(default=5.0, gt=0.0)
     checkpoint_rows: int = Field(default=200, ge=1)
     parquet: bool = True
@@ -237,11 +237,13 @@ class ExperimentConfig(_Strict):
     ground_truth: GroundTruthConfig = Field(default_factory=GroundTruthConfig)
     timing: TimingConfig = Field(default_factory=TimingConfig)
     executor: ExecutorConfig = Field(default_factory=ExecutorConfig)
-    output: OutputConfig
+    output: OutputConfig = Field(default_factory=OutputConfig)
 
     @field_validator("output", mode="before")
     @classmethod
     def _output_string(cls, value: Any) -> Any:
+        if value is None:
+            return {}
         return {"dir": value} if isinstance(value, str) else value
 
     @field_validator("methods", mode="before")

@@ -330,6 +330,11 @@ def file_cases(cfg: FileDataset, base_dir: Path) -> list[Case]:
         raise ConfigError(f"{path}: not valid JSON ({error})") from None
     if not isinstance(data, list):
         raise ConfigError(f"{path}: expected a JSON list of grasps, got {type(data).__name__}")
+    if not data:
+        raise ConfigError(
+            f"{path}: dataset.path: the file holds an empty list; a file dataset needs at least"
+            " one grasp ({id, positions, normals, friction})"
+        )
     cases = []
     seen: set[str] = set()
     for index, item in enumerate(data):

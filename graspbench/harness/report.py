@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from graspbench.exceptions import ResultsError
 from graspbench.harness.config import TimingConfig
 from graspbench.harness.results import (
     CRASHED,
@@ -28,7 +29,8 @@ from graspbench.harness.results import (
     read_results,
 )
 
-FAILED = (REFUSED, UNSUPPORTED, ERROR, CRASHED, TIMEOUT, "solver_failed")
+#: a check's own failures (a crash is counted apart: the process died, maybe from outside)
+FAILED = (REFUSED, UNSUPPORTED, ERROR, TIMEOUT, "solver_failed")
 DEFINITIONS = """Per method and settings, over the cases where the check answered and the exact
 label is known:
 
@@ -43,10 +45,14 @@ label is known:
   cases the config gives the check (not the skipped ones), with every case without an answer
   (refused, unsupported, error, crashed, timeout, solver failed) charged at the time limit,
   divided by the smallest sgm of the table (qpbenchmark's convention: 1.00 = the fastest);
+- [lo, hi]: the 95 % Wilson score interval of each rate (from k of n cases: a 0.0 % from 300
+  cases is a rate below 1.3 %, not a zero);
 - failures: refused (the check declined the size: `ProblemTooLarge`) + unsupported (the check
-  does not take this case, e.g. a contact model) + error + crashed (the process died twice in
-  this check on this case) + timeout (a call interrupted at the time limit) + solver_failed
-  rows; skipped rows (cases above a method's `max_contacts` in the config) are counted apart."""
+  does not take this case, e.g. a contact model) + error + timeout (a call interrupted at the
+  time limit) + solver_failed rows (no verdict, NaN margin); crashed rows (the process died
+  twice in this check on this case, perhaps killed from outside; `--retry-crashed` computes
+  them again) and skipped rows (cases above a method's `max_contacts`) are counted apart and
+  left out of the sgm."""
 FIGURE_DIR = Path(__file__).resolve().parents[2] / "paper_figs"
 
 
@@ -121,18 +127,41 @@ def _sgm(times: np.ndarray, shift: float) -> float:
     return float(np.exp(np.mean(np.log(times + shift))) - shift)
 
 
-def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
-    """Metrics of one method x settings (or one cell of a breakdown); see the module docstring."""
+def wilson(k: int, n: int, z: float = 1.959964) -> tuple[float, float]:
+    """The Wilson score interval of a rate of ``k`` in ``n`` (95 % for the default ``z``).
+
+    Returns ``(nan, nan)`` when ``n`` is 0.
+    """
+    if n <= 0:
+        return float("nan"), float("nan")
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, float(centre - half)), min(1.0, float(centre + half))
+
+
+def answered_rows(group: pd.DataFrame) -> pd.DataFrame:
+    """Rows where the check gave an answer: a decided status with a verdict."""
     status = group["status"]
-    answered = group[~status.isin(NO_ANSWER)]
+    keep = ~status.isin((*NO_ANSWER, "solver_failed")) & group["force_closure"].notna()
+    return group[keep]
+
+
+def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
+    """Metrics of one method x settings (or one cell of a breakdown); see the module docstring.
+
+    Each rate ``r`` comes with its counts ``r_k`` of ``r_n`` for its Wilson interval.
+    """
+    status = group["status"]
+    answered = answered_rows(group)
     labelled = answered[answered["exact_force_closure"].notna()]
     fc = labelled["force_closure"].astype(bool).to_numpy()
     exact = labelled["exact_force_closure"].astype(bool).to_numpy()
     neg, pos = int((~exact).sum()), int(exact.sum())
     fp = int((fc & ~exact).sum())
     fn = int((~fc & exact).sum())
-    t = answered.loc[answered["status"] != "solver_failed", "time_s"].dropna().to_numpy()
-    considered = group[status != SKIPPED]  # the config left these out: not the check's fault
+    t = answered["time_s"].dropna().to_numpy()
+    considered = group[~status.isin((SKIPPED, CRASHED))]  # counted apart, not charged
     charged = np.where(
         considered["status"].isin((*NO_ANSWER, "solver_failed")) | considered["time_s"].isna(),
         timing.time_limit,
@@ -142,8 +171,14 @@ def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
         "n": len(group),
         "answered": len(answered),
         "accuracy": float(np.mean(fc == exact)) if len(labelled) else float("nan"),
+        "accuracy_k": int((fc == exact).sum()),
+        "accuracy_n": len(labelled),
         "fp_rate": fp / neg if neg else float("nan"),
+        "fp_rate_k": fp,
+        "fp_rate_n": neg,
         "fn_rate": fn / pos if pos else float("nan"),
+        "fn_rate_k": fn,
+        "fn_rate_n": pos,
         "fp": fp,
         "fn": fn,
         "rho": _rank_corr(
@@ -156,6 +191,7 @@ def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
         "p90_s": float(np.quantile(t, 0.9)) if len(t) else float("nan"),
         "sgm_s": _sgm(charged, timing.shift) if len(charged) else float("nan"),
         "failures": int(status.isin(FAILED).sum()),
+        "crashed": int((status == CRASHED).sum()),
         "skipped": int((status == SKIPPED).sum()),
     }
     return out
@@ -184,26 +220,45 @@ def summarize(frame: pd.DataFrame, timing: TimingConfig | None = None) -> pd.Dat
 
 
 def breakdown(
-    frame: pd.DataFrame, by: str, metric: str, timing: TimingConfig | None = None
+    frame: pd.DataFrame, by: str, metric: str | None, timing: TimingConfig | None = None
 ) -> pd.DataFrame:
-    """``metric`` of each method x settings (rows) for each value of column ``by`` (columns)."""
+    """``metric`` of each method x settings (rows) for each value of column ``by`` (columns).
+
+    ``metric=None`` gives each cell's whole :func:`group_metrics` dict (None where empty).
+    """
     timing = timing or TimingConfig()
     frame = frame if "label" in frame.columns else add_labels(frame)
     values = sorted(frame[by].dropna().unique())
     table = {}
     for label in run_order(frame):
         group = frame[frame["label"] == label]
-        table[label] = {
-            v: group_metrics(group[group[by] == v], timing)[metric] if (group[by] == v).any()
-            else float("nan")
-            for v in values
-        }  # fmt: skip
+        row = {}
+        for v in values:
+            cell = group[group[by] == v]
+            metrics = group_metrics(cell, timing) if len(cell) else None
+            row[v] = metrics if metric is None else (
+                metrics[metric] if metrics is not None else float("nan"))  # fmt: skip
+        table[label] = row
     return pd.DataFrame.from_dict(table, orient="index", columns=values)
 
 
 # ----------------------------------------------------------------------------- formatting
 def _pct(x: float) -> str:
     return "-" if x != x else f"{100 * x:.1f}%"
+
+
+def rate_cell(k: int, n: int) -> str:
+    """``k / n`` as a percentage with its 95 % Wilson interval: ``"1.2% [0.4, 3.1]"``."""
+    if n <= 0:
+        return "-"
+    lo, hi = wilson(k, n)
+    return f"{100 * k / n:.1f}% [{100 * lo:.1f}, {100 * hi:.1f}]"
+
+
+def _rate(metrics: Any, name: str) -> str:
+    if not isinstance(metrics, dict):  # an empty cell of a breakdown
+        return "-"
+    return rate_cell(int(metrics[f"{name}_k"]), int(metrics[f"{name}_n"]))
 
 
 def _time(x: float) -> str:
@@ -228,9 +283,10 @@ def summary_rows(summary: pd.DataFrame) -> list[list[str]]:
     """The summary as text cells in :data:`SUMMARY_COLUMNS` order."""
     out = []
     for r in summary.to_dict("records"):
-        fails = str(r["failures"]) + (f" (+{r['skipped']} skipped)" if r["skipped"] else "")
+        apart = [f"{r[k]} {k}" for k in ("crashed", "skipped") if r[k]]
+        fails = str(r["failures"]) + (f" (+{', +'.join(apart)})" if apart else "")
         out.append([
-            r["label"], _pct(r["accuracy"]), _pct(r["fp_rate"]), _pct(r["fn_rate"]),
+            r["label"], _rate(r, "accuracy"), _rate(r, "fp_rate"), _rate(r, "fn_rate"),
             _num(r["rho"]), _time(r["median_s"]), _time(r["p90_s"]), _num(r["sgm_ratio"], 2),
             fails,
         ])  # fmt: skip
@@ -273,7 +329,7 @@ def _dataset_section(frame: pd.DataFrame) -> str:
     for (source, model), g in cases.groupby(["source", "model"], sort=True):
         known = g["exact_force_closure"].dropna().astype(bool)
         rows.append([source, model, str(len(g)), f"{int(g['m'].min())}..{int(g['m'].max())}",
-                     _pct(float(known.mean()) if len(known) else float("nan"))])  # fmt: skip
+                     rate_cell(int(known.sum()), len(known))])  # fmt: skip
     inf = int(np.isinf(cases["exact_margin"]).sum())
     flat = int((cases["exact_margin"].abs() < 1e-6).sum())
     note = (
@@ -286,23 +342,34 @@ def _dataset_section(frame: pd.DataFrame) -> str:
     return _section("Dataset", markdown_table(header, rows), note)
 
 
-#: (title, column, metric, cell format, column prefix) of each breakdown table
+def _rate_of(name: str) -> Any:
+    return lambda metrics: _rate(metrics, name)
+
+
+def _time_of(name: str) -> Any:
+    return lambda metrics: _time(metrics[name]) if isinstance(metrics, dict) else "-"
+
+
+#: (title, column, cell format of a cell's metrics, column prefix) of each breakdown table
 BREAKDOWNS = (
-    ("Accuracy by number of contacts", "m", "accuracy", _pct, "m"),
-    ("False-positive rate by number of contacts", "m", "fp_rate", _pct, "m"),
-    ("Accuracy by friction coefficient", "mu_group", "accuracy", _pct, "mu"),
-    ("Accuracy by source of the cases", "source", "accuracy", _pct, ""),
-    ("Median time by number of contacts", "m", "median_s", _time, "m"),
+    ("Accuracy by number of contacts", "m", _rate_of("accuracy"), "m"),
+    ("False-positive rate by number of contacts", "m", _rate_of("fp_rate"), "m"),
+    ("Accuracy by friction coefficient", "mu_group", _rate_of("accuracy"), "mu"),
+    ("Accuracy by source of the cases", "source", _rate_of("accuracy"), ""),
+    ("Median time by number of contacts", "m", _time_of("median_s"), "m"),
 )
 
 
 def read_timing(directory: Path) -> tuple[TimingConfig, str]:
     """The timing section and the experiment name from ``config.yaml`` of a results folder."""
     path = directory / "config.yaml"
-    if path.exists():
+    if not path.exists():
+        return TimingConfig(), directory.name
+    try:
         data = yaml.safe_load(path.read_text()) or {}
         return TimingConfig(**data.get("timing", {})), str(data.get("name", directory.name))
-    return TimingConfig(), directory.name
+    except (yaml.YAMLError, AttributeError, TypeError, ValueError) as error:
+        raise ResultsError(f"{path}: not the config.yaml of a run ({error})") from None
 
 
 def build_report(frame: pd.DataFrame, timing: TimingConfig, name: str,
@@ -328,10 +395,10 @@ def build_report(frame: pd.DataFrame, timing: TimingConfig, name: str,
                               "Spearman rho of each margin with the exact s* and with the exact"
                               " L1 epsilon of `borst`."))  # fmt: skip
     frame["mu_group"] = mu_groups(frame["mu"])
-    for title, column, metric, fmt, name in BREAKDOWNS:
-        table = breakdown(frame, column, metric, timing)
-        parts.append(_section(title, _breakdown_md(table, name, fmt)))
-    bad = frame[frame["status"].isin((*FAILED, SKIPPED))]
+    for title, column, fmt, prefix in BREAKDOWNS:
+        table = breakdown(frame, column, None, timing)
+        parts.append(_section(title, _breakdown_md(table, prefix, fmt)))
+    bad = frame[frame["status"].isin((*FAILED, CRASHED, SKIPPED))]
     if len(bad):
         counts = bad.groupby(["label", "status"]).size().reset_index(name="rows")
         first = bad.drop_duplicates(["label", "status"]).set_index(["label", "status"])["error"]

@@ -18,6 +18,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from graspbench.exceptions import ResultsError
+from graspbench.quality import DEGENERATE, INACCURATE, INFEASIBLE, OPTIMAL, RANK_DEFICIENT
+
 KEY = ["case", "method", "settings"]
 #: every column, in order (descriptor columns after the measurements)
 COLUMNS = [
@@ -49,6 +52,9 @@ _FLOAT = ("margin", "time_s", "exact_margin", "exact_eps_l1", "exact_eps_linf", 
           "torque_scale")  # fmt: skip
 _INT = ("m", "timed_calls")
 
+#: statuses of :data:`graspbench.quality.STATUSES` that carry an answer (a verdict and a
+#: margin); any other status (``solver_failed``, and those the harness adds) has none
+DECIDED = (OPTIMAL, RANK_DEFICIENT, DEGENERATE, INFEASIBLE, INACCURATE)
 #: statuses the harness adds to those of :data:`graspbench.quality.STATUSES`
 REFUSED = "refused"  #: the check raised ProblemTooLarge
 ERROR = "error"  #: the check raised; the ``error`` column has the text
@@ -113,19 +119,47 @@ def write_table(frame: pd.DataFrame, csv_path: Path, parquet: bool = True) -> No
         )
 
 
+#: columns a results table must have to be read (the others are filled when missing)
+REQUIRED = (*KEY, "force_closure", "margin", "status", "exact_force_closure")
+
+
 def read_results(path: str | Path) -> pd.DataFrame:
-    """Read a results table (a folder, a ``.csv`` or a ``.parquet``) with its dtypes fixed."""
+    """Read a results table (a folder, a ``.csv`` or a ``.parquet``) with its dtypes fixed.
+
+    Raises
+    ------
+    ResultsError
+        When the folder or file is missing, unreadable, or not a results table (the message
+        names the file and the missing columns).
+    """
     p = Path(path)
     if p.is_dir():
         p = p / "results.csv"
-    if p.suffix == ".parquet":
-        frame = pd.read_parquet(p)
-    else:
-        missing = {c: ["", "nan", "NaN", "<NA>"] for c in (*_BOOL, *_FLOAT, *_INT)}
-        frame = pd.read_csv(
-            p, dtype={c: "string" for c in _TEXT}, keep_default_na=False, na_values=missing
+    if not p.is_file():
+        where = "no results.csv in this folder" if p.name == "results.csv" else "does not exist"
+        raise ResultsError(f"{p}: {where} (a results folder is written by `graspbench run CONFIG`)")
+    try:
+        if p.suffix == ".parquet":
+            frame = pd.read_parquet(p)
+        else:
+            missing = {c: ["", "nan", "NaN", "<NA>"] for c in (*_BOOL, *_FLOAT, *_INT)}
+            frame = pd.read_csv(
+                p, dtype={c: "string" for c in _TEXT}, keep_default_na=False, na_values=missing
+            )
+    except (ValueError, OSError, UnicodeDecodeError, ImportError) as error:
+        raise ResultsError(f"{p}: not a readable results table ({error})") from None
+    absent = [c for c in REQUIRED if c not in frame.columns]
+    if absent:
+        raise ResultsError(
+            f"{p}: not a results table: missing column(s) {absent}"
+            f" (found {list(frame.columns)[:8]})"
         )
-    return normalise(frame)
+    if not len(frame):
+        raise ResultsError(f"{p}: the table holds no rows (nothing was run into this folder)")
+    try:
+        return normalise(frame)
+    except (TypeError, ValueError) as error:
+        raise ResultsError(f"{p}: a column has values of the wrong kind ({error})") from None
 
 
 class ResultsStore:
@@ -182,6 +216,13 @@ class ResultsStore:
             self._unsaved += dropped
         return dropped
 
+    def drop_status(self, status: str) -> int:
+        """Forget the old rows with ``status`` (they are computed again); returns how many."""
+        hit = (self._old["status"] == status).to_numpy(dtype=bool)
+        self._old = self._old[~hit].reset_index(drop=True)
+        self._unsaved += int(hit.sum())
+        return int(hit.sum())
+
     def done_keys(self) -> set[tuple[str, str, str]]:
         """Keys already in the table."""
         old = self._old
@@ -215,6 +256,7 @@ class ResultsStore:
 __all__ = [
     "COLUMNS",
     "CRASHED",
+    "DECIDED",
     "ERROR",
     "KEY",
     "NO_ANSWER",

@@ -11,10 +11,17 @@
    ``timing.budget`` is not repeated (its time is kept). A check that raises is a row with status
    ``refused`` (``ProblemTooLarge``), ``unsupported`` (an ``OptionError`` or ``ContactSetError`` for
    this case: the options themselves were checked when the config was read) or ``error``
-   (anything else), not a crash. A check that kills the process is retried once on resume, then
-   recorded as ``crashed`` (:class:`CrashGuard`).
+   (anything else), not a crash. A check whose status is not a decided one (``solver_failed``)
+   has no verdict and a NaN margin in the table. A check that kills the process is retried once
+   on resume, then recorded as ``crashed`` with how each process ended (:class:`CrashGuard`);
+   ``retry_crashed=True`` computes crashed rows again.
 5. Rows are checkpointed atomically (:class:`~graspbench.harness.results.ResultsStore`); a rerun
    of the same config resumes, skipping keys already in the table (``rerun=True`` recomputes).
+   A resume whose settings would change the stored rows (:data:`ROW_KEYS`) refuses, naming the
+   keys, so ``config.yaml`` always describes the rows beside it (:func:`check_provenance`).
+
+One run at a time writes to an output folder (:class:`~graspbench.harness.lock.FolderLock`);
+the folder is ``output.dir``, or ``runs/<name>`` when the config names none.
 """
 
 from __future__ import annotations
@@ -51,8 +58,10 @@ from graspbench.harness.config import (
 )
 from graspbench.harness.datasets import Case, build_dataset, describe_case
 from graspbench.harness.executors import map_tasks
+from graspbench.harness.lock import FolderLock
 from graspbench.harness.results import (
     CRASHED,
+    DECIDED,
     ERROR,
     REFUSED,
     SKIPPED,
@@ -118,7 +127,7 @@ def label_chunk(task: LabelTask) -> list[dict[str, Any]]:
                 exact_force_closure=None, exact_margin=np.nan, exact_status=f"error: {error}"
             )
         else:
-            known = q.status not in ("solver_failed",)
+            known = q.status in DECIDED
             row.update(
                 exact_force_closure=bool(q.force_closure) if known else None,
                 exact_margin=float(q.margin) if known else np.nan,
@@ -170,7 +179,7 @@ def label_cases(
     progress: Any = None,
     use_cache: bool = True,
 ) -> dict[str, dict[str, Any]]:
-    """Exact labels of ``cases``, cached in ``labels.csv`` of the output folder.
+    """Exact labels of ``cases``, cached in ``.labels.csv`` of the output folder.
 
     ``use_cache=False`` (``--rerun``) recomputes every label.
 
@@ -178,7 +187,7 @@ def label_cases(
     """
     norms = epsilon_norms(config)
     tag = ",".join(norms) or "-"
-    path = directory / "labels.csv"
+    path = directory / ".labels.csv"
     cached: dict[str, dict[str, Any]] = {}
     if path.exists() and use_cache:
         old = pd.read_csv(path, dtype={"case": str, "case_hash": str, "exact_status": str,
@@ -228,38 +237,116 @@ def label_cases(
 
 
 # ----------------------------------------------------------------------------- timing
+#: how a previous process ended when it left no trace of its own
+NO_TRACE = "ended without a trace (SIGKILL, out of memory, power loss or a native exit)"
+
+
 class CrashGuard:
     """Remembers which check is running, so a check that kills the process is not rerun forever.
 
-    Before each check the key is written to a small file; a normal end (or Ctrl-C) removes it.
-    A run that finds the file knows the previous process died inside that check: it retries
-    once (the death may have been a kill from outside), and the second death makes the row
-    ``crashed``.
+    Before each check the key is written to a small file; a normal end, Ctrl-C, SIGTERM or SIGHUP
+    removes it (those are the user's, not the check's). A run that finds the file knows the
+    previous process died inside that check, and records how where that is knowable: a fatal
+    signal in native code (segmentation fault, abort, ...) is written by :mod:`faulthandler` to
+    ``fault_log``; anything else left no trace. It retries once (the death may have been a kill
+    from outside), and the second death makes the row ``crashed``, its ``error`` naming both
+    endings; ``graspbench run --retry-crashed`` computes such rows again.
+
+    Parameters
+    ----------
+    path : the in-flight file (``.inflight.json`` of the output folder).
+    fault_log : where :meth:`watch` has :mod:`faulthandler` write a fatal error.
     """
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, fault_log: Path | None = None) -> None:
         self.path = path
-        self.previous: tuple[list[str], int] | None = None
+        self.fault_log = fault_log
+        self.previous: tuple[list[str], int, list[str]] | None = None
+        self.endings: list[str] = []
         if path.exists():
             try:
                 data = json.loads(path.read_text())
-                self.previous = (list(data["key"]), int(data["attempts"]))
+                endings = [str(e) for e in data.get("endings", [])]
+                self.previous = (list(data["key"]), int(data["attempts"]),
+                                 [*endings, self._last_ending()])  # fmt: skip
             except (ValueError, KeyError, TypeError):
                 self.previous = None
+
+    def _last_ending(self) -> str:
+        """How the previous process ended, from the fault log (``NO_TRACE`` without one)."""
+        if self.fault_log is None or not self.fault_log.exists():
+            return NO_TRACE
+        text = self.fault_log.read_text(errors="replace")
+        for line in text.splitlines():
+            if line.startswith("Fatal Python error:"):
+                return line.split(":", 1)[1].strip() or NO_TRACE
+        return NO_TRACE
+
+    @contextmanager
+    def watch(self) -> Iterator[None]:
+        """Send :mod:`faulthandler`'s report of a fatal signal to ``fault_log`` for the block."""
+        import faulthandler
+        import sys
+
+        if self.fault_log is None:
+            yield
+            return
+        was_enabled = faulthandler.is_enabled()
+        with open(self.fault_log, "w") as handle:
+            faulthandler.enable(file=handle, all_threads=False)
+            try:
+                yield
+            finally:
+                faulthandler.disable()
+                if was_enabled:
+                    faulthandler.enable(file=sys.__stderr__ or sys.stderr)
+        self.fault_log.unlink(missing_ok=True)
 
     def enter(self, key: tuple[str, str, str]) -> int:
         """Record that ``key`` is about to run; returns its attempt number (1 = first)."""
         attempts = 1
+        self.endings = []
         if self.previous is not None and self.previous[0] == list(key):
             attempts = self.previous[1] + 1
+            self.endings = self.previous[2]
             self.previous = None
         if attempts <= 2:
-            self.path.write_text(json.dumps({"key": list(key), "attempts": attempts}))
+            self.path.write_text(
+                json.dumps({"key": list(key), "attempts": attempts, "endings": self.endings})
+            )
         return attempts
 
+    def crash_message(self) -> str:
+        """The ``error`` text of a crashed row: how each of the two processes ended."""
+        told = "; ".join(f"attempt {i + 1}: {e}" for i, e in enumerate(self.endings))
+        return "the process died twice in this check" + (f" ({told})" if told else "")
+
     def clear(self) -> None:
-        """The run ended normally: nothing is in flight."""
+        """The run ended normally (or the user stopped it): nothing is in flight."""
         self.path.unlink(missing_ok=True)
+
+
+class Terminated(KeyboardInterrupt):
+    """The run was stopped by SIGTERM or SIGHUP (handled like Ctrl-C: not the check's fault)."""
+
+
+@contextmanager
+def stop_signals() -> Iterator[None]:
+    """Turn SIGTERM and SIGHUP into :class:`Terminated` for the block (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def _stop(signum: int, frame: Any) -> None:
+        raise Terminated(f"stopped by {signal.Signals(signum).name}")
+
+    wanted = [getattr(signal, n) for n in ("SIGTERM", "SIGHUP") if hasattr(signal, n)]
+    previous = {sig: signal.signal(sig, _stop) for sig in wanted}
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 def no_answer(status: str, error: str) -> dict[str, Any]:
@@ -330,11 +417,12 @@ def time_check(
         return no_answer(UNSUPPORTED, f"{type(error).__name__}: {error}")
     except Exception as error:  # any failure of a check is a row, not a crash of the run
         return no_answer(ERROR, f"{type(error).__name__}: {error}")
+    decided = q.status in DECIDED  # an unanswered check carries no verdict and no margin
     return {
         "status": q.status,
         "error": "",
-        "force_closure": bool(q.force_closure),
-        "margin": float(q.margin),
+        "force_closure": bool(q.force_closure) if decided else None,
+        "margin": float(q.margin) if decided else np.nan,
         "time_s": float(statistics.median(times)),
         "timed_calls": len(times),
     }
@@ -379,9 +467,7 @@ def _progress(console: Any, enabled: bool) -> Any:
     )
 
 
-def write_effective_config(
-    config: ExperimentConfig, runs: Sequence[MethodRun], source: Path, directory: Path
-) -> None:
+def write_effective_config(effective: dict[str, Any], source: Path, directory: Path) -> None:
     """Write ``config.yaml``: the config as run (defaults filled, methods expanded)."""
     from graspbench import __version__
     from graspbench.methods import available_methods
@@ -390,11 +476,76 @@ def write_effective_config(
         f"# effective config of {source} (graspbench {__version__});"
         f" installed methods: {', '.join(available_methods())}\n"
     )
-    text = header + yaml.safe_dump(effective_config(config, runs), sort_keys=False)
+    text = header + yaml.safe_dump(effective, sort_keys=False)
     directory.mkdir(parents=True, exist_ok=True)
     tmp = directory / ".config.yaml.tmp"
     tmp.write_text(text)
     tmp.replace(directory / "config.yaml")
+
+
+#: config keys whose values shape the stored rows (the cases and the methods are keyed)
+ROW_KEYS = (
+    "timing.repeats",
+    "timing.budget",
+    "timing.time_limit",
+    "ground_truth.options",
+    "ground_truth.exact_epsilon",
+    "ground_truth.epsilon_norms",
+)
+
+
+def _dig(data: Any, dotted: str) -> Any:
+    for part in dotted.split("."):
+        if not isinstance(data, dict) or part not in data:
+            return "<missing>"
+        data = data[part]
+    return data
+
+
+def check_provenance(directory: Path, effective: dict[str, Any], stored_rows: int) -> None:
+    """Refuse to resume rows that were made under other settings than this run's.
+
+    ``config.yaml`` beside the table says how its rows were made; when a key of
+    :data:`ROW_KEYS` differs from this run's value, adding rows would mix two experiments in
+    one table under one config, so the run stops and names the keys. (Changed cases and methods
+    need no refusal: their keys differ, so their old rows are dropped and computed again.)
+
+    Raises
+    ------
+    ConfigError
+        Naming each key with its stored and its new value, and the way out (``--rerun``).
+    """
+    path = directory / "config.yaml"
+    way_out = "run with --rerun to recompute every row, or write elsewhere with --output"
+    if not path.exists():
+        raise ConfigError(
+            f"{directory}: results.csv holds {stored_rows} rows but no config.yaml says how they"
+            f" were made; {way_out}"
+        )
+    try:
+        old = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as error:
+        raise ConfigError(f"{path}: not valid YAML ({error}); {way_out}") from None
+    changed = [
+        f"{key}: {_dig(old, key)!r} -> {_dig(effective, key)!r}"
+        for key in ROW_KEYS
+        if _dig(old, key) != _dig(effective, key)
+    ]
+    if changed:
+        raise ConfigError(
+            f"{directory}: the {stored_rows} stored rows were made with other settings ("
+            + "; ".join(changed)
+            + f"); resuming would mix them with rows made under the new ones: {way_out}"
+        )
+
+
+def output_folder(config: ExperimentConfig, output: str | Path | None) -> Path:
+    """``--output``, else ``output.dir``, else ``runs/<name>`` (an ignored run folder)."""
+    if output is not None:
+        return Path(output)
+    if config.output.dir is not None:
+        return Path(config.output.dir)
+    return Path("runs") / config.name
 
 
 def run_experiment(
@@ -402,6 +553,7 @@ def run_experiment(
     overrides: Sequence[str] = (),
     *,
     rerun: bool = False,
+    retry_crashed: bool = False,
     output: str | Path | None = None,
     console: Any = None,
     progress: bool = True,
@@ -414,30 +566,65 @@ def run_experiment(
     path : the experiment YAML file.
     overrides : ``key.path=value`` strings (``--set``).
     rerun : recompute every row instead of resuming.
-    output : output folder (default the config's ``output.dir``).
+    retry_crashed : compute the ``crashed`` rows again (each gets two more attempts).
+    output : output folder (default the config's ``output.dir``, else ``runs/<name>``).
     console : a :class:`rich.console.Console` for the progress bar and the summary.
     progress : show the progress bar.
     report : write report.md (and the figures when ``output.figures``) at the end.
+
+    Raises
+    ------
+    OutputLocked
+        Another run is writing to the same folder (its pid and start time are named).
+    ConfigError
+        A bad config, an empty dataset, or stored rows made under other settings
+        (:func:`check_provenance`).
     """
-    from graspbench.harness.report import print_summary, wide_console, write_report
+    from graspbench.harness.report import wide_console
 
     console = console or wide_console()
     config, base_dir = load_config(path, overrides)
     runs = expand_methods(config, str(path))
-    directory = Path(output) if output is not None else Path(config.output.dir)
+    directory = output_folder(config, output)
     config.output.dir = str(directory)  # the effective config says where it was written
-    cases = build_dataset(config.dataset, config.seed, base_dir)
-    write_effective_config(config, runs, Path(path), directory)
+    with FolderLock(directory), stop_signals():
+        cases = build_dataset(config.dataset, config.seed, base_dir)
+        if not cases:
+            raise ConfigError(f"{path}: dataset: it gives no cases, so there is nothing to run")
+        effective = effective_config(config, runs)
+        effective["ground_truth"]["exact_epsilon"] = bool(epsilon_norms(config))
+        store = ResultsStore(
+            directory,
+            parquet=config.output.parquet,
+            every_seconds=config.output.checkpoint_seconds,
+            every_rows=config.output.checkpoint_rows,
+        )
+        if len(store.existing) and not rerun:
+            check_provenance(directory, effective, len(store.existing))
+        write_effective_config(effective, Path(path), directory)
+        return _run_rows(config, runs, cases, store, directory, console, progress, report,
+                         rerun=rerun, retry_crashed=retry_crashed)  # fmt: skip
+
+
+def _run_rows(
+    config: ExperimentConfig,
+    runs: Sequence[MethodRun],
+    cases: Sequence[Case],
+    store: ResultsStore,
+    directory: Path,
+    console: Any,
+    progress: bool,
+    report: bool,
+    *,
+    rerun: bool,
+    retry_crashed: bool,
+) -> RunOutcome:
+    from graspbench.harness.report import print_summary, write_report
 
     keys = [(c.id, r.method, r.settings) for r in runs for c in cases]
-    store = ResultsStore(
-        directory,
-        parquet=config.output.parquet,
-        every_seconds=config.output.checkpoint_seconds,
-        every_rows=config.output.checkpoint_rows,
-    )
     hashes = {c.id: c.fingerprint for c in cases}
     dropped = store.keep([] if rerun else keys, hashes)
+    retried = store.drop_status(CRASHED) if retry_crashed else 0
     done = store.done_keys()
     pending = {
         (r.method, r.settings): [c for c in cases if (c.id, r.method, r.settings) not in done]
@@ -449,23 +636,23 @@ def run_experiment(
         f"[bold]{config.name}[/]: {len(cases)} cases x {len(runs)} method settings ="
         f" {len(keys)} rows; {len(keys) - total} already done"
         + (f", {dropped} stale rows dropped" if dropped and not rerun else "")
+        + (f", {retried} crashed rows to retry" if retried else "")
     )
     new_rows = 0
-    guard = CrashGuard(directory / ".inflight.json")
-    with _progress(console, progress) as bar:
+    guard = CrashGuard(directory / ".inflight.json", directory / ".fault.log")
+    with _progress(console, progress) as bar, guard.watch():
         labels = label_cases(list(todo_cases.values()), config, directory, bar, not rerun)
         task = bar.add_task("checks", total=total)
         try:
             for run in runs:
-                name = f"{run.method}"
-                bar.update(task, description=f"checks: {name:<14}")
+                bar.update(task, description=f"checks: {run.method:<14}")
                 for case in pending[(run.method, run.settings)]:
                     key = (case.id, run.method, run.settings)
                     if run.max_contacts is not None and case.contacts.m > run.max_contacts:
                         why = f"m = {case.contacts.m} > max_contacts = {run.max_contacts}"
                         result = no_answer(SKIPPED, why)
                     elif guard.enter(key) > 2:
-                        result = no_answer(CRASHED, "the process died twice in this check")
+                        result = no_answer(CRASHED, guard.crash_message())
                     else:
                         result = time_check(
                             case.contacts,
@@ -486,7 +673,7 @@ def run_experiment(
                     new_rows += 1
                     bar.advance(task)
             guard.clear()
-        except KeyboardInterrupt:
+        except KeyboardInterrupt:  # Ctrl-C, SIGTERM, SIGHUP: the user's, not the check's
             guard.clear()
             raise
         finally:
@@ -501,7 +688,11 @@ def run_experiment(
 
 __all__ = [
     "LABEL_COLUMNS",
+    "ROW_KEYS",
+    "CrashGuard",
     "RunOutcome",
+    "check_provenance",
+    "output_folder",
     "label_cases",
     "label_chunk",
     "run_experiment",
