@@ -585,3 +585,25 @@ def test_variant_two_batch_in_chunks_equals_the_single_form() -> None:
     single = [gb.evaluate(cs, "ellipsoid", variant="two") for cs in sets]
     assert np.allclose(batch.margin, [q.margin for q in single], rtol=1e-12, atol=1e-12)
     assert batch.force_closure.tolist() == [q.force_closure for q in single]
+
+
+def test_fig8_cases_err_both_ways_and_the_stand_in_contains_the_minkowski_sum():
+    """paper_figs/fig_ellipsoid_sum.py draws what it claims: (a) a wrench eq. (10) accepts
+    outside the sum of the cones, (b) one it rejects inside it; the stand-in holds the exact
+    Minkowski sum of the two contact ellipses (f <= m = 2 on its boundary)."""
+    import runpy
+    from pathlib import Path
+
+    fig = runpy.run_path(
+        str(Path(__file__).resolve().parents[1] / "paper_figs" / "fig_ellipsoid_sum.py"),
+        run_name="not_main",
+    )
+    too_much, too_little = fig["cases"]()
+    assert too_much.stand_in_value(too_much.wrench) < 2.0
+    assert not too_much.in_cone_sum(too_much.wrench)
+    assert too_much.outside_distance(too_much.wrench) > 0.01  # [N], not a rounding artefact
+    assert too_little.stand_in_value(too_little.wrench) > 2.0
+    assert too_little.in_cone_sum(too_little.wrench)
+    for case in (too_much, too_little):
+        rim = fig["_minkowski"](case)
+        assert max(case.stand_in_value(p) for p in rim.T) <= 2.0 + 1e-9
