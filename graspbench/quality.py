@@ -17,7 +17,11 @@ DEGENERATE = "degenerate"  #: the wrench set is flat or empty; a verdict without
 INFEASIBLE = "infeasible"  #: the solver proved its problem infeasible (reported as not FC)
 SOLVER_FAILED = "solver_failed"  #: the solver stopped without an answer: force_closure=False
 INACCURATE = "inaccurate"  #: solved to reduced accuracy; verdict kept, flagged
-STATUSES = (OPTIMAL, RANK_DEFICIENT, DEGENERATE, INFEASIBLE, SOLVER_FAILED, INACCURATE)
+TIMEOUT = "timeout"  #: stopped at a time limit without an answer: force_closure=False
+STATUSES = (OPTIMAL, RANK_DEFICIENT, DEGENERATE, INFEASIBLE, SOLVER_FAILED, INACCURATE, TIMEOUT)
+#: the statuses that carry a verdict; under any other the check did not answer, and
+#: ``evaluate`` / ``evaluate_batch`` report ``force_closure=False`` and ``margin=nan``
+DECIDED_STATUSES = frozenset((OPTIMAL, RANK_DEFICIENT, DEGENERATE, INFEASIBLE, INACCURATE))
 
 
 @dataclass(frozen=True)
@@ -45,10 +49,17 @@ class Residual:
 class Quality:
     """The answer of one force-closure check on one contact set.
 
+    Only a decided status (:data:`DECIDED_STATUSES`: optimal, rank_deficient, degenerate,
+    infeasible, inaccurate) carries a verdict. Under any other (solver_failed, timeout) the check
+    did not answer: ``force_closure`` is False and ``margin`` is nan, so that no failed check
+    reads as a "not force closure" answer; ``graspbench.evaluate`` and ``evaluate_batch``
+    enforce this for every check.
+
     Attributes
     ----------
     force_closure : the verdict; ``margin > 0`` if and only if it is True.
-    margin : signed score of the method (see ``graspbench methods`` for each meaning).
+    margin : signed score of the method (see ``graspbench methods`` for each meaning); nan when
+        the status is not a decided one.
     method : the check's registered name.
     options : the options used (defaults filled in).
     status : one of :data:`STATUSES`.
@@ -126,6 +137,7 @@ def force_residual(
 
 
 __all__ = [
+    "DECIDED_STATUSES",
     "DEGENERATE",
     "INACCURATE",
     "INFEASIBLE",
@@ -133,6 +145,7 @@ __all__ = [
     "RANK_DEFICIENT",
     "SOLVER_FAILED",
     "STATUSES",
+    "TIMEOUT",
     "Quality",
     "Residual",
     "force_residual",

@@ -11,8 +11,8 @@ from __future__ import annotations
 import importlib
 import pkgutil
 import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, fields, replace
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -26,24 +26,11 @@ from graspbench.exceptions import (
     OptionError,
     SolverError,
 )
-from graspbench.quality import Quality
+from graspbench.methods._batch import ArrayBatch
+from graspbench.quality import DECIDED_STATUSES, Quality
 
 FAMILIES = ("exact", "polyhedral", "approximate")
-
-# evaluate() copies the check's result field by field (1 us less than dataclasses.replace) only
-# while Quality has exactly these fields and no __slots__; otherwise it falls back to replace.
-_FAST_REPLACE = tuple(f.name for f in fields(Quality)) == (
-    "force_closure",
-    "margin",
-    "method",
-    "options",
-    "status",
-    "solve_time",
-    "extras",
-    "force",
-    "contacts",
-) and not hasattr(Quality, "__slots__")
-_new_object = object.__new__
+_NAN = float("nan")
 
 
 @dataclass(frozen=True)
@@ -52,10 +39,12 @@ class BatchQuality:
 
     Attributes
     ----------
-    force_closure : (b,) verdicts.
-    margin : (b,) signed margins.
+    force_closure : (b,) verdicts (False where the status is not a decided one).
+    margin : (b,) signed margins (nan where the status is not a decided one).
     status : one status per contact set.
     solve_time : wall time of the whole batch [s].
+    extras : per-grasp arrays a batch form reports besides (e.g. ``cascade``'s
+        ``decided_by``), each of length b.
     """
 
     method: str
@@ -64,6 +53,7 @@ class BatchQuality:
     margin: NDArray[np.float64]
     status: tuple[str, ...]
     solve_time: float
+    extras: dict[str, Any] = field(default_factory=dict)
 
     def __len__(self) -> int:
         return int(self.margin.shape[0])
@@ -84,7 +74,8 @@ class MethodSpec:
         ``contacts`` are filled in by :func:`evaluate`.
     options : accepted options and their defaults.
     check_options : optional validation of option values (raises :class:`OptionError`).
-    batch : optional vectorised ``batch(ContactBatch, **options) -> (fc, margin, statuses)``.
+    batch : optional vectorised ``batch(batch, **options) -> (fc, margin, statuses[, extras])``;
+        ``batch`` is a :class:`ContactBatch` or an :class:`ArrayBatch` (the same attributes).
     """
 
     name: str
@@ -95,7 +86,7 @@ class MethodSpec:
     run: Callable[..., Quality]
     options: Mapping[str, Any] = field(default_factory=dict)
     check_options: Callable[[dict[str, Any]], None] | None = None
-    batch: Callable[..., tuple[NDArray[np.bool_], NDArray[np.float64], Sequence[str]]] | None = None
+    batch: Callable[..., tuple[Any, ...]] | None = None
 
     def __post_init__(self) -> None:
         if self.family not in FAMILIES:
@@ -182,7 +173,10 @@ def evaluate(contacts: ContactSet, method: str, **options: Any) -> Quality:
 
     Returns
     -------
-    Quality, with ``solve_time`` [s] measured with perf_counter_ns around the check alone.
+    Quality, with ``solve_time`` [s] measured with perf_counter_ns around the check alone. A
+    result whose status is not a decided one (:data:`graspbench.quality.DECIDED_STATUSES`, e.g.
+    ``solver_failed``) carries no verdict: ``force_closure`` False and ``margin`` nan, whatever
+    the check returned.
 
     Raises
     ------
@@ -202,43 +196,75 @@ def evaluate(contacts: ContactSet, method: str, **options: Any) -> Quality:
     except Exception as error:  # a library failed: translate, keep the cause
         raise SolverError(f"method {method!r} failed: {type(error).__name__}: {error}") from error
     elapsed = (time.perf_counter_ns() - start) * 1e-9
-    if _FAST_REPLACE and type(q) is Quality:
-        # A new Quality with the check's fields and these four, as ``replace`` below, but
-        # without re-running the frozen dataclass's __init__ (nine object.__setattr__ calls and
-        # the validation ``q`` already passed): 0.5 us instead of 1.7 us per call.
-        out = _new_object(Quality)
-        out.__dict__.update(
-            q.__dict__, method=method, options=opts, solve_time=elapsed, contacts=cs
+    if q.status not in DECIDED_STATUSES:
+        return replace(
+            q,
+            force_closure=False,
+            margin=_NAN,
+            method=method,
+            options=opts,
+            solve_time=elapsed,
+            contacts=cs,
         )
-        return out
     return replace(q, method=method, options=opts, solve_time=elapsed, contacts=cs)
 
 
-def evaluate_batch(
-    contacts: ContactBatch | Iterable[ContactSet], method: str, **options: Any
-) -> BatchQuality:
+def as_batch(contacts: Any) -> ContactBatch | ArrayBatch | list[ContactSet]:
+    """What :func:`evaluate_batch` accepts, as a batch (or a list of sets of mixed sizes).
+
+    A :class:`ContactBatch` or :class:`ArrayBatch` as it is; a mapping of raw arrays with
+    ContactSet's keyword names (``{"positions": (b, m, 3), "normals": (b, m, 3), "friction":
+    ..., ...}``) as an :class:`ArrayBatch`; any other iterable of ContactSets as a list.
+    """
+    if isinstance(contacts, ContactBatch | ArrayBatch):
+        return contacts
+    if isinstance(contacts, Mapping):
+        return ArrayBatch.from_mapping(contacts)
+    if isinstance(contacts, np.ndarray | ContactSet | str | bytes):
+        raise ContactSetError(
+            f"contacts: expected ContactSets, a ContactBatch, an ArrayBatch or a mapping of"
+            f" arrays, got {type(contacts).__name__}"
+        )
+    try:
+        items = list(contacts)
+    except TypeError:
+        raise ContactSetError(
+            f"contacts: expected ContactSets, a ContactBatch, an ArrayBatch or a mapping of"
+            f" arrays, got {type(contacts).__name__}"
+        ) from None
+    return [_check_contacts(c) for c in items]
+
+
+def evaluate_batch(contacts: Any, method: str, **options: Any) -> BatchQuality:
     """Run a check on many contact sets; vectorised where the method has a batch form.
 
-    A :class:`ContactBatch` (same m and model throughout) uses the method's batch form when it
-    has one; any other sequence is evaluated one set at a time.
+    Parameters
+    ----------
+    contacts : a :class:`ContactBatch`, an :class:`ArrayBatch`, a mapping of raw arrays (see
+        :func:`as_batch`), or any iterable of ContactSets.
+    method, **options : as :func:`evaluate`.
+
+    A batch (same m and model throughout) uses the method's batch form when it has one; anything
+    else is evaluated one set at a time. As in :func:`evaluate`, a grasp whose status is not a
+    decided one has ``force_closure`` False and ``margin`` nan.
     """
     spec = get_spec(method)
     opts = resolve_options(method, options)
-    sets: ContactBatch | list[ContactSet]
-    if isinstance(contacts, ContactBatch):
-        sets = contacts
-    else:
-        sets = [_check_contacts(c) for c in contacts]
+    sets = as_batch(contacts)
+    extras: dict[str, Any] = {}
     start = time.perf_counter_ns()
-    if spec.batch is not None and isinstance(sets, ContactBatch):
+    if spec.batch is not None and not isinstance(sets, list):
         try:
-            fc, margin, status = spec.batch(sets, **opts)
+            answer = spec.batch(sets, **opts)
         except GraspbenchError:
             raise
         except Exception as error:
             raise SolverError(
                 f"method {method!r} (batch) failed: {type(error).__name__}: {error}"
             ) from error
+        fc, margin, status = answer[:3]
+        if len(answer) > 3:
+            extras = dict(answer[3])
         statuses = tuple(status)
     else:
         results = [evaluate(cs, method, **opts) for cs in sets]
@@ -246,13 +272,20 @@ def evaluate_batch(
         margin = np.array([q.margin for q in results], dtype=float)
         statuses = tuple(q.status for q in results)
     elapsed = (time.perf_counter_ns() - start) * 1e-9
+    fc = np.array(fc, dtype=bool)
+    margin = np.array(margin, dtype=float)
+    undecided = np.array([s not in DECIDED_STATUSES for s in statuses], dtype=bool)
+    if undecided.any():
+        fc[undecided] = False
+        margin[undecided] = _NAN
     return BatchQuality(
         method=method,
         options=opts,
-        force_closure=np.asarray(fc, dtype=bool),
-        margin=np.asarray(margin, dtype=float),
+        force_closure=fc,
+        margin=margin,
         status=statuses,
         solve_time=elapsed,
+        extras=extras,
     )
 
 
@@ -276,8 +309,10 @@ _discover()
 
 __all__ = [
     "FAMILIES",
+    "ArrayBatch",
     "BatchQuality",
     "MethodSpec",
+    "as_batch",
     "available_methods",
     "describe_methods",
     "evaluate",

@@ -9,7 +9,8 @@ installed Clarabel reads only scipy's.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import threading
+from collections.abc import Hashable, Sequence
 from functools import lru_cache
 from typing import Any
 
@@ -58,10 +59,12 @@ def settings(
     max_iter: int = 200,
     presolve: bool = True,
     refinement: bool = True,
+    equilibrate: bool = True,
 ) -> Any:
     """Quiet Clarabel settings with these tolerances, built once per combination.
 
-    The object is shared between calls: read it, never change it.
+    The object is shared between calls: read it, never change it. A solver reused through
+    :func:`solve_reusing` needs ``presolve=False``.
     """
     out = clarabel.DefaultSettings()
     out.verbose = False
@@ -71,19 +74,65 @@ def settings(
     out.max_iter = max_iter
     out.presolve_enable = presolve
     out.iterative_refinement_enable = refinement
+    out.equilibrate_enable = equilibrate
     return out
 
 
 _light_csc = [True]  # False once a Clarabel build refuses the scipy-free matrices
 
 
+def _build(
+    p: Csc, q: Sequence[float], a: Csc, b: Sequence[float], cones: list[Any], settings: Any
+) -> Any:
+    if _light_csc[0]:
+        try:
+            return clarabel.DefaultSolver(p, q, a, b, cones, settings)
+        except (AttributeError, TypeError):
+            _light_csc[0] = False
+    return clarabel.DefaultSolver(p.scipy(), q, a.scipy(), b, cones, settings)
+
+
 def solve(
     p: Csc, q: Sequence[float], a: Csc, b: Sequence[float], cones: list[Any], settings: Any
 ) -> Any:
     """Build and solve with Clarabel; scipy matrices if this Clarabel reads only scipy's."""
-    if _light_csc[0]:
+    return _build(p, q, a, b, cones, settings).solve()
+
+
+_reused = threading.local()  # one cache of solvers per thread: a solver is not shared
+_MAX_REUSED = 64
+
+
+def solve_reusing(
+    key: Hashable,
+    p: Csc,
+    q: Sequence[float],
+    a: Csc,
+    b: Sequence[float],
+    cones: list[Any],
+    settings: Any,
+) -> Any:
+    """Solve as :func:`solve`, reusing this thread's solver of an earlier problem with ``key``.
+
+    Problems with one ``key`` must share P, q, b, the cones and the sparsity pattern of A; only
+    A's values change, handed to the kept solver through Clarabel's data update (which skips
+    building the KKT system's structure again). ``settings`` must have presolve off; with
+    equilibration off the result does not depend on which problem built the solver.
+    """
+    cache: dict[Hashable, Any] | None = getattr(_reused, "solvers", None)
+    if cache is None:
+        cache = _reused.solvers = {}
+    full = (clarabel.DefaultSolver, key, id(settings))
+    solver = cache.get(full)
+    if solver is not None:
         try:
-            return clarabel.DefaultSolver(p, q, a, b, cones, settings).solve()
-        except (AttributeError, TypeError):
-            _light_csc[0] = False
-    return clarabel.DefaultSolver(p.scipy(), q, a.scipy(), b, cones, settings).solve()
+            solver.update(A=a.data)
+        except (AttributeError, TypeError, ValueError, RuntimeError):
+            solver = None
+        else:
+            return solver.solve()
+    solver = _build(p, q, a, b, cones, settings)
+    if len(cache) >= _MAX_REUSED:
+        cache.clear()
+    cache[full] = solver
+    return solver.solve()

@@ -2,16 +2,28 @@
 
 from __future__ import annotations
 
+import numbers
 from typing import Any
+
+import numpy as np
 
 from graspbench.exceptions import OptionError
 
 
 def check_int(options: dict[str, Any], name: str, minimum: int) -> None:
-    """Raise :class:`OptionError` unless ``options[name]`` is an integer >= ``minimum``."""
+    """Raise :class:`OptionError` unless ``options[name]`` is an integer >= ``minimum``.
+
+    Python and numpy integers are accepted (a numpy integer is stored back as ``int``); bools
+    and floats are refused.
+    """
     value = options[name]
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+    if (
+        isinstance(value, bool | np.bool_)
+        or not isinstance(value, numbers.Integral)
+        or value < minimum
+    ):
         raise OptionError(f"{name}: {value!r} must be an integer >= {minimum}")
+    options[name] = int(value)
 
 
 def check_float(
@@ -22,14 +34,21 @@ def check_float(
     strict: bool = False,
     allow_none: bool = False,
 ) -> None:
-    """Raise :class:`OptionError` unless ``options[name]`` is a number in range."""
+    """Raise :class:`OptionError` unless ``options[name]`` is a real number in range.
+
+    Python and numpy numbers are accepted (numpy ones are stored back as ``float`` / ``int``);
+    bools, complex numbers and nan are refused.
+    """
     value = options[name]
     if value is None and allow_none:
         return
-    if isinstance(value, bool) or not isinstance(value, int | float):
+    if isinstance(value, bool | np.bool_) or not isinstance(value, numbers.Real):
         raise OptionError(f"{name}: {value!r} must be a number")
+    if value != value:  # nan
+        raise OptionError(f"{name}: {value!r} must be a number, not nan")
     if minimum is not None and (value <= minimum if strict else value < minimum):
         raise OptionError(f"{name}: {value!r} must be {'>' if strict else '>='} {minimum}")
+    options[name] = float(value) if not isinstance(value, numbers.Integral) else int(value)
 
 
 def check_choice(options: dict[str, Any], name: str, choices: tuple[Any, ...]) -> None:

@@ -29,9 +29,11 @@ from scipy.linalg import lapack
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
+from graspbench.methods._batch import grasp_arrays
 from graspbench.methods._clarabel import Csc as _Csc
 from graspbench.methods._clarabel import settings as clarabel_settings
-from graspbench.methods._clarabel import solve as _solve
+from graspbench.methods._clarabel import solve as _solve_fresh
+from graspbench.methods._clarabel import solve_reusing as _solve_reusing
 from graspbench.methods._common import check_float, check_int, decided
 from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import (
@@ -50,6 +52,7 @@ _INFEASIBLE = {
     clarabel.SolverStatus.PrimalInfeasible,
     clarabel.SolverStatus.AlmostPrimalInfeasible,
 }
+_ANSWERED = _SOLVED | _ALMOST | _INFEASIBLE
 
 
 def _kinds(cs: ContactSet) -> tuple[bool, tuple[tuple[bool, bool], ...]]:
@@ -125,7 +128,8 @@ class _Structure:
         self.m, self.n, self.rows = m, n, row
         self.soft = soft
         self.order = np.array(order, dtype=np.intp)
-        self.coef_base = np.array(coef_base)
+        # the cone coefficients, then a constant 1.0 (rows sum f_n and the s column)
+        self.coef_base = np.array([*coef_base, 1.0])
         self.tors_cols = np.array(tors_cols, dtype=np.intp)
         self.tors_contacts = np.array(tors_contacts, dtype=np.intp)
         self.tors_scale = np.array(tors_scale, dtype=bool)
@@ -141,9 +145,16 @@ class _Structure:
         rows2d[:, 6] = 6
         rows2d[:, 7] = cone_row
         self.indices = rows2d[self.keep].tolist() + s_rows
+        # A's values in CSC order as indices into [G^T flattened (n x 6), coefficients, 1.0]
+        src2d = np.empty((n, 8), dtype=np.intp)
+        src2d[:, :6] = 6 * np.arange(n)[:, None] + np.arange(6)
+        src2d[:, 6] = 7 * n
+        src2d[:, 7] = 6 * n + np.arange(n)
+        self.source = np.concatenate((src2d[self.keep], np.full(len(s_rows), 7 * n)))
         indptr = [0, *np.cumsum(7 + is_fn.astype(np.int64)).tolist()]
         indptr.append(indptr[-1] + self.n_s)
         self.indptr = indptr
+        self.nnz = indptr[-1]
         nv = n + 1
         self.p = _Csc([], [], [0] * (nv + 1), (nv, nv))
         self.q = [0.0] * n + [-1.0]
@@ -156,53 +167,68 @@ def _structure(soft: bool, kinds: tuple[tuple[bool, bool], ...]) -> _Structure:
     return _Structure(soft, kinds)
 
 
-def _columns(cs: ContactSet, st: _Structure) -> np.ndarray:
-    """G (6, n) over every wrench basis, columns as :func:`graspbench.wrench.grasp_matrix`."""
-    m = st.m
-    frames = cs.frames
-    skew = ((cs.positions - cs.center) * cs.torque_scale) @ _SKEW
-    bottom = skew.reshape(m, 3, 3) @ frames
+def _columns(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    center: np.ndarray,
+    gamma: np.ndarray,
+    st: _Structure,
+) -> np.ndarray:
+    """(b, 6, n) G over every wrench basis, columns as :func:`graspbench.wrench.grasp_matrix`.
+
+    Parameters
+    ----------
+    positions : (b, m, 3) [m]; frames : (b, m, 3, 3); center : (b, 3) [m]; gamma : (b,) [1/m].
+    """
+    b, m = positions.shape[:2]
+    skew = (((positions - center[:, None, :]) * gamma[:, None, None]) @ _SKEW).reshape(b, m, 3, 3)
+    bottom = skew @ frames
     if st.soft:
-        cand = np.zeros((m, 6, 4))
-        cand[:, :3, :3] = frames
-        cand[:, 3:, :3] = bottom
-        cand[:, 3:, 3] = cs.torque_scale * cs.normals
+        cand = np.zeros((b, m, 6, 4))
+        cand[:, :, :3, :3] = frames
+        cand[:, :, 3:, :3] = bottom
+        cand[:, :, 3:, 3] = frames[:, :, :, 2] * gamma[:, None, None]
     else:
-        cand = np.concatenate((frames, bottom), axis=1)
-    return np.asarray(cand.transpose(1, 0, 2).reshape(6, -1)[:, st.order])
+        cand = np.concatenate((frames, bottom), axis=2)
+    return np.asarray(cand.transpose(0, 2, 1, 3).reshape(b, 6, -1)[:, :, st.order])
 
 
-def _rank(g: np.ndarray) -> int:
-    """Numerical rank of G as :func:`graspbench.wrench.matrix_rank` (LAPACK gesdd directly)."""
-    s = lapack.dgesdd(g, compute_uv=0)[1]
-    if s.size == 0 or s[0] <= 0:
-        return 0
-    return int(np.count_nonzero(s > RANK_TOL * s[0]))
+def _values(
+    g: np.ndarray, friction: np.ndarray, torsional: np.ndarray | None, st: _Structure
+) -> np.ndarray:
+    """(b, nnz) the values of A in the order of ``st``'s CSC pattern (see :func:`_problem`)."""
+    b = g.shape[0]
+    coef = np.empty((b, st.n + 1))
+    coef[:] = st.coef_base
+    if st.fric_cols:
+        coef[:, st.fric_cols] = -friction[:, st.fric_contacts]
+    if st.tors_cols.size:
+        assert torsional is not None
+        i = st.tors_contacts
+        top = np.where(st.tors_scale, friction[:, i], 1.0)
+        coef[:, st.tors_cols] = -top / torsional[:, i]
+    src = np.concatenate((g.transpose(0, 2, 1).reshape(b, -1), coef), axis=1)
+    return np.asarray(src[:, st.source])
 
 
-def _problem(cs: ContactSet, st: _Structure, g: np.ndarray) -> tuple[Any, ...]:
+def _problem(st: _Structure, values: np.ndarray) -> tuple[Any, ...]:
     """Clarabel data ``(P, q, A, b, cones)`` of the SOCP, A assembled directly in CSC form.
 
     Variables ``x = [f, s]``. Rows of ``b - A x``: 6 + 1 equalities (G f = 0, sum f_n = m), one
     second-order cone per contact with a tangential or torsion column, in contact order, then one
     nonnegative row ``f_n - s >= 0`` per contact with the normal column alone.
     """
-    coef = st.coef_base.copy()
-    if st.fric_cols:
-        coef[st.fric_cols] = -cs.friction[st.fric_contacts]
-    if st.tors_cols.size:
-        assert cs.torsional_friction is not None
-        i = st.tors_contacts
-        top = np.where(st.tors_scale, cs.friction[i], 1.0)
-        coef[st.tors_cols] = -top / cs.torsional_friction[i]
-    data2d = np.empty((st.n, 8))
-    data2d[:, :6] = g.T
-    data2d[:, 6] = 1.0
-    data2d[:, 7] = coef
-    data = data2d[st.keep].tolist()
-    data += [1.0] * st.n_s
-    a = _Csc(data, st.indices, st.indptr, (st.rows, st.n + 1))
+    a = _Csc(values.tolist(), st.indices, st.indptr, (st.rows, st.n + 1))
     return st.p, st.q, a, st.b, st.cones
+
+
+def _single(cs: ContactSet) -> tuple[_Structure, np.ndarray, np.ndarray]:
+    st = _structure(*_kinds(cs))
+    g = _columns(
+        cs.positions[None], cs.frames[None], cs.center[None], np.array([cs.torque_scale]), st
+    )
+    tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
+    return st, g[0], _values(g, cs.friction[None], tors, st)[0]
 
 
 def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]:
@@ -213,47 +239,120 @@ def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]
     columns are those of :func:`graspbench.wrench.grasp_matrix`.
     """
     del gm
-    st = _structure(*_kinds(cs))
-    p, q, a, b, cones = _problem(cs, st, _columns(cs, st))
+    st, _, values = _single(cs)
+    p, q, a, b, cones = _problem(st, values)
     return p.scipy(), np.array(q), a.scipy(), np.array(b), list(cones), st.n
 
 
-def _settings(tol: float, max_iter: int) -> Any:
+def _settings(tol: float, max_iter: int, equilibrate: bool = False) -> Any:
     # Iterative refinement off: 25 us less per solve, and on 1,500 varied grasps (rank-deficient,
     # frictionless, soft) the same verdicts, s* within 1e-8, and infeasibility found in 5-6
     # iterations on the 13 rank-deficient grasps with frictionless contacts where, with
     # refinement, Clarabel hit max_iter, stalled (InsufficientProgress) or stopped
-    # AlmostPrimalInfeasible.
-    return clarabel_settings(tol, tol, tol, max_iter=max_iter, presolve=False, refinement=False)
+    # AlmostPrimalInfeasible. Equilibration off in the reused solver (so that its answer does
+    # not depend on which grasp built it); on in the fallback, a fresh solver for a grasp that
+    # the reused one did not answer.
+    return clarabel_settings(
+        tol, tol, tol, max_iter=max_iter, presolve=False, refinement=False, equilibrate=equilibrate
+    )
 
 
-def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
-    """Solve the force-closure SOCP of ``cs``; see the module docstring."""
-    st = _structure(*_kinds(cs))
-    g = _columns(cs, st)
-    p, q, a, b, cones = _problem(cs, st, g)
-    n = st.n
-    rank = _rank(g)
-    sol = _solve(p, q, a, b, cones, _settings(float(tol), int(max_iter)))
+def _rank(g: np.ndarray) -> int:
+    """Numerical rank of G as :func:`graspbench.wrench.matrix_rank` (LAPACK gesdd directly)."""
+    s = lapack.dgesdd(g.T, compute_uv=0)[1]
+    if s.size == 0 or s[0] <= 0:
+        return 0
+    return int(np.count_nonzero(s > RANK_TOL * s[0]))
+
+
+def _solve(st: _Structure, values: np.ndarray, tol: float, max_iter: int) -> Any:
+    """Clarabel's answer: the reused solver first, a fresh equilibrated one if it has none."""
+    p, q, a, b, cones = _problem(st, values)
+    sol = _solve_reusing(id(st), p, q, a, b, cones, _settings(tol, max_iter))
+    if sol.status in _ANSWERED:
+        return sol
+    return _solve_fresh(p, q, a, b, cones, _settings(tol, max_iter, equilibrate=True))
+
+
+def _answer(sol: Any, rank: int, n: int, tol: float) -> Quality:
+    """The Quality of one solved SOCP with the rank of its G."""
     extras: dict[str, Any] = {"rank": rank, "iterations": int(sol.iterations)}
-    if sol.status in _INFEASIBLE:
+    status_code = sol.status
+    if status_code in _INFEASIBLE:
         # no internal force with a positive total normal force exists at all
         extras["s_star"] = float("-inf")
         status = RANK_DEFICIENT if rank < 6 else INFEASIBLE
         return Quality(False, float("-inf"), status=status, extras=extras)
-    if sol.status not in _SOLVED | _ALMOST:
-        extras["solver_status"] = str(sol.status)
-        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+    if status_code not in _SOLVED and status_code not in _ALMOST:
+        extras["solver_status"] = str(status_code)
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     x = np.asarray(sol.x, dtype=float)
     s_star = float(x[-1])
     extras["s_star"] = s_star
     force = x[:n]
     if rank < 6:
         return Quality(False, min(s_star, 0.0), status=RANK_DEFICIENT, extras=extras, force=force)
-    status = OPTIMAL if sol.status in _SOLVED else INACCURATE
+    status = OPTIMAL if status_code in _SOLVED else INACCURATE
     # s* within the solver's tolerance of zero is the boundary, not force closure
     fc, margin = decided(s_star, tol=10.0 * tol)
     return Quality(fc, margin, status=status, extras=extras, force=force)
+
+
+def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
+    """Solve the force-closure SOCP of ``cs``; see the module docstring."""
+    st, g, values = _single(cs)
+    tol, max_iter = float(tol), int(max_iter)
+    sol = _solve(st, values, tol, max_iter)
+    return _answer(sol, _rank(g), st.n, tol)
+
+
+def solve_many(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    friction: np.ndarray,
+    torsional: np.ndarray | None,
+    center: np.ndarray,
+    gamma: np.ndarray,
+    *,
+    tol: float = 1e-8,
+    max_iter: int = 100,
+) -> list[Quality]:
+    """:func:`run` on b grasps of m contacts given as arrays (shapes of ``ContactBatch``).
+
+    G, A's values and the ranks (one batched SVD) are computed for all grasps of one pattern of
+    contact kinds at once; each SOCP is then solved by the reused solver of that pattern.
+    """
+    b = friction.shape[0]
+    has_mu = friction > 0
+    has_tau = np.zeros_like(has_mu) if torsional is None else torsional > 0
+    soft = torsional is not None
+    pattern = np.concatenate((has_mu, has_tau), axis=1)
+    out: list[Quality | None] = [None] * b
+    tol, max_iter = float(tol), int(max_iter)
+    keys, inverse = np.unique(pattern, axis=0, return_inverse=True)
+    for k, key in enumerate(keys):
+        idx = np.flatnonzero(inverse.reshape(-1) == k)
+        m = friction.shape[1]
+        kinds = tuple((bool(key[i]), bool(key[m + i])) for i in range(m))
+        st = _structure(soft, kinds)
+        g = _columns(positions[idx], frames[idx], center[idx], gamma[idx], st)
+        values = _values(g, friction[idx], None if torsional is None else torsional[idx], st)
+        sv = np.linalg.svd(g, compute_uv=False)
+        top = sv[:, 0]
+        ranks = np.where(top > 0, np.sum(sv > RANK_TOL * top[:, None], axis=1), 0).tolist()
+        for j, i in enumerate(idx.tolist()):
+            out[i] = _answer(_solve(st, values[j], tol, max_iter), ranks[j], st.n, tol)
+    return [q for q in out if q is not None]
+
+
+def _batch(
+    batch: Any, *, tol: float = 1e-8, max_iter: int = 100
+) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """Batch form: the verdicts, margins and statuses of :func:`solve_many`."""
+    results = solve_many(*grasp_arrays(batch), tol=tol, max_iter=max_iter)
+    fc = np.array([q.force_closure for q in results], dtype=bool)
+    margin = np.array([q.margin for q in results], dtype=float)
+    return fc, margin, [q.status for q in results]
 
 
 def _check(options: dict[str, Any]) -> None:
@@ -270,4 +369,5 @@ SPEC = MethodSpec(
     run=run,
     options={"tol": 1e-8, "max_iter": 100},
     check_options=_check,
+    batch=_batch,
 )

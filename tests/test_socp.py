@@ -212,7 +212,8 @@ def test_solver_that_stops_reports_failure(monkeypatch):
 
     monkeypatch.setattr(socp.clarabel, "DefaultSolver", Solver)
     q = gb.evaluate(ring(3), "socp")
-    assert (q.force_closure, q.status, q.margin) == (False, "solver_failed", 0.0)
+    assert (q.force_closure, q.status) == (False, "solver_failed")
+    assert np.isnan(q.margin)  # an unanswered check carries no margin
     assert "MaxIterations" in q.extras["solver_status"]
 
 
