@@ -48,7 +48,7 @@ def test_margin_is_invariant_to_moving_the_whole_robot(talos):
 def test_margin_outside_is_minus_the_distance(talos, monkeypatch):
     poly = balance.support_polygon(talos, talos.q0)
     corner = poly[np.argmax(poly.sum(axis=1))]  # the front-left corner (largest x + y)
-    monkeypatch.setattr(balance, "center_of_mass", lambda r, q: np.r_[corner + [0.03, 0.04], 0])
+    monkeypatch.setattr(balance, "center_of_mass", lambda *a: np.r_[corner + [0.03, 0.04], 0])
     assert balance.balance_margin(talos, talos.q0) == pytest.approx(-0.05, abs=1e-9)
 
 
@@ -65,9 +65,45 @@ def test_whole_body_ik_requires_balance_and_reports_it(talos):
     assert res.success and res.extras["balanced"]
     margin = res.extras["balance_margin"]
     assert margin == pytest.approx(balance.balance_margin(talos, res.q), abs=1e-12) and margin > 0
-    strict = ik.whole_body_ik(talos, talos.q0, target, restarts=0, min_balance_margin=1.0)
+    # a margin no polygon of these soles has: the balance constraint stops the IK, and the
+    # diagnosis measures it (relaxing the balance, not the joint limits, reaches the pose)
+    strict = ik.whole_body_ik(
+        talos, talos.q0, target, restarts=0, min_balance_margin=1.0, diagnose=True
+    )
     assert not strict.success and not strict.extras["balanced"]
-    assert strict.position_error < 1e-3  # it reached the pose, but would not stand on it
+    assert strict.position_error > 0.1
+    assert "stopped by balance" in strict.extras["limit"]
+    assert "joint limits" not in strict.extras["limit"]
+
+
+def test_payload_joins_the_centre_of_mass(talos):
+    com = balance.center_of_mass(talos, talos.q0)
+    total = float(talos.data.mass[0])
+    point = np.array([0.6, -0.2, 0.8])
+    held = balance.center_of_mass(talos, talos.q0, (2.0, point))
+    np.testing.assert_allclose(held, (total * com + 2.0 * point) / (total + 2.0), atol=1e-12)
+    assert balance.balance_margin(talos, talos.q0, payload=(2.0, point)) < balance.balance_margin(
+        talos, talos.q0
+    )
+    with pytest.raises(ModelError, match="payload"):
+        balance.center_of_mass(talos, talos.q0, (-1.0, point))
+
+
+def test_whole_body_ik_balances_a_heavy_payload(talos):
+    palm = talos.frame_pose(talos.q0, talos.palm_frame)
+    target = palm.copy()
+    target[:3, 3] += [0.15, 0.0, -0.25]
+    payload = (8.0, target[:3, 3])  # an 8 kg object held far in front
+    res = ik.whole_body_ik(talos, talos.q0, target, restarts=3, payload=payload)
+    assert res.success
+    # balanced with the object counted, and the same margin recomputed independently
+    assert res.extras["balance_margin"] == pytest.approx(
+        balance.balance_margin(talos, res.q, payload=payload), abs=1e-12
+    )
+    assert res.extras["balance_margin"] >= 0.0
+    light = ik.whole_body_ik(talos, talos.q0, target, restarts=3)
+    # without the object the robot leans further forward: its own centre of mass is ahead
+    assert balance.center_of_mass(talos, light.q)[0] > balance.center_of_mass(talos, res.q)[0]
 
 
 @pytest.mark.parametrize("name", ["can_heavy", "fridge_bottle", "vase"])

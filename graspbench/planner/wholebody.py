@@ -2,10 +2,12 @@
 
 Each level is a joint list for the inverse kinematics of the palm: ``arm`` uses the arm alone
 (or the six free coordinates of a floating hand); ``waist`` adds the torso's twist and bend
-joints; ``squat`` adds the virtual joint that moves the shoulder height (the robot squats; the
-IK's ``extras`` give the depth). That joint is the seed's dp_s (its vertical component, the only
-one the seed varies): the IK chooses it, from seeded random restarts. The planner tries every
-palm candidate at one level before it moves to the next.
+joints; ``squat`` adds the legs, so the pelvis moves: down (the robot squats, which lowers the
+shoulder, the seed's dp_s), forward, sideways and about the vertical (it leans and turns on its
+legs), with both feet where they stand. The whole-body levels keep the robot statically
+balanced, with the grasped object's mass at its centre of mass (a constraint of the IK,
+:func:`graspbench.robots.ik.whole_body_ik`). The planner tries every palm candidate at one level
+before it moves to the next; :func:`unreached` says, measured, which limit stopped the body.
 """
 
 from __future__ import annotations
@@ -32,7 +34,10 @@ class ReachResult:
     success : whether the palm reached the target pose.
     q : (nq,) configuration (couplings applied).
     position_error, rotation_error : residuals [m], [rad].
-    squat : shoulder lowering of the virtual joint [m] (0 unless ``squat``).
+    squat : pelvis drop [m] below the standing posture (``robot.q0``), >= 0.
+    balance_margin : centre of mass (object included) inside the soles' polygon [m]
+        (None for robots without feet or at the arm level).
+    limit : which limit stopped a failed whole-body IK, measured ("" unless diagnosed).
     """
 
     success: bool
@@ -40,6 +45,8 @@ class ReachResult:
     position_error: float
     rotation_error: float
     squat: float = 0.0
+    balance_margin: float | None = None
+    limit: str = ""
 
 
 def levels_for(robot: Any, requested: list[str] | tuple[str, ...]) -> list[str]:
@@ -55,6 +62,14 @@ def levels_for(robot: Any, requested: list[str] | tuple[str, ...]) -> list[str]:
     return out
 
 
+def squat_depth(robot: Any, q: FloatArray) -> float:
+    """Pelvis drop [m] of ``q`` below the standing posture ``robot.q0`` (0 without legs)."""
+    if robot.floating or not robot.leg_joints or not robot.model.existJointName("root_joint"):
+        return 0.0
+    iz = int(robot.model.idx_qs[robot.model.getJointId("root_joint")]) + 2
+    return max(0.0, float(robot.q0[iz] - np.asarray(q)[iz]))
+
+
 def reach(
     robot: Any,
     level: str,
@@ -64,6 +79,8 @@ def reach(
     restarts: int = 4,
     seed: int = 0,
     max_iterations: int = 100,
+    payload: tuple[float, FloatArray] | None = None,
+    diagnose: bool = False,
 ) -> ReachResult:
     """Solve the palm IK at one fallback level.
 
@@ -75,6 +92,8 @@ def reach(
     palm_pose : (4, 4) target pose of the palm frame in the world.
     restarts, seed : seeded random restarts of the IK.
     max_iterations : iterations of each IK attempt.
+    payload : ``(mass [kg], point (3,) [m])``: the grasped object, for the balance.
+    diagnose : measure which limit stopped a failed whole-body IK (``limit``).
     """
     from graspbench.robots import ik
 
@@ -82,9 +101,11 @@ def reach(
         r = ik.arm_ik(
             robot, q_init, palm_pose, restarts=restarts, seed=seed, max_iterations=max_iterations
         )
+        q = np.asarray(r.q)
         return ReachResult(
-            bool(r.success), np.asarray(r.q), float(r.position_error), float(r.rotation_error)
-        )
+            bool(r.success), q, float(r.position_error), float(r.rotation_error),
+            squat_depth(robot, q),
+        )  # fmt: skip
     if level not in LEVELS:
         raise ConfigError(f"fallback level {level!r} not in {list(LEVELS)}")
     r = ik.whole_body_ik(
@@ -96,11 +117,45 @@ def reach(
         restarts=restarts,
         seed=seed,
         max_iterations=max_iterations,
+        payload=payload,
+        diagnose=diagnose,
     )
-    depth = float((getattr(r, "extras", None) or {}).get("squat_depth", 0.0) or 0.0)
     return ReachResult(
-        bool(r.success), np.asarray(r.q), float(r.position_error), float(r.rotation_error), depth
+        bool(r.success),
+        np.asarray(r.q),
+        float(r.position_error),
+        float(r.rotation_error),
+        float(r.extras["squat_depth"]),
+        float(r.extras["balance_margin"]),
+        str(r.extras.get("limit", "")),
     )
+
+
+def unreached(
+    robot: Any,
+    level: str,
+    q_init: FloatArray,
+    palm_poses: list[FloatArray],
+    payload: tuple[float, FloatArray] | None = None,
+    tries: int = 3,
+) -> str:
+    """Which limit keeps the body from the palm poses at ``level``, measured.
+
+    The first ``tries`` poses (best first) are solved with the diagnosis on; the text of the one
+    the palm came nearest to is returned ("" if the level has no whole-body IK or one pose is
+    reached after all).
+    """
+    if level == "arm" or robot.floating or not robot.torso_joints or not palm_poses:
+        return ""
+    best: ReachResult | None = None
+    for pose in palm_poses[:tries]:
+        r = reach(robot, level, q_init, pose, restarts=2, payload=payload, diagnose=True)
+        if r.success:
+            return ""
+        if best is None or r.position_error < best.position_error:
+            best = r
+    assert best is not None
+    return f"{level}: {best.limit}"
 
 
 def wrist_norm(robot: Any, q: FloatArray) -> float:

@@ -8,11 +8,15 @@ convex hull of its soles. This module measures that for the robots with feet (Ta
 - :func:`sole_corners`: the sole's rectangle in the sole frame, from the foot link's collision
   mesh (its bounding box in x and y; Talos: 0.221 m x 0.134 m);
 - :func:`support_polygon`: the convex hull (counter-clockwise, world x-y) of both soles at q;
-- :func:`center_of_mass`: the whole-body centre of mass (pinocchio), world frame [m];
+- :func:`support_halfplanes`: the same polygon as outward normals and offsets (``A c <= b``), the
+  form a linear constraint on the centre of mass takes;
+- :func:`center_of_mass`: the whole-body centre of mass (pinocchio), world frame [m], with an
+  optional payload (a held object: its mass at its centre of mass);
 - :func:`balance_margin`: the signed distance [m] of the centre of mass's projection from the
   polygon's boundary, > 0 inside.
 
-A static criterion only: no dynamics (ZMP), no object mass, no friction at the feet.
+A static criterion only: no dynamics (ZMP), no friction at the feet. A grasped object counts as
+a point mass at its centre of mass (``payload``).
 """
 
 from __future__ import annotations
@@ -83,20 +87,56 @@ def support_polygon(robot: Any, q: Any) -> FloatArray:
     return points[ConvexHull(points).vertices]  # qhull: counter-clockwise in 2-D
 
 
-def center_of_mass(robot: Any, q: Any) -> FloatArray:
-    """(3,) whole-body centre of mass [m] in the world frame at ``q``."""
+def support_halfplanes(robot: Any, q: Any) -> tuple[FloatArray, FloatArray]:
+    """The support polygon at ``q`` as ``(A, b)``: a point c (x-y) is inside iff ``A c <= b``.
+
+    ``A`` (K, 2) holds the edges' unit outward normals, ``b`` (K,) their offsets [m]; a point is
+    ``d`` inside every edge iff ``A c <= b - d``.
+    """
+    poly = support_polygon(robot, q)
+    edges = np.roll(poly, -1, axis=0) - poly
+    normals = np.c_[edges[:, 1], -edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]
+    return normals, np.einsum("ij,ij->i", normals, poly)
+
+
+def check_payload(payload: Any) -> tuple[float, FloatArray] | None:
+    """``payload`` as ``(mass [kg] >= 0, point (3,) [m])`` or None; a clear error otherwise."""
+    if payload is None:
+        return None
+    try:
+        mass, point = payload
+        mass = float(mass)
+        point = np.asarray(point, dtype=float).reshape(3)
+    except (TypeError, ValueError):
+        raise ModelError(f"payload must be (mass [kg], point (3,) [m]), got {payload!r}") from None
+    if not (np.isfinite(mass) and mass >= 0.0 and np.all(np.isfinite(point))):
+        raise ModelError(f"payload needs a finite mass >= 0 and a finite point, got {payload!r}")
+    return mass, point
+
+
+def center_of_mass(robot: Any, q: Any, payload: Any = None) -> FloatArray:
+    """(3,) whole-body centre of mass [m] in the world frame at ``q``.
+
+    ``payload``: ``(mass [kg], point (3,) [m])`` of a held object, added at its world point.
+    """
     data = robot.data if robot.data is not None else robot.model.createData()  # 1.8 ms to make
-    return np.asarray(pin.centerOfMass(robot.model, data, robot.check_q(q)), dtype=float).copy()
+    com = np.asarray(pin.centerOfMass(robot.model, data, robot.check_q(q)), dtype=float).copy()
+    extra = check_payload(payload)
+    if extra is None or extra[0] == 0.0:
+        return com
+    total = float(data.mass[0])
+    return (total * com + extra[0] * extra[1]) / (total + extra[0])
 
 
-def balance_margin(robot: Any, q: Any, com: FloatArray | None = None) -> float:
+def balance_margin(robot: Any, q: Any, com: FloatArray | None = None, payload: Any = None) -> float:
     """Signed distance [m] of the centre of mass from the support polygon's boundary, in x-y.
 
     Positive inside (statically balanced, by how much), negative outside (by how far). ``com``:
-    the centre of mass at ``q`` when the caller has it already (else computed here).
+    the centre of mass at ``q`` when the caller has it already (else computed here, with
+    ``payload``: ``(mass [kg], point (3,) [m])`` of a held object).
     """
     poly = support_polygon(robot, q)
-    c = (center_of_mass(robot, q) if com is None else np.asarray(com, dtype=float))[:2]
+    c = (center_of_mass(robot, q, payload) if com is None else np.asarray(com, dtype=float))[:2]
     edges = np.roll(poly, -1, axis=0) - poly
     normals = np.c_[-edges[:, 1], edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]  # inward
     signed = np.einsum("ij,ij->i", c - poly, normals)
@@ -108,4 +148,11 @@ def balance_margin(robot: Any, q: Any, com: FloatArray | None = None) -> float:
     return -float(np.min(np.linalg.norm(nearest - c, axis=1)))
 
 
-__all__ = ["balance_margin", "center_of_mass", "sole_corners", "support_polygon"]
+__all__ = [
+    "balance_margin",
+    "center_of_mass",
+    "check_payload",
+    "sole_corners",
+    "support_halfplanes",
+    "support_polygon",
+]

@@ -474,6 +474,309 @@ def max_squat_depth(robot: Any) -> float:
     return _max_squat(robot.name, id(robot.model))
 
 
+# --- whole body: differential IK, one QP per step ----------------------------------------------
+_ROOT = "root_joint"
+#: a step moves no coordinate by more than this [rad or m] (a trust region for far targets)
+_MAX_STEP = 0.5
+#: the centre-of-mass constraint keeps this much [m] more than asked, for its linearisation
+_COM_SLACK = 0.002
+
+
+@dataclass(frozen=True)
+class _Body:
+    """A reduced pinocchio model of the joints a whole-body IK moves (the others locked).
+
+    ``slices`` maps each kept joint: (reduced q index, full q index, nq).
+    """
+
+    model: Any
+    data: Any
+    slices: tuple[tuple[int, int, int], ...]
+    joints: tuple[str, ...]
+    floating: bool
+
+    def reduce(self, q: FloatArray) -> FloatArray:
+        out = np.empty(self.model.nq)
+        for r, f, n in self.slices:
+            out[r : r + n] = q[f : f + n]
+        return out
+
+    def expand(self, qr: FloatArray, q: FloatArray) -> FloatArray:
+        out = q.copy()
+        for r, f, n in self.slices:
+            out[f : f + n] = qr[r : r + n]
+        return out
+
+
+_BODIES: dict[tuple[Any, ...], tuple[Any, _Body]] = {}
+
+
+def _q_range(model: Any, joint: str) -> NDArray[np.int64]:
+    jid = model.getJointId(joint)
+    return np.arange(model.idx_qs[jid], model.idx_qs[jid] + model.nqs[jid])
+
+
+def _body(robot: Any, joints: Sequence[str], floating: bool, q: FloatArray) -> _Body:
+    """The reduced model over ``joints`` (+ the root and legs if ``floating``), cached.
+
+    Locked joints keep their ``robot.q0`` values, except a locked root and locked legs, which
+    keep ``q``'s (the robot stands where it stands).
+    """
+    model = robot.model
+    lower = [_ROOT] + [j for side in robot.leg_joints.values() for j in side]
+    keep = list(joints) + (lower if floating else [])
+    fixed_idx = np.zeros(0, dtype=int)
+    if not floating:  # the root and the legs stay where q has them
+        fixed_idx = np.concatenate([_q_range(model, j) for j in lower])
+    key = (robot.name, id(model), tuple(keep), np.round(q[fixed_idx], 9).tobytes())
+    if key in _BODIES:
+        return _BODIES[key][1]
+    ref = robot.q0.copy()
+    ref[fixed_idx] = q[fixed_idx]
+    lock = [model.getJointId(n) for n in model.names[1:] if n not in keep]
+    reduced = pin.buildReducedModel(model, lock, ref)
+    slices = []
+    for j in range(1, reduced.njoints):
+        jf = model.getJointId(reduced.names[j])
+        slices.append((int(reduced.idx_qs[j]), int(model.idx_qs[jf]), int(reduced.nqs[j])))
+    body = _Body(reduced, reduced.createData(), tuple(slices), tuple(keep), floating)
+    _BODIES[key] = (model, body)  # the model is kept with its entry, so its id stays unique
+    return body
+
+
+def _pink_limits(body: _Body, held: _Balance | None, limited: bool) -> list[Any]:
+    """The limits for pink: the joint limits (if ``limited``), the balance (if ``held``)."""
+    from pink.limits import ConfigurationLimit, Limit
+
+    class ComInPolygon(Limit):
+        def compute_qp_inequalities(self, configuration: Any, dt: float) -> Any:  # noqa: ARG002
+            assert held is not None
+            return held.inequality(configuration.model, configuration.data, configuration.q)
+
+    out: list[Any] = [ConfigurationLimit(body.model)] if limited else []
+    return out + ([ComInPolygon()] if held is not None else [])
+
+
+@dataclass
+class _Attempt:
+    q: FloatArray  # reduced configuration
+    position_error: float
+    rotation_error: float
+    foot_error: float
+    iterations: int
+
+    @property
+    def score(self) -> float:
+        return self.position_error + 0.1 * self.rotation_error + self.foot_error
+
+
+@dataclass(frozen=True)
+class _Balance:
+    """Balance as a linear constraint: the centre of mass (with a payload) in ``A c <= b``."""
+
+    a: FloatArray
+    b: FloatArray
+    payload: tuple[float, FloatArray] | None
+
+    def inequality(self, model: Any, data: Any, q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """``(G, h)`` with ``G dq <= h`` the linearised constraint at ``q``."""
+        jac = pin.jacobianCenterOfMass(model, data, q, False)[:2]
+        com = np.asarray(data.com[0][:2])
+        if self.payload is not None and self.payload[0] > 0.0:
+            w = float(data.mass[0]) / (float(data.mass[0]) + self.payload[0])
+            com = w * com + (1.0 - w) * self.payload[1][:2]
+            jac = w * jac
+        return self.a @ jac, self.b - self.a @ com
+
+
+#: task weights: palm position [1/m] and orientation [1/rad], posture [1/rad]
+_W_PALM = np.array([1.0, 1.0, 1.0, 0.2, 0.2, 0.2])
+_W_POSTURE = 1e-3
+
+
+def _solve_qp_ik(
+    body: _Body,
+    qr: FloatArray,
+    frame: str,
+    target: pin.SE3,
+    feet: dict[str, pin.SE3],
+    balance_limit: _Balance | None,
+    posture: FloatArray,
+    max_iterations: int,
+    tol_position: float,
+    tol_rotation: float,
+    joint_limits: bool = True,
+) -> _Attempt:
+    """Differential IK, one QP per step (DAQP), from ``qr`` until converged or stalled.
+
+    Each step minimises ``|W (J dq - e)|^2`` over the palm's pose error (log6 in the palm frame)
+    plus a small posture term, subject to the joint limits (and a trust region of
+    ``_MAX_STEP`` per coordinate) as bounds, the soles' pose errors as equalities
+    (``J_sole dq = e_sole``), the pelvis upright (a floating body: it drops, shifts and turns
+    about the vertical, but does not tilt) and the balance as a linear inequality; then
+    ``q <- q (+) dq``.
+    """
+    import daqp
+
+    model, data = body.model, body.data
+    nv = model.nv
+    fid = model.getFrameId(frame)
+    foot_ids = [(model.getFrameId(n), pose) for n, pose in feet.items()]
+    q_idx = np.array([model.idx_qs[j] for j in range(1, model.njoints) if model.nqs[j] == 1])
+    v_idx = np.array([model.idx_vs[j] for j in range(1, model.njoints) if model.nvs[j] == 1])
+    lo, hi = model.lowerPositionLimit[q_idx], model.upperPositionLimit[q_idx]
+    posture_rows = _W_POSTURE * np.eye(nv)[v_idx]
+    q = qr.copy()
+
+    def evaluate(q: FloatArray) -> tuple[_Attempt, list[tuple[FloatArray, FloatArray]]]:
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        rows = []
+        current = data.oMf[fid]
+        pe, re = _pose_errors(current, target)
+        for frame_id, pose in [(fid, target)] + foot_ids:  # the palm first, then the soles
+            err_se3 = data.oMf[frame_id].actInv(pose)
+            err = pin.log6(err_se3).vector
+            jac = pin.Jlog6(err_se3) @ pin.getFrameJacobian(model, data, frame_id, pin.LOCAL)
+            rows.append((jac, err))
+        fe = 0.0
+        for frame_id, pose in foot_ids:
+            a, b = _pose_errors(data.oMf[frame_id], pose)
+            fe = max(fe, a + 0.1 * b)
+        return _Attempt(q.copy(), pe, re, fe, 0), rows
+
+    best, rows = evaluate(q)
+    stall, it = 0, 0
+    for it in range(1, max_iterations + 1):  # noqa: B007
+        if (
+            best.position_error < tol_position
+            and best.rotation_error < tol_rotation
+            and best.foot_error < 1e-6
+        ):
+            break
+        palm_jac, palm_err = _W_PALM[:, None] * rows[0][0], _W_PALM * rows[0][1]
+        jac = np.vstack([palm_jac, posture_rows])
+        err = np.concatenate([palm_err, _W_POSTURE * (posture[q_idx] - q[q_idx])])
+        lam = 1e-6 + 1e-4 * float(palm_err @ palm_err)
+        hess = jac.T @ jac + lam * np.eye(nv)
+        grad = -jac.T @ err
+        upper = np.full(nv, _MAX_STEP)
+        lower = -upper
+        if joint_limits:
+            upper[v_idx] = np.minimum(upper[v_idx], hi - q[q_idx])
+            lower[v_idx] = np.maximum(lower[v_idx], lo - q[q_idx])
+        blocks = [(np.zeros((0, nv)), np.zeros(0), np.zeros(0), 0)]
+        if balance_limit is not None:
+            g, h = balance_limit.inequality(model, data, q)
+            blocks.append((g, h, np.full(len(h), -1e30), 0))
+        for foot_jac, foot_err in rows[1:]:  # the soles stay where they are: equalities
+            blocks.append((foot_jac, foot_err, foot_err, 5))
+        if body.floating:  # the pelvis stays upright (it may drop, shift and turn): equalities
+            g, h = _upright(q, nv)
+            blocks.append((g, h, h, 5))
+        a_mat = np.vstack([b[0] for b in blocks])
+        bupper = np.concatenate([upper] + [b[1] for b in blocks])
+        blower = np.concatenate([lower] + [b[2] for b in blocks])
+        sense = np.concatenate(
+            [np.zeros(nv, dtype=np.intc)]
+            + [np.full(len(b[1]), b[3], dtype=np.intc) for b in blocks]
+        )
+        dq, _, flag, _ = daqp.solve(hess, grad, a_mat, bupper, blower, sense)
+        if flag <= 0:  # no step satisfies the constraints (the balance cannot hold)
+            break
+        q = pin.integrate(model, q, np.asarray(dq))
+        now, rows = evaluate(q)
+        now.iterations = it
+        best, stall = _progress(best, now, stall)
+        if stall >= 8:  # no longer converging: a limit (or the target's distance) holds it
+            break
+    best.iterations = it
+    return best
+
+
+def _progress(best: _Attempt, now: _Attempt, stall: int) -> tuple[_Attempt, int]:
+    """The better attempt and the stall count (steps that gained less than 2 %)."""
+    if now.score < best.score - 1e-7:
+        return now, (stall + 1 if now.score > 0.98 * best.score else 0)
+    return best, stall + 1
+
+
+def _upright(q: FloatArray, nv: int) -> tuple[FloatArray, FloatArray]:
+    """``(G, h)``: ``G dq = h`` turns the free flyer's z axis back to the vertical.
+
+    The pelvis's angular velocity is ``omega = R v[3:6]`` (world); its components across the
+    current z axis ``z`` are set to the rotation vector ``z x e_z`` that makes it vertical.
+    """
+    rot = pin.Quaternion(q[3:7]).normalized().toRotationMatrix()
+    z = rot[:, 2]
+    err = np.cross(z, np.array([0.0, 0.0, 1.0]))
+    x_axis = np.cross(np.array([0.0, 1.0, 0.0]), z)
+    x_axis /= np.linalg.norm(x_axis)
+    y_axis = np.cross(z, x_axis)
+    across = np.stack([x_axis, y_axis])
+    g = np.zeros((2, nv))
+    g[:, 3:6] = across @ rot
+    return g, across @ err
+
+
+def _solve_pink(
+    body: _Body,
+    qr: FloatArray,
+    frame: str,
+    target: pin.SE3,
+    feet: dict[str, pin.SE3],
+    limits: list[Any],
+    posture: FloatArray,
+    max_iterations: int,
+    tol_position: float,
+    tol_rotation: float,
+) -> _Attempt:
+    """Differential IK by pink (one QP per step) from ``qr`` until converged or stalled."""
+    import pink
+    from pink.exceptions import PinkError
+    from pink.tasks import FrameTask, PostureTask
+
+    conf = pink.Configuration(body.model, body.data, qr.copy(), copy_data=False)
+    palm = FrameTask(frame, position_cost=1.0, orientation_cost=0.2, lm_damping=1e-4)
+    palm.set_target(target)
+    tasks: list[Any] = [palm]
+    for name, pose in feet.items():
+        foot = FrameTask(name, position_cost=100.0, orientation_cost=100.0)
+        foot.set_target(pose)
+        tasks.append(foot)
+    rest = PostureTask(cost=1e-3)
+    rest.set_target(posture)
+    tasks.append(rest)
+
+    def errors() -> tuple[float, float, float]:
+        pe, re = _pose_errors(conf.get_transform_frame_to_world(frame), target)
+        fe = 0.0
+        for name, pose in feet.items():
+            a, b = _pose_errors(conf.get_transform_frame_to_world(name), pose)
+            fe = max(fe, a + 0.1 * b)
+        return pe, re, fe
+
+    best = _Attempt(conf.q.copy(), *errors(), 0)
+    stall, it = 0, 0
+    for it in range(1, max_iterations + 1):  # noqa: B007
+        if best.position_error < tol_position and best.rotation_error < tol_rotation:
+            break
+        try:
+            v = pink.solve_ik(conf, tasks, 1.0, solver="daqp", limits=limits, safety_break=False)
+        except PinkError:  # the QP has no solution (e.g. the balance constraint cannot hold)
+            break
+        step = float(np.max(np.abs(v))) if len(v) else 0.0
+        if step > _MAX_STEP:
+            v = v * (_MAX_STEP / step)
+        conf.integrate_inplace(v, 1.0)
+        now = _Attempt(conf.q.copy(), *errors(), it)
+        best, stall = _progress(best, now, stall)
+        if stall >= 8:  # no longer converging: a limit (or the target's distance) holds it
+            break
+    best.iterations = it
+    return best
+
+
 def whole_body_ik(
     robot: Any,
     q_init: Any,
@@ -484,69 +787,291 @@ def whole_body_ik(
     frame: str | None = None,
     tol_position: float = 1e-4,
     tol_rotation: float = 1e-3,
-    max_iterations: int = 150,
+    max_iterations: int = 60,
     restarts: int = 20,
     seed: int = 0,
     min_balance_margin: float | None = 0.0,
+    payload: Any = None,
+    diagnose: bool = False,
+    method: str = "qp",
 ) -> IKResult:
-    """Palm pose IK with the arm, the torso (twist, bend) and a squat, feet fixed.
+    """Palm pose IK of the whole body: arm, torso (twist, bend) and legs (squat), feet fixed.
 
-    The virtual shoulder-height joint is the pelvis height (moving the whole upper body
-    vertically, within ``[-max_squat_depth, 0]`` of ``q_init``'s height); once the upper body
-    reaches the target, :func:`legs_ik` turns that height into leg joint angles with both
-    feet at their ``q_init`` poses. A solution counts as a success only if the robot also stands
-    statically balanced: its centre of mass at least ``min_balance_margin`` [m] inside the
-    support polygon of its soles (:func:`graspbench.robots.balance.balance_margin`; None: not
-    checked, only reported).
+    A differential IK solved as one quadratic programme per step (on a reduced pinocchio model
+    of the moving joints): the palm's pose is the task, the soles keep their ``q_init``
+    poses (high-weight tasks), a small posture task pulls towards the standing posture
+    ``robot.q0``, the joint limits and the balance are constraints. Balance: the centre of
+    mass, with ``payload`` (a held object's mass at its centre of mass), stays at least
+    ``min_balance_margin`` [m] inside the support polygon of the soles
+    (:func:`graspbench.robots.balance.support_halfplanes`; None: not constrained, only
+    reported). ``use_squat`` moves the pelvis freely (6 coordinates; the legs follow, so the
+    robot squats, leans and turns on its legs); without it the pelvis and legs stay as in
+    ``q_init``; ``use_torso`` adds the torso's joints. Attempts start from ``q_init``, then from
+    ``restarts`` seeded random arm (and torso) configurations, until one succeeds.
+
+    Parameters
+    ----------
+    payload : ``(mass [kg], point (3,) [m])`` of a held object, or None.
+    diagnose : on failure, measure which limit stopped the IK (``extras["limit"]``): the
+        palm's residual is measured again with the balance constraint and with the joint
+        limits relaxed, and the limit whose relaxation reaches the target is named.
+    method : ``"qp"`` (the above, each step's QP built here and solved by DAQP), ``"pink"``
+        (the same tasks and constraints through pink, if installed: 10x slower per step) or
+        ``"dls"``: damped least squares over the arm, torso and a virtual pelvis-height joint,
+        legs solved afterwards, balance only checked at the end (no diagnosis). The last two
+        are kept to compare against.
 
     Returns
     -------
     IKResult
-        ``extras``: ``squat_depth`` [m] (>= 0, how far the pelvis went down), ``leg_angles``
-        (joint name -> [rad]), ``torso_angles``, ``foot_errors`` (side -> pose error),
-        ``com`` (3,) [m] and ``balance_margin`` [m] at the solution, ``balanced``, and ``joints``
-        (the upper-body joints used).
+        ``extras``: ``squat_depth`` [m] (>= 0, how far the pelvis is below its standing height
+        in ``robot.q0``), ``leg_angles`` (joint name -> [rad]), ``torso_angles``,
+        ``foot_errors`` (side -> pose error), ``feet_on_floor``, ``com`` (3,) [m] (with the
+        payload), ``balance_margin`` [m], ``balanced``, ``attempts``, ``joints`` (the moved
+        joints) and, with ``diagnose``, ``limit`` (text, "" on success).
     """
     q = robot.check_q(q_init)
     target = _check_pose(target_pose)
     frame = frame or robot.palm_frame
+    iz, _ = _root_z_index(robot)
+    extra = balance.check_payload(payload)
+    if method not in ("qp", "pink", "dls"):
+        raise ModelError(f"whole_body_ik method must be 'qp', 'pink' or 'dls', got {method!r}")
+    if method == "pink":
+        try:
+            import pink  # noqa: F401
+        except ImportError:
+            raise ModelError("whole_body_ik: method pink needs pin-pink installed") from None
+    if method == "dls":
+        q_dls, total, attempt, joints = _whole_body_dls(
+            robot, q, target, frame, use_torso, use_squat, tol_position, tol_rotation,
+            max_iterations, restarts, seed,
+        )  # fmt: skip
+        return _whole_body_result(
+            robot,
+            q,
+            q_dls,
+            target,
+            frame,
+            tol_position,
+            tol_rotation,
+            min_balance_margin,
+            extra,
+            total,
+            attempt,
+            joints,
+            None,
+        )
+    names = list(robot.arm_joints) + (list(robot.torso_joints) if use_torso else [])
+    body = _body(robot, names, use_squat, q)
+    feet = {f: pin.SE3(robot.frame_pose(q, f)) for f in robot.feet.values()} if use_squat else {}
+    held: _Balance | None = None
+    if min_balance_margin is not None:
+        a, b = balance.support_halfplanes(robot, q)
+        held = _Balance(a, b - min_balance_margin - _COM_SLACK, extra)
+    posture = body.reduce(robot.q0)
+
+    def solve(start: FloatArray, iterations: int, balanced: bool = True, limited: bool = True):
+        """One attempt from ``start``; ``balanced``/``limited``: keep those constraints."""
+        keep = held if balanced else None
+        if method == "pink":
+            return _solve_pink(_unlimited(body) if not limited else body, start, frame, target,
+                               feet, _pink_limits(body, keep, limited), posture, iterations,
+                               tol_position, tol_rotation)  # fmt: skip
+        return _solve_qp_ik(body, start, frame, target, feet, keep, posture, iterations,
+                            tol_position, tol_rotation, joint_limits=limited)  # fmt: skip
+
+    lo, hi = body.model.lowerPositionLimit, body.model.upperPositionLimit
+    start = np.clip(body.reduce(q), lo, hi)
+    moved = np.concatenate([_q_range(body.model, j) for j in names])
+    rng = np.random.default_rng(seed)
+    best: _Attempt | None = None
+    total, attempt = 0, 0
+    for attempt in range(1, restarts + 2):  # noqa: B007
+        a_try = solve(start, max_iterations)
+        total += a_try.iterations
+        if best is None or a_try.score < best.score:
+            best = a_try
+        if _reached(a_try, tol_position, tol_rotation):
+            break
+        start = np.clip(body.reduce(robot.q0), lo, hi)
+        start[moved] = rng.uniform(np.maximum(lo[moved], -np.pi), np.minimum(hi[moved], np.pi))
+    assert best is not None
+    q_out = np.clip(body.expand(best.q, q), *robot.joint_limits)
+    diagnosis = None
+    if diagnose:
+        diagnosis = (body, best, solve, held is not None, max_iterations)
+    return _whole_body_result(
+        robot, q, q_out, target, frame, tol_position, tol_rotation, min_balance_margin, extra,
+        total, attempt, body.joints, diagnosis,
+    )  # fmt: skip
+
+
+def _whole_body_result(
+    robot: Any,
+    q: FloatArray,
+    q_out: FloatArray,
+    target: pin.SE3,
+    frame: str,
+    tol_position: float,
+    tol_rotation: float,
+    min_balance_margin: float | None,
+    extra: tuple[float, FloatArray] | None,
+    total: int,
+    attempt: int,
+    joints: Sequence[str],
+    diagnosis: tuple[Any, ...] | None,
+) -> IKResult:
+    """The checks every whole-body answer passes: palm errors, feet, balance (full model)."""
+    iz, _ = _root_z_index(robot)
+    q_out = robot.apply_couplings(q_out)
+    pe, re = _pose_errors(pin.SE3(robot.frame_pose(q_out, frame)), target)
+    foot_errors = {
+        side: sum(_pose_errors(pin.SE3(robot.frame_pose(q_out, f)), pin.SE3(
+            robot.frame_pose(q, f)))) for side, f in robot.feet.items()
+    }  # fmt: skip
+    feet_ok = all(e < 1e-3 for e in foot_errors.values())
+    com = balance.center_of_mass(robot, q_out, extra)
+    margin = balance.balance_margin(robot, q_out, com)
+    balanced = min_balance_margin is None or margin >= min_balance_margin
+    success = bool(pe < tol_position and re < tol_rotation and feet_ok and balanced)
+    leg_names = [j for side in robot.leg_joints.values() for j in side]
+    extras: dict[str, Any] = {
+        "squat_depth": max(0.0, float(robot.q0[iz] - q_out[iz])),
+        "leg_angles": {j: float(q_out[robot.q_index(j)]) for j in leg_names},
+        "torso_angles": {j: float(q_out[robot.q_index(j)]) for j in robot.torso_joints},
+        "foot_errors": foot_errors,
+        "feet_on_floor": feet_ok,
+        "com": com,
+        "balance_margin": margin,
+        "balanced": balanced,
+        "attempts": attempt,
+        "joints": list(joints),
+    }
+    if diagnosis is not None:
+        body, best, solve, constrained, max_iterations = diagnosis
+        extras["limit"] = "" if success else _diagnose(
+            robot, body, best, solve, constrained, max_iterations, tol_position, tol_rotation,
+            min_balance_margin, margin,
+        )  # fmt: skip
+    return IKResult(success, q_out, pe, re, total, extras)
+
+
+def _reached(a: _Attempt, tol_position: float, tol_rotation: float) -> bool:
+    return (
+        a.position_error < tol_position
+        and a.rotation_error < tol_rotation
+        and (a.foot_error < 1e-3)
+    )
+
+
+def _at_limits(body: _Body, qr: FloatArray, tol: float = 1e-3) -> list[str]:
+    """Names of the joints of ``body`` within ``tol`` of a position limit at ``qr``."""
+    out = []
+    lo, hi = body.model.lowerPositionLimit, body.model.upperPositionLimit
+    for j in range(1, body.model.njoints):
+        if body.model.nqs[j] != 1:
+            continue
+        k = int(body.model.idx_qs[j])
+        if qr[k] - lo[k] < tol or hi[k] - qr[k] < tol:
+            out.append(str(body.model.names[j]))
+    return out
+
+
+def _diagnose(
+    robot: Any,
+    body: _Body,
+    best: _Attempt,
+    solve: Any,
+    constrained: bool,
+    max_iterations: int,
+    tol_position: float,
+    tol_rotation: float,
+    min_balance_margin: float | None,
+    margin: float,
+) -> str:
+    """Which limit stopped the IK, measured: the residual again with each limit relaxed."""
+
+    def residual(a: _Attempt) -> str:
+        return f"{100 * a.position_error:.1f} cm, {np.degrees(a.rotation_error):.0f} deg"
+
+    if _reached(best, tol_position, tol_rotation):  # reached, but not balanced (the final check)
+        return (f"balance: the palm reaches its target, but the centre of mass stands "
+                f"{100 * margin:.1f} cm from the edge of the soles' polygon (needs "
+                f"{100 * (min_balance_margin or 0.0):.1f} cm inside)")  # fmt: skip
+    stuck = _at_limits(body, best.q)
+    legs = {j for side in robot.leg_joints.values() for j in side}
+    tries = [("joint limits", True, False)] + ([("balance", False, True)] if constrained else [])
+    found = []
+    for what, balanced, limited in tries:
+        relaxed = solve(best.q, 2 * max_iterations, balanced=balanced, limited=limited)
+        found.append((what, relaxed, _reached(relaxed, tol_position, tol_rotation)))
+    names = []
+    for what, relaxed, ok in found:
+        if not ok:
+            continue
+        label = "balance (centre of mass at the edge of the soles' polygon)"
+        if what == "joint limits":
+            at_legs = [j for j in stuck if j in legs]
+            label = f"squat depth ({', '.join(at_legs)} at a limit)" if at_legs else (
+                f"joint limits ({', '.join(stuck) or 'none at a bound'})")  # fmt: skip
+        names.append(f"{label}, without which it reaches ({residual(relaxed)})")
+    if names:
+        return f"palm {residual(best)} from its target, stopped by " + "; and by ".join(names)
+    worst = min(found, key=lambda t: t[1].score)[1]
+    return (
+        f"reach: the palm stays {residual(best)} from its target, and {residual(worst)} "
+        "with the joint limits or the balance relaxed: out of reach from where it stands"
+    )
+
+
+_UNLIMITED: dict[int, tuple[_Body, _Body]] = {}
+
+
+def _unlimited(body: _Body) -> _Body:
+    """``body`` with its joint limits removed (to measure what the limits cost)."""
+    if id(body) not in _UNLIMITED:
+        model = pin.Model(body.model)
+        model.lowerPositionLimit = np.full(model.nq, -1e6)
+        model.upperPositionLimit = np.full(model.nq, 1e6)
+        free = _Body(model, model.createData(), body.slices, body.joints, body.floating)
+        _UNLIMITED[id(body)] = (body, free)
+    return _UNLIMITED[id(body)][1]
+
+
+def _whole_body_dls(
+    robot: Any,
+    q: FloatArray,
+    target: pin.SE3,
+    frame: str,
+    use_torso: bool,
+    use_squat: bool,
+    tol_position: float,
+    tol_rotation: float,
+    max_iterations: int,
+    restarts: int,
+    seed: int,
+) -> tuple[FloatArray, int, int, tuple[str, ...]]:
+    """Whole body by hand-written damped least squares (the alternative to compare with).
+
+    The arm, torso and a virtual pelvis-height joint (within ``[-max_squat_depth, 0]`` of the
+    standing height), then :func:`legs_ik` for the legs; balance is only checked afterwards.
+    Returns (q, iterations, attempts, joints).
+    """
     iz, vz = _root_z_index(robot)
     names = list(robot.arm_joints) + (list(robot.torso_joints) if use_torso else [])
-    z0 = float(q[iz])
+    z_stand = float(robot.q0[iz])
     depth_max = max_squat_depth(robot) if use_squat else 0.0
     feet = {s: robot.frame_pose(q, f) for s, f in robot.feet.items()}
     task = _PoseTask.over(robot, target, frame, names)
     if use_squat:
         task.extra_q, task.extra_v = np.array([iz]), np.array([vz])
-        task.extra_lo, task.extra_hi = np.array([z0 - depth_max]), np.array([z0])
-    q_best, pe, re, total, attempt = _solve_with_restarts(
-        task, q, restarts, seed, max_iterations, tol_position, tol_rotation
+        task.extra_lo, task.extra_hi = np.array([z_stand - depth_max]), np.array([z_stand])
+    start = q.copy()
+    if use_squat:
+        start[iz] = np.clip(start[iz], z_stand - depth_max, z_stand)
+    q_best, _, _, total, attempt = _solve_with_restarts(
+        task, start, restarts, seed, max_iterations, tol_position, tol_rotation
     )
-    q_legs, foot_errors, feet_ok = legs_ik(robot, q_best, feet)
-    # the legs do not move the pelvis, so the palm error is unchanged; recheck anyway
-    pe, re = _pose_errors(pin.SE3(robot.frame_pose(q_legs, frame)), target)
-    leg_names = [j for side in robot.leg_joints.values() for j in side]
-    q_out = robot.apply_couplings(q_legs)
-    com = balance.center_of_mass(robot, q_out)
-    margin = balance.balance_margin(robot, q_out, com)
-    balanced = min_balance_margin is None or margin >= min_balance_margin
-    return IKResult(
-        success=bool(pe < tol_position and re < tol_rotation and feet_ok and balanced),
-        q=q_out,
-        position_error=pe,
-        rotation_error=re,
-        iterations=total,
-        extras={
-            "squat_depth": float(z0 - q_legs[iz]),
-            "max_squat_depth": depth_max,
-            "leg_angles": {j: float(q_legs[robot.q_index(j)]) for j in leg_names},
-            "torso_angles": {j: float(q_legs[robot.q_index(j)]) for j in robot.torso_joints},
-            "foot_errors": foot_errors,
-            "feet_on_floor": feet_ok,
-            "com": com,
-            "balance_margin": margin,
-            "balanced": balanced,
-            "attempts": attempt,
-            "joints": names,
-        },
-    )
+    q_legs, _, _ = legs_ik(robot, q_best, feet)
+    return q_legs, total, attempt, tuple(names)
