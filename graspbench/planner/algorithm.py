@@ -33,7 +33,7 @@ from graspbench.planner.palm import PalmCandidate
 from graspbench.planner.result import Contact
 from graspbench.planner.scenario import method_options
 from graspbench.planner.styles import GraspStyle, StyleContact
-from graspbench.planner.wholebody import reach
+from graspbench.planner.wholebody import payload_of, reach
 
 FloatArray = NDArray[np.float64]
 
@@ -407,7 +407,15 @@ def algorithm1(
             t0 = time.perf_counter()
             init = cand.reach.q if cand.reach is not None else q_start
             seed = int(scene.rng.integers(1 << 31))  # the IK's restarts (and so dp_s) are seeded
-            r = reach(robot, level, init, target, restarts=2, seed=seed)
+            r = reach(
+                robot,
+                level,
+                init,
+                target,
+                restarts=2,
+                seed=seed,
+                payload=payload_of(scene.cfg, scene.object_pose),
+            )
             scene.add_time("ik_s", time.perf_counter() - t0)
             if r.success:
                 solved = (r, target)

@@ -24,7 +24,7 @@ from graspbench.planner.result import PlanResult
 from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import select_styles
 from graspbench.planner.styles import load_styles
-from graspbench.planner.wholebody import levels_for
+from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
 
 _HANDS = {"talos_hdh": "hdh", "floating_hdh": "hdh", "hdh": "hdh"}
@@ -173,7 +173,8 @@ def plan(
             result.fallback = level
             result.squat = grasp.squat
             if robot.feet:  # static balance at the final posture (the whole body demands it)
-                result.balance_margin = balance_margin(robot, grasp.q)
+                payload = payload_of(cfg, world["object_pose"])  # the object's mass counts
+                result.balance_margin = balance_margin(robot, grasp.q, payload=payload)
             result.palm_pose = grasp.palm_pose
             result.q = grasp.q
             result.contacts = grasp.contacts
@@ -197,6 +198,13 @@ def plan(
         f"no grasp found: {len(result.candidates)} palm candidates (levels with IK: {tried}),"
         f" {result.attempts} attempts of Algorithm 1"
     )
+    levels = levels_for(robot, p["fallbacks"])
+    if levels and not any(c.startswith(f"{levels[-1]}:") for c in result.candidates):
+        # the body reached no palm pose at its last level: which limit stopped it, measured
+        payload = payload_of(cfg, world["object_pose"])
+        why = unreached(robot, levels[-1], q_start, matches, world_boxes, payload)
+        if why:
+            result.message += f"; {why}"
     return _finish(result, scene, timings, t_start)
 
 

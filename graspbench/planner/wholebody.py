@@ -62,6 +62,26 @@ def levels_for(robot: Any, requested: list[str] | tuple[str, ...]) -> list[str]:
     return out
 
 
+_MASSES: dict[str, float] = {}
+
+
+def payload_of(cfg: dict[str, Any], object_pose: FloatArray) -> tuple[float, FloatArray]:
+    """The grasped object as a balance payload: ``(mass [kg], centre of mass (3,) [m])``.
+
+    The mass is the scenario's ``object.mass`` or, when that is null, the object's own; the
+    centre of mass is the object frame's origin (every object's frame sits at it).
+    """
+    mass = cfg["object"].get("mass")
+    if mass is None:
+        name = str(cfg["object"]["name"])
+        if name not in _MASSES:
+            from graspbench import objects
+
+            _MASSES[name] = float(objects.load(name).mass)
+        mass = _MASSES[name]
+    return float(mass), np.asarray(object_pose, dtype=float)[:3, 3].copy()
+
+
 def squat_depth(robot: Any, q: FloatArray) -> float:
     """Pelvis drop [m] of ``q`` below the standing posture ``robot.q0`` (0 without legs)."""
     if robot.floating or not robot.leg_joints or not robot.model.existJointName("root_joint"):
@@ -135,27 +155,36 @@ def unreached(
     robot: Any,
     level: str,
     q_init: FloatArray,
-    palm_poses: list[FloatArray],
+    matches: list[Any],
+    boxes_world: list[Any],
     payload: tuple[float, FloatArray] | None = None,
     tries: int = 3,
 ) -> str:
-    """Which limit keeps the body from the palm poses at ``level``, measured.
+    """Which limit keeps the body from the nominal palm poses at ``level``, measured.
 
-    The first ``tries`` poses (best first) are solved with the diagnosis on; the text of the one
-    the palm came nearest to is returned ("" if the level has no whole-body IK or one pose is
-    reached after all).
+    The ``tries`` nominal palm poses of lowest eq. (3) cost (plus fit) are solved with the
+    diagnosis on (:func:`graspbench.robots.ik.whole_body_ik`); the text for the one the palm came
+    nearest to is returned, or "" if the level has no whole-body IK or a pose is reached.
+
+    Parameters
+    ----------
+    matches : style / box pairs (:func:`graspbench.planner.selection.select_styles`).
+    boxes_world : the OCPs in the world frame, indexed by region.
     """
-    if level == "arm" or robot.floating or not robot.torso_joints or not palm_poses:
+    from graspbench.planner.palm import nominal_poses
+
+    if level == "arm" or robot.floating or not robot.torso_joints:
         return ""
+    nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
+    nominal.sort(key=lambda c: c.match.cost + c.fit)
     best: ReachResult | None = None
-    for pose in palm_poses[:tries]:
-        r = reach(robot, level, q_init, pose, restarts=2, payload=payload, diagnose=True)
+    for cand in nominal[:tries]:
+        r = reach(robot, level, q_init, cand.palm_pose, restarts=2, payload=payload, diagnose=True)
         if r.success:
             return ""
         if best is None or r.position_error < best.position_error:
             best = r
-    assert best is not None
-    return f"{level}: {best.limit}"
+    return "" if best is None else f"at the {level} level, {best.limit}"
 
 
 def wrist_norm(robot: Any, q: FloatArray) -> float:
