@@ -35,9 +35,16 @@ from graspbench.wrench import (
 FloatArray = NDArray[np.float64]
 
 #: qhull options: triangulated output ("Qt", which scipy always adds) and exact pre-merges
-#: ("Qx", scipy's and qhull's default for 5-D and up). Joggling ("QJ") is not used: it would
-#: perturb the facets that the epsilon is read from.
+#: ("Qx", scipy's and qhull's default for 5-D and up). Joggling ("QJ") perturbs the facets that
+#: the epsilon is read from, so it is only the checked fallback after a topology error.
 QHULL_OPTIONS = "Qt Qx"
+
+#: qhull options of the fallback after a topology error under QHULL_OPTIONS (joggled input);
+#: the joggled facets are then checked against the original points (:func:`convex_hull`)
+QHULL_FALLBACK = "QJ"
+#: largest change [fraction of the largest point norm] of a facet offset between the joggled
+#: hull and the original points at which the fallback's hull is accepted
+JOGGLE_TOL = 1e-8
 
 #: The origin is taken as strictly inside only when its distance from every facet plane exceeds
 #: this fraction of the largest point norm (facets through the origin read +-1e-16, not 0).
@@ -118,10 +125,13 @@ def convex_hull(points: FloatArray) -> ConvexHull | None:
     Its ``equations`` (F, d + 1) are rows ``[a_f, b_f]``, ``a_f`` the outward unit normal and
     ``a_f . x + b_f <= 0`` inside; ``simplices`` (F, d) the vertices of each (triangulated) facet.
 
+    On any other qhull error under ``QHULL_OPTIONS`` the hull is built again joggled and checked
+    (:func:`_joggled_hull`); the returned hull then has an attribute ``fallback``.
+
     Raises
     ------
     SolverError
-        On any other qhull failure (the QhullError is the ``__cause__``).
+        When the fallback fails too (the first QhullError is the ``__cause__``).
     """
     try:
         return ConvexHull(points, qhull_options=QHULL_OPTIONS)
@@ -129,10 +139,41 @@ def convex_hull(points: FloatArray) -> ConvexHull | None:
         text = str(error)
         if any(code in text for code in _FLAT_CODES) or "flat" in text:
             return None
+        first = text.splitlines()[0] if text else type(error).__name__
+        return _joggled_hull(points, first, error)
+
+
+def _joggled_hull(points: FloatArray, first: str, error: QhullError) -> ConvexHull:
+    """The fallback after a qhull topology error under ``Qt Qx``: a joggled hull, checked.
+
+    qhull's exact pre-merges can end in a topology error ("QH6271 ... dupridge") on point sets
+    with many coplanar facets (axis-aligned soft contacts, for instance). Joggling ("QJ") always
+    builds a hull, of slightly perturbed points; its facet normals are kept and each facet's
+    offset is recomputed from the ORIGINAL points (``b_f = max_j a_f . p_j``), so every facet
+    plane is an exact supporting plane of the original hull. The joggled hull is accepted only
+    if no offset moved by more than :data:`JOGGLE_TOL` times the largest point norm (then its
+    epsilon is that of the original points to that accuracy); otherwise :class:`SolverError`.
+    ``hull.fallback`` records what happened (``None`` on the first, unjoggled path).
+    """
+    try:
+        hull = ConvexHull(points, qhull_options=QHULL_FALLBACK)
+    except QhullError as second:
         raise SolverError(
-            f"qhull failed on {points.shape[0]} points in {points.shape[1]}-D: "
-            f"{text.splitlines()[0] if text else type(error).__name__}"
+            f"qhull failed on {points.shape[0]} points in {points.shape[1]}-D: {first};"
+            f" joggled ({QHULL_FALLBACK}) as well: {str(second).splitlines()[0]}"
         ) from error
+    eq = hull.equations
+    offsets = np.max(points @ eq[:, :-1].T, axis=0)  # exact support values of the points
+    moved = float(np.max(np.abs(offsets + eq[:, -1])))
+    scale = max(1.0, float(np.max(np.linalg.norm(points, axis=1))))
+    if moved > JOGGLE_TOL * scale:
+        raise SolverError(
+            f"qhull failed on {points.shape[0]} points in {points.shape[1]}-D: {first}; the"
+            f" joggled ({QHULL_FALLBACK}) hull's facets are {moved:.3g} off the points"
+        ) from error
+    eq[:, -1] = -offsets
+    hull.fallback = {"qhull_error": first, "options": QHULL_FALLBACK, "offset_change": moved}
+    return hull
 
 
 def facet_distance(points: FloatArray, hull: ConvexHull) -> float | None:

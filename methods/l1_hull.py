@@ -29,8 +29,12 @@ computes the same polytope's epsilon without building the hull.
 Rank G < 6 never passes (status ``rank_deficient``, no qhull call). A point set that is not
 full-dimensional although G has rank 6 (fewer than 7 points, all on one affine hyperplane) is
 ``degenerate``: not force closure, margin ``-dist``. qhull is never reached with a flat set, and a
-flat set that qhull detects itself gives the same verdict; any other qhull error is re-raised as
-:class:`graspbench.SolverError`. If the distance solve fails on a grasp already known not to be
+flat set that qhull detects itself gives the same verdict. Fallback: any other qhull error
+under ``Qt Qx`` (a topology error such as QH6271 "dupridge", seen on axis-aligned soft contacts)
+builds the hull again joggled (``QJ``) and keeps it only if each facet plane, moved to the
+original points' support value, shifted by at most 1e-8 of the largest point norm
+(:func:`graspbench.methods._hull.convex_hull`; ``extras["fallback"]`` says so); when that fails
+too, :class:`graspbench.SolverError`. If the distance solve fails on a grasp already known not to be
 force closure, the verdict stands with margin 0 and status ``solver_failed``.
 """
 
@@ -98,6 +102,8 @@ def run(cs: ContactSet, *, edges: int = 8, max_points: int = MAX_POINTS) -> Qual
         return _outside(points, DEGENERATE, extras)
     eps = inside_epsilon(hull)
     extras["facets"] = int(hull.equations.shape[0])
+    if getattr(hull, "fallback", None) is not None:
+        extras["fallback"] = hull.fallback
     if eps > inside_tolerance(points):
         return Quality(True, eps, status=OPTIMAL, extras=extras)
     dist = facet_distance(points, hull)

@@ -80,6 +80,8 @@ def run(cs: ContactSet, *, edges: int = 8, max_points: int = MAX_POINTS) -> Qual
         return Quality(False, 0.0, status=DEGENERATE, extras=extras)
     eps = inside_epsilon(hull)
     extras["facets"] = int(hull.equations.shape[0])
+    if getattr(hull, "fallback", None) is not None:
+        extras["fallback"] = hull.fallback
     if eps > inside_tolerance(points):
         return Quality(True, eps, status=OPTIMAL, extras=extras)
     return Quality(False, 0.0, status=OPTIMAL, extras=extras)

@@ -25,6 +25,13 @@ of the chord from P to the exit point that lies beyond the origin. sigma lies in
 sigma > 0 iff t* > 1 iff force closure; sigma = 1 when P is the origin itself (t* unbounded, the
 LP is capped at ``t_max``); sigma <= 0 when the origin is on the boundary or outside, and
 sigma = -inf for t* = 0. It is dimensionless and invariant to scaling the wrench space.
+
+Fallback. When HiGHS stops without an answer (model status other than optimal, or infeasible,
+which the centroid's ray cannot be) the LP is solved again with the cap ``t <= FALLBACK_T_MAX``
+(1e4), which keeps the simplex's bounds well scaled (with the cap 1e9 HiGHS can end with model
+status "Unknown" on grasps whose centroid is the origin up to rounding, where t* is the cap).
+The check reports ``solver_failed`` only when the retry fails too; ``extras["fallback"]`` records
+a retry and its cap. A capped t* = 1e4 still gives sigma = 0.9999 > 0: force closure.
 """
 
 from __future__ import annotations
@@ -49,6 +56,9 @@ from graspbench.quality import (
 from graspbench.wrench import grasp_rank, stacked_primitive_wrenches
 
 FloatArray = np.ndarray
+
+#: the cap on t of the retry after a failed solve (see the module docstring)
+FALLBACK_T_MAX = 1e4
 
 
 def shoot_ray(
@@ -120,11 +130,14 @@ def run(cs: ContactSet, *, edges: int = 8, t_max: float = 1e9) -> Quality:
     centroid = w.mean(axis=0)
     extras: dict[str, Any] = {"rank": rank, "n_points": len(w)}
     status, t_star, weights = shoot_ray(w, centroid, t_max)
+    if status != OPTIMAL and t_max > FALLBACK_T_MAX:
+        extras["fallback"] = {"first_status": status, "t_max": FALLBACK_T_MAX}
+        status, t_star, weights = shoot_ray(w, centroid, FALLBACK_T_MAX)
     extras["t_star"] = t_star
     if status != OPTIMAL:
         # the centroid is always in the hull: infeasibility is a numerical failure
         extras["solver_status"] = status
-        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     assert weights is not None
     sigma = stability_index(t_star)
     extras["exit_point"] = (1.0 - t_star) * centroid
