@@ -26,6 +26,24 @@ def test_can_volumes_match_their_names():
         assert obj.mesh.volume * 1e6 == pytest.approx(ml, rel=0.01)
 
 
+def test_capsule_volume_and_size():
+    cap = objects.load("capsule", radius=0.02, length=0.1)
+    r, length = 0.02, 0.1
+    # 24 x 24 tessellation: within 2 % of the round solid (1.2 % below it)
+    assert cap.mesh.volume == pytest.approx(np.pi * r**2 * length + 4 / 3 * np.pi * r**3, rel=0.02)
+    assert cap.extents == pytest.approx([0.04, 0.04, 0.14], abs=1e-6)
+    assert cap.dims["height"] == pytest.approx(0.14)
+    with pytest.raises(gb.ModelError, match="length must be a positive"):
+        objects.load("capsule", length=0.0)
+
+
+def test_named_boxes_and_rod_have_their_sizes():
+    assert objects.load("juice_box").extents == pytest.approx([0.04, 0.063, 0.105])
+    assert objects.load("cube").extents == pytest.approx([0.065] * 3)
+    rod = objects.load("thin_cylinder")
+    assert rod.dims["radius"] == 0.012 and rod.extents[2] == pytest.approx(0.18)
+
+
 def test_vase_has_three_radius_regions():
     vase = objects.load("vase")
     pts = vase.mesh.vertices - vase.mesh.bounds[0]  # z from the bottom

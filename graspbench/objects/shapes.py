@@ -35,7 +35,8 @@ class GraspObject:
     mass : float
         [kg].
     kind : str
-        ``"cylinder"``, ``"revolved"``, ``"box"``, ``"mug"`` or ``"mesh"`` (user file).
+        ``"cylinder"``, ``"revolved"``, ``"box"``, ``"capsule"``, ``"mug"`` or ``"mesh"``
+        (user file).
     dims : dict[str, float]
         The parameters it was built from [m] (radius, height, extents, ...).
     source : str
@@ -134,6 +135,17 @@ def box(name: str = "box", extents=(0.06, 0.10, 0.16), mass=0.3) -> GraspObject:
     return _finish(name, mesh, mass, "box", {"x": ex[0], "y": ex[1], "z": ex[2]})
 
 
+def capsule(name: str = "capsule", radius=0.025, length=0.08, mass=0.2) -> GraspObject:
+    """A solid capsule about z: a cylinder of ``length`` [m] capped by two half spheres.
+
+    The caps have the cylinder's ``radius`` [m]; the total height is ``length + 2 radius``.
+    """
+    _check_positive(name, radius=radius, length=length, mass=mass)
+    mesh = trimesh.creation.capsule(height=length, radius=radius, count=[24, 24])
+    dims = {"radius": radius, "length": length, "height": length + 2 * radius}
+    return _finish(name, mesh, mass, "capsule", dims)
+
+
 def _tube(path: NDArray, radius: float, sides: int = 8) -> trimesh.Trimesh:
     """A closed tube of ``radius`` along a polyline ``path`` (n, 3) lying in the x-z plane."""
     n = len(path)
@@ -223,6 +235,15 @@ BUILTINS: dict[str, Callable[..., GraspObject]] = {
     "vase": lambda **kw: _vase(**kw),
     "box": lambda **kw: box("box", **kw),
     "mug": lambda **kw: mug("mug", **kw),
+    # a 200 ml drink carton (40 x 63 x 105 mm), a 6.5 cm cube, a marker-thin rod, a capsule
+    "juice_box": lambda **kw: box(
+        "juice_box", **{"extents": (0.04, 0.063, 0.105), "mass": 0.22, **kw}
+    ),
+    "cube": lambda **kw: box("cube", **{"extents": (0.065, 0.065, 0.065), "mass": 0.2, **kw}),
+    "thin_cylinder": lambda **kw: cylinder(
+        "thin_cylinder", **{"radius": 0.012, "height": 0.18, "mass": 0.08, **kw}
+    ),
+    "capsule": lambda **kw: capsule("capsule", **kw),
 }
 
 
