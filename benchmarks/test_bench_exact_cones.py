@@ -1,6 +1,7 @@
-"""pytest-benchmark timings of the issue 3 checks (not part of the test command).
+"""pytest-benchmark timings of the exact-cone and polyhedral distance checks (not tests).
 
-Run with ``python -m pytest benchmarks/test_bench_issue3.py`` (``--benchmark-only`` etc. as
+Borst's expansion, ray shooting, the LMI test (both forms) and the QP distance. Run with
+``python -m pytest benchmarks/test_bench_exact_cones.py`` (``--benchmark-only`` etc. as
 needed). Grasps: the seeded random sphere grasps of ``graspbench bench`` (m = 4, mu = 0.5), the
 first ``N_GRASPS`` force-closure ones, so that every check does its full work. Each benchmark
 round evaluates all of them; ``extra_info["per_grasp_s"]`` is the median round over the count.
@@ -43,7 +44,7 @@ CASES = {
 
 
 @pytest.mark.parametrize("case", list(CASES))
-def test_issue3_check_m4(benchmark, case):
+def test_check_m4(benchmark, case):
     method, options = CASES[case]
     _all(method, options)  # warm
     results = benchmark(_all, method, options)

@@ -46,13 +46,40 @@ def test_method(benchmark, method, m):
     assert isinstance(q, gb.Quality)
 
 
-def test_ellipsoid_batch_m4(benchmark):
-    batch = gb.ContactBatch(sphere_grasps(4, 20_000, seed=1))
+BATCH_SIZES = {"ellipsoid": 20_000, "socp": 2_000, "cascade": 5_000}
+
+
+@pytest.mark.parametrize("form", ["contact_batch", "raw_arrays"])
+@pytest.mark.parametrize(
+    "method", [n for n in gb.available_methods() if gb.methods.get_spec(n).batch is not None]
+)
+def test_batch_m4(benchmark, method, form):
+    sets = sphere_grasps(4, BATCH_SIZES.get(method, 20_000), seed=1)
+    batch = gb.ContactBatch(sets)
+    given = batch if form == "contact_batch" else {
+        "positions": batch.positions, "normals": batch.normals, "friction": batch.friction
+    }  # fmt: skip
+    rounds = 5 if method not in ("socp", "cascade") else 3
     result = benchmark.pedantic(
-        gb.evaluate_batch, args=(batch, "ellipsoid"), rounds=5, iterations=1, warmup_rounds=1
+        gb.evaluate_batch, args=(given, method), rounds=rounds, iterations=1, warmup_rounds=1
     )
-    benchmark.extra_info["grasps_per_s"] = len(batch) / benchmark.stats.stats.median
-    assert len(result) == len(batch)
+    if benchmark.stats is not None:  # None under --benchmark-disable
+        benchmark.extra_info["grasps_per_s"] = len(sets) / benchmark.stats.stats.median
+    if "decided_by" in result.extras:
+        names, counts = np.unique(result.extras["decided_by"], return_counts=True)
+        benchmark.extra_info["split"] = dict(zip(names.tolist(), counts.tolist(), strict=True))
+    assert len(result) == len(sets)
+
+
+def test_socp_python_loop_m4(benchmark):
+    # the reference of the exact batch forms: one evaluate() call per grasp
+    sets = sphere_grasps(4, BATCH_SIZES["socp"], seed=1)
+    results = benchmark.pedantic(
+        lambda: [gb.evaluate(cs, "socp") for cs in sets], rounds=1, iterations=1
+    )
+    if benchmark.stats is not None:
+        benchmark.extra_info["grasps_per_s"] = len(sets) / benchmark.stats.stats.median
+    assert len(results) == len(sets)
 
 
 @pytest.mark.parametrize("form", ["clarabel_api", "cvxpy_new", "cvxpy_cached"])

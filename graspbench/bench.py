@@ -6,7 +6,10 @@ repeats, medians. The grasps are seeded random contacts on a sphere. Four parts:
 
 1. median time per check for every installed method (registry-driven) and every size m; a check
    that refuses a size (:class:`graspbench.ProblemTooLarge`) shows as ``refused``;
-2. the ellipsoid check's vectorised batch throughput (grasps/s);
+2. the batch throughput (grasps/s of ``evaluate_batch``) of every check with a batch form, from a
+   ContactBatch and from raw arrays; for the exact checks (``socp``, ``cascade``) beside a Python
+   loop of ``evaluate(cs, "socp")`` over the same grasps in the same run, with the cascade's split
+   (certified positive, certified negative, rank, solved) and its disagreements with ``socp``;
 3. ``socp`` through Clarabel's own API against the same SOCP written in cvxpy (a new problem per
    call, and a cached parametrised problem re-solved), with the ratio and the largest s* gap;
 4. ``l1_hull`` against qhull's own time (scipy ``ConvexHull``) on the same primitive wrenches.
@@ -21,7 +24,7 @@ import platform
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import lru_cache, partial
 from pathlib import Path
 from statistics import median
 from typing import Any
@@ -159,6 +162,103 @@ def ellipsoid_throughput(
         "grasps_per_s": batch_size / t,
         "cpu_grasps_per_s": batch_size / median(cpus),
     }
+
+
+def _rate(call: Callable[[], Any], count: int, repeats: int) -> dict[str, float]:
+    """Median wall and cpu rate [per s] of ``call()`` handling ``count`` grasps (one warm call)."""
+    call()
+    times, cpus = [], []
+    for _ in range(max(1, repeats)):
+        cpu = time.process_time_ns()
+        start = time.perf_counter_ns()
+        call()
+        times.append((time.perf_counter_ns() - start) * 1e-9)
+        cpus.append((time.process_time_ns() - cpu) * 1e-9)
+    return {
+        "median_s": median(times),
+        "grasps_per_s": count / median(times),
+        "cpu_grasps_per_s": count / median(cpus),
+    }
+
+
+def wilson(k: int, n: int, z: float = 1.959964) -> tuple[float, float]:
+    """95 % Wilson score interval of the rate k / n."""
+    if n == 0:
+        return (float("nan"), float("nan"))
+    p = k / n
+    den = 1.0 + z * z / n
+    mid = (p + z * z / (2 * n)) / den
+    half = z * float(np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))) / den
+    return (max(0.0, mid - half), min(1.0, mid + half))
+
+
+def batch_throughput(
+    methods: Sequence[str],
+    batch_size: int,
+    exact_batch_size: int,
+    repeats: int,
+    seed: int = 0,
+    m: int = 4,
+) -> dict[str, Any]:
+    """Grasps per second of ``evaluate_batch`` for every check in ``methods`` with a batch form.
+
+    Each check runs on seeded sphere grasps (``exact_batch_size`` of them for ``socp`` and
+    ``cascade``, else ``batch_size``) given as a ContactBatch and as raw arrays (built before the
+    timer). The exact checks are set beside a Python loop of ``evaluate(cs, "socp")`` over the
+    same grasps, timed in the same run; the cascade's split counts which step decided each
+    verdict, and its verdicts are compared with ``socp``'s outside the boundary band
+    ``|s*| <= 1e-6``.
+    """
+    from graspbench.methods import evaluate, evaluate_batch, get_spec
+
+    out: dict[str, Any] = {"m": m}
+    exact = [name for name in methods if name in ("socp", "cascade")]
+    for name in methods:
+        if get_spec(name).batch is None:
+            continue
+        size = exact_batch_size if name in exact else batch_size
+        sets = sphere_grasps(m, size, seed + 1)
+        batch = ContactBatch(sets)
+        arrays = {
+            "positions": batch.positions,
+            "normals": batch.normals,
+            "friction": batch.friction,
+        }
+        reps = max(1, min(repeats, 3 if name in exact else 7))
+        entry: dict[str, Any] = {"batch": size}
+        for label, given in (("contact_batch", batch), ("raw_arrays", arrays)):
+            entry[label] = _rate(partial(evaluate_batch, given, name), size, reps)
+        out[name] = entry
+    if exact:
+        sets = sphere_grasps(m, exact_batch_size, seed + 1)
+        loop = _rate(lambda: [evaluate(cs, "socp") for cs in sets], exact_batch_size, 1)
+        out["socp_loop"] = {"batch": exact_batch_size, **loop}
+        for name in exact:
+            out[name]["x_socp_loop"] = (
+                out[name]["contact_batch"]["grasps_per_s"] / loop["grasps_per_s"]
+            )
+    if "cascade" in out:
+        sets = sphere_grasps(m, exact_batch_size, seed + 1)
+        batch = ContactBatch(sets)
+        casc = evaluate_batch(batch, "cascade")
+        truth = [evaluate(cs, "socp") for cs in sets]
+        names, counts = np.unique(casc.extras["decided_by"], return_counts=True)
+        split = {}
+        for label, k in zip(names.tolist(), counts.tolist(), strict=True):
+            lo, hi = wilson(k, exact_batch_size)
+            split[label] = {"count": k, "rate": k / exact_batch_size, "wilson95": [lo, hi]}
+        compared = wrong = 0
+        for q, fc in zip(truth, casc.force_closure.tolist(), strict=True):
+            s_star = q.extras.get("s_star", 0.0)
+            if q.status != "rank_deficient" and abs(s_star) <= 1e-6:
+                continue
+            compared += 1
+            wrong += int(fc != q.force_closure)
+        out["cascade"]["split"] = split
+        out["cascade"]["compared"] = compared
+        out["cascade"]["wrong_verdicts"] = wrong
+        out["cascade"]["wrong_wilson95"] = list(wilson(wrong, compared))
+    return out
 
 
 # ---------------------------------------------------------------- the SOCP through cvxpy
@@ -314,6 +414,7 @@ def run_bench(
     budget: float = 3.0,
     min_time: float = 0.5,
     batch_size: int = 20_000,
+    exact_batch_size: int = 5_000,
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
@@ -348,12 +449,16 @@ def run_bench(
             "min_time_s": min_time,
             "seed": seed,
             "friction": 0.5,
+            "batch_size": batch_size,
+            "exact_batch_size": exact_batch_size,
         },
         "methods": per_method,
     }
     m4 = 4 if 4 in sets else sizes[0]
+    if any(get_spec(name).batch is not None for name in names):
+        say("batch forms")
+        out["batches"] = batch_throughput(names, batch_size, exact_batch_size, repeats, seed, m4)
     if "ellipsoid" in names:
-        say("ellipsoid batch")
         out["ellipsoid_batch"] = ellipsoid_throughput(batch_size, repeats, seed, m4)
     if "socp" in names:
         say("socp: Clarabel API vs cvxpy")
@@ -406,6 +511,8 @@ def print_report(result: dict[str, Any]) -> None:
             f"{e['grasps_per_s']:,.0f} grasps/s wall, {e['cpu_grasps_per_s']:,.0f} per cpu-second"
             f" ({e['median_s'] * 1e3:.1f} ms per batch)"
         )
+    if "batches" in result:
+        _print_batches(console, result["batches"])
     if "socp_vs_cvxpy" in result:
         s = result["socp_vs_cvxpy"]
         console.print(f"[bold]socp, m={s['m']}[/]: Clarabel API vs the same SOCP in cvxpy")
@@ -445,6 +552,42 @@ def print_report(result: dict[str, Any]) -> None:
         console.print(f"load average at start: {load[0]:.2f} ({result['machine']['cpus']} cpus)")
 
 
+def _per_s(rate: dict[str, float]) -> str:
+    return f"{rate['grasps_per_s']:,.0f} ({rate['cpu_grasps_per_s']:,.0f})"
+
+
+def _print_batches(console: Any, b: dict[str, Any]) -> None:
+    from rich.table import Table
+
+    console.print(
+        f"[bold]batch forms[/] (evaluate_batch, m={b['m']}): grasps/s wall (per cpu-second)"
+    )
+    t = Table()
+    for col in ("method", "grasps", "ContactBatch", "raw arrays", "x socp loop"):
+        t.add_column(col, justify="left" if col == "method" else "right")
+    for name, e in b.items():
+        if not isinstance(e, dict) or "contact_batch" not in e:
+            continue
+        ratio = f"{e['x_socp_loop']:.1f}" if "x_socp_loop" in e else "-"
+        cells = [_per_s(e["contact_batch"]), _per_s(e["raw_arrays"])]
+        t.add_row(name, f"{e['batch']:,}", *cells, ratio)
+    if "socp_loop" in b:
+        loop = b["socp_loop"]
+        t.add_row("socp, Python loop", f"{loop['batch']:,}", _per_s(loop), "-", "1.0")
+    console.print(t)
+    c = b.get("cascade", {})
+    if "split" in c:
+        parts = ", ".join(
+            f"{label} {v['rate']:.1%} [{v['wilson95'][0]:.1%}, {v['wilson95'][1]:.1%}]"
+            for label, v in c["split"].items()
+        )
+        lo, hi = c["wrong_wilson95"]
+        console.print(
+            f"cascade split (95 % Wilson): {parts}; {c['wrong_verdicts']} wrong verdicts of"
+            f" {c['compared']} against socp outside |s*| <= 1e-6 ([{lo:.2%}, {hi:.2%}])"
+        )
+
+
 def _int_list(text: str) -> list[int]:
     try:
         values = [int(v) for v in text.split(",") if v.strip()]
@@ -466,7 +609,12 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--min-time", type=float, default=0.5, help="keep sampling fast calls this long [s]"
     )
-    p.add_argument("--batch-size", type=int, default=20_000, help="ellipsoid batch size")
+    p.add_argument(
+        "--batch-size", type=int, default=20_000, help="batch size of the approximate checks"
+    )
+    p.add_argument(
+        "--exact-batch-size", type=int, default=5_000, help="batch size of socp and cascade"
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", metavar="OUT", default=None, help="also write the results here")
     p.set_defaults(func=_run)
@@ -475,8 +623,13 @@ def register(sub: Any) -> None:
 def _run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
-    if args.repeats < 1 or args.grasps < 1 or args.batch_size < 1 or args.budget <= 0:
-        raise OptionError("--repeats, --grasps, --batch-size must be >= 1 and --budget > 0")
+    if (
+        min(args.repeats, args.grasps, args.batch_size, args.exact_batch_size) < 1
+        or args.budget <= 0
+    ):
+        raise OptionError(
+            "--repeats, --grasps, --batch-size, --exact-batch-size must be >= 1 and --budget > 0"
+        )
     if args.min_time < 0:
         raise OptionError(f"--min-time: {args.min_time} must be >= 0 [s]")
     methods = None if args.methods is None else [s for s in args.methods.split(",") if s]
@@ -498,6 +651,7 @@ def _run(args: argparse.Namespace) -> int:
         budget=args.budget,
         min_time=args.min_time,
         batch_size=args.batch_size,
+        exact_batch_size=args.exact_batch_size,
         seed=args.seed,
         progress=lambda msg: console.log(msg),
     )
@@ -510,6 +664,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 __all__ = [
+    "batch_throughput",
     "hull_comparison",
     "run_bench",
     "socp_comparison",
@@ -517,4 +672,5 @@ __all__ = [
     "socp_cvxpy_fresh",
     "sphere_grasps",
     "time_calls",
+    "wilson",
 ]

@@ -9,11 +9,13 @@ import pytest
 
 import graspbench as gb
 from graspbench.bench import (
+    batch_throughput,
     run_bench,
     socp_comparison,
     socp_cvxpy_cached,
     socp_cvxpy_fresh,
     sphere_grasps,
+    wilson,
 )
 from graspbench.cli import main
 
@@ -57,6 +59,27 @@ def test_run_bench_structure():
     assert out["socp_vs_cvxpy"]["ratio_new"] > 0
     assert out["socp_vs_cvxpy"]["max_s_gap"] < 1e-6
     assert "l1_hull_vs_qhull" not in out
+    assert set(out["batches"]) == {"m", "ellipsoid", "socp", "socp_loop"}
+
+
+def test_batch_figures_of_the_exact_checks():
+    out = batch_throughput(["cascade", "socp", "lp"], 30, 40, repeats=1, m=4)
+    assert "lp" not in out  # no batch form
+    for name in ("cascade", "socp"):
+        entry = out[name]
+        assert entry["batch"] == 40 and entry["x_socp_loop"] > 0
+        assert entry["contact_batch"]["grasps_per_s"] > 0 and entry["raw_arrays"]["median_s"] > 0
+    split = out["cascade"]["split"]
+    assert sum(v["count"] for v in split.values()) == 40
+    assert set(split) <= {"rank", "certified_positive", "certified_negative", "socp"}
+    assert out["cascade"]["wrong_verdicts"] == 0 and out["cascade"]["compared"] > 30
+
+
+def test_wilson_interval():
+    lo, hi = wilson(0, 300)
+    assert lo == pytest.approx(0.0, abs=1e-15) and hi == pytest.approx(0.01264, abs=1e-4)
+    lo, hi = wilson(50, 100)
+    assert (lo, hi) == pytest.approx((0.4038, 0.5962), abs=1e-4)
 
 
 def test_bench_command_writes_json(tmp_path, capsys):
