@@ -58,9 +58,41 @@ def test_tripod_margin(form: str) -> None:
 
 
 def test_scs_agrees_with_clarabel() -> None:
-    a = gb.evaluate(_tripod(0.3), "lmi", solver="scs")
+    a = gb.evaluate(_tripod(0.3), "lmi", form="cvxpy", solver="scs")
     b = gb.evaluate(_tripod(0.3), "lmi")
     assert a.margin == pytest.approx(b.margin, abs=1e-4)
+
+
+def test_direct_is_the_default_form() -> None:
+    q = gb.evaluate(_tripod(0.3), "lmi")
+    assert q.options["form"] == "direct" and q.extras["form"] == "direct"
+
+
+def test_cvxpy_form_cross_checks_the_direct_form_on_seeded_grasps() -> None:
+    # point and soft contacts, m = 2..6, mixed normals: same verdict and status class, t* to 1e-6
+    rng = np.random.default_rng(2026)
+    closures = 0
+    for k in range(24):
+        m = int(rng.integers(2, 7))
+        soft = k % 3 == 0
+        p = rng.normal(size=(m, 3))
+        p *= 0.05 / np.linalg.norm(p, axis=1)[:, None]
+        n = -p + rng.normal(size=(m, 3)) * rng.choice([0.0, 0.3, 0.8])
+        cs = gb.ContactSet(
+            p,
+            n / np.linalg.norm(n, axis=1)[:, None],
+            friction=float(rng.choice([0.1, 0.3, 0.5, 1.0])),
+            model="soft" if soft else "point",
+            torsional_friction=0.01 if soft else None,
+        )
+        direct = gb.evaluate(cs, "lmi")
+        modelled = gb.evaluate(cs, "lmi", form="cvxpy")
+        assert direct.force_closure == modelled.force_closure
+        assert (direct.status == "rank_deficient") == (modelled.status == "rank_deficient")
+        td, tc = direct.extras["t_star"], modelled.extras["t_star"]
+        assert td == pytest.approx(tc, abs=1e-6) or td == tc == -np.inf
+        closures += direct.force_closure
+    assert closures == 9  # both verdicts occur (9 of the 24 seeded grasps are force closure)
 
 
 def test_two_point_contacts_are_rank_deficient() -> None:
