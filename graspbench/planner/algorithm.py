@@ -9,12 +9,27 @@ For one palm candidate (style, OCP face, rotation) at one fallback level::
                 until the link-object distance < threshold; break if found
             if not found: next attempt
         build the ContactSet; break if the chosen check (graspbench.evaluate by name) passes
+        (with ``planner.accept: exact`` the exact ``socp`` test must pass too)
 
-The first sample of every offset is zero (the nominal pose). A finger's contact is the nearest
-pair of points between its link and the object when the closing stops (python-fcl through
-:mod:`graspbench.robots.collision`); the contact normal is the inward normal of the object's mesh
-face at that point. Grasps whose robot links touch the environment, or whose non-contact hand
-links touch the object, are rejected before the check.
+Every offset is drawn from its uniform box, the first one included, so the budget is the
+number of attempts (never the clock: ``planner.max_time`` is only a safety limit) and another
+seed gives another grasp wherever there is more than one.
+
+Contacts. Each contact link of the style (fingertip styles: the distal links; the envelope: the
+thumb's distal link and the proximal and distal links of the other fingers, all at once, seed
+sec. 4.1) closes onto the object; no other link may touch it first. A contact is the nearest
+pair of points between its link and the object (python-fcl through
+:mod:`graspbench.robots.collision`), at most ``threshold`` apart and not penetrating. Its normal
+is the one physics gives (:func:`physical_contact`): the inward face normal when the object's
+nearest point lies inside a mesh face; on an edge or a vertex, the direction from the link's
+nearest point to the object's. A contact on an edge or vertex where the faces meeting there
+differ by more than :data:`SHARP_EDGE` (a real edge, not a tessellation seam) is an edge contact.
+
+Collision (:func:`grasp_collisions`). A grasp is rejected if a link of the moved part of the robot
+touches the environment, a non-contact hand link touches the object (or enters it deeper than
+``planner.penetration``, default 0), a contact link penetrates it, or two hand links that are
+not adjacent touch each other (the palm included). The accepted grasp records its
+:func:`clearance`.
 """
 
 from __future__ import annotations
@@ -36,6 +51,13 @@ from graspbench.planner.styles import GraspStyle, StyleContact
 from graspbench.planner.wholebody import payload_of, reach
 
 FloatArray = NDArray[np.float64]
+
+#: faces meeting at a contact's edge or vertex at more than this angle make it an edge contact
+SHARP_EDGE = float(np.radians(10.0))
+#: [m] an object point nearer than this to a face's boundary lies on an edge or a vertex
+_ON_EDGE = 1e-6
+#: [m] below this link-object gap the nearest-point direction is not trusted for the normal
+_GAP_MIN = 1e-7
 
 
 @dataclass
@@ -89,6 +111,8 @@ class Grasp:
     found: list[Contact]
     quality: Any
     squat: float
+    exact: Any = None
+    accepted_untested: bool = False
 
 
 # --- geometry helpers ----------------------------------------------------------------------
@@ -168,26 +192,175 @@ def moving_links(robot: Any, level: str) -> list[str]:
     return out
 
 
-def guarded_between(robot: Any, style: GraspStyle, finger: str) -> list[str]:
-    """Links of a finger strictly between two of its contact links (the envelope's middle)."""
-    chain = robot.links[finger]
-    contact = sorted(chain.index(c.link) for c in style.contacts if c.finger == finger)
-    if len(contact) < 2:
-        return []
-    return [lk for k, lk in enumerate(chain) if contact[0] < k < contact[-1] and k not in contact]
-
-
 def _penetrates(scene: Scene, q: FloatArray, links: list[str], depth: float) -> bool:
-    """True if one of ``links`` enters the object deeper than ``depth`` [m]."""
+    """True if one of ``links`` touches the object (``depth`` 0) or enters it deeper [m]."""
     col = _collision()
     for g in col.link_geometries(scene.robot, q, links):
-        if col.collide(g.obj, scene.target) and col.distance(g.obj, scene.target).distance < -depth:
+        if col.collide(g.obj, scene.target) and (
+            depth <= 0.0 or col.distance(g.obj, scene.target).distance < -depth
+        ):
             return True
     return False
 
 
 def _hand_links(robot: Any) -> list[str]:
     return [robot.palm_link] + [lk for v in robot.links.values() for lk in v]
+
+
+_PAIRS: dict[str, list[tuple[str, str]]] = {}
+
+
+def hand_pairs(robot: Any) -> list[tuple[str, str]]:
+    """Pairs of hand links (palm included) that must not touch: all but adjacent links."""
+    if robot.name not in _PAIRS:
+        col = _collision()
+        _PAIRS[robot.name] = col.self_collision_pairs(
+            robot, _hand_links(robot), drop_touching_at_q0=False
+        )
+    return _PAIRS[robot.name]
+
+
+def _self_collision(robot: Any, q: FloatArray) -> tuple[str, str] | None:
+    """The first pair of :func:`hand_pairs` that touches at ``q``, or None."""
+    col = _collision()
+    pairs = hand_pairs(robot)
+    geoms: dict[str, list[Any]] = {}
+    for g in col.link_geometries(robot, q, {lk for pr in pairs for lk in pr}):
+        geoms.setdefault(g.link, []).append(g.obj)
+    for a, b in pairs:
+        if any(col.collide(ga, gb) for ga in geoms[a] for gb in geoms[b]):
+            return a, b
+    return None
+
+
+def _segment_distance(p: FloatArray, a: FloatArray, b: FloatArray) -> float:
+    ab = b - a
+    t = float(np.clip((p - a) @ ab / max(float(ab @ ab), 1e-30), 0.0, 1.0))
+    return float(np.linalg.norm(p - a - t * ab))
+
+
+def _point_triangle_distance(p: FloatArray, tri: FloatArray) -> float:
+    """Distance from ``p`` to a triangle (3, 3), all in one frame [m]."""
+    a, b, c = tri
+    n = np.cross(b - a, c - a)
+    norm = float(np.linalg.norm(n))
+    if norm < 1e-30:  # a degenerate triangle: its edges
+        return min(_segment_distance(p, u, v) for u, v in ((a, b), (b, c), (c, a)))
+    n = n / norm
+    h = float((p - a) @ n)
+    x = p - h * n  # projection on the plane
+    inside = all(float(np.cross(v1 - v0, x - v0) @ n) >= 0.0 for v0, v1 in ((a, b), (b, c), (c, a)))
+    if inside:
+        return abs(h)
+    edge = min(_segment_distance(x, a, b), _segment_distance(x, b, c), _segment_distance(x, c, a))
+    return float(np.hypot(h, edge))
+
+
+def _faces_at(target: Any, local: FloatArray) -> NDArray[np.int64]:
+    """Triangles of ``target``'s mesh within :data:`_ON_EDGE` of a point in its own frame."""
+    tris = target.vertices[target.faces]  # (f, 3, 3)
+    near = np.all(tris.min(axis=1) - _ON_EDGE <= local, axis=1)
+    near &= np.all(local <= tris.max(axis=1) + _ON_EDGE, axis=1)
+    out = [
+        int(f) for f in np.flatnonzero(near) if _point_triangle_distance(local, tris[f]) < _ON_EDGE
+    ]
+    return np.asarray(out, dtype=np.int64)
+
+
+def physical_contact(target: Any, d: Any) -> tuple[FloatArray, bool]:
+    """The inward contact normal of a link-object distance result, and whether it is an edge.
+
+    The faces of the object's mesh that meet at its nearest point ``d.point_b`` (within 1 um)
+    decide. All of one plane (inside a triangle, or on a seam between coplanar triangles):
+    minus that face normal. Else (an edge or a vertex): the direction from the link's nearest
+    point to the object's (at gaps below 0.1 um, where that direction is noise, the mean of the
+    meeting faces' inward normals). Edge: the meeting faces differ by more than
+    :data:`SHARP_EDGE`.
+    """
+    rot, t = target.pose[:3, :3], target.pose[:3, 3]
+    pb, pa = np.asarray(d.point_b, float), np.asarray(d.point_a, float)
+    meeting = _faces_at(target, rot.T @ (pb - t))
+    if len(meeting) == 0:  # pragma: no cover - fcl's point lies on the mesh
+        meeting = np.array([int(d.triangle_b)])
+    normals = target.face_normals[meeting]
+    cosines = np.clip(normals @ normals.T, -1.0, 1.0)
+    if cosines.min() > 1.0 - 1e-12:
+        return -(rot @ normals[0]), False
+    sharp = bool(np.arccos(cosines.min()) > SHARP_EDGE)
+    gap = pb - pa
+    if float(d.distance) > _GAP_MIN and float(np.linalg.norm(gap)) > _GAP_MIN:
+        return gap / np.linalg.norm(gap), sharp
+    mean = normals.sum(axis=0)
+    return -(rot @ mean) / np.linalg.norm(mean), sharp
+
+
+def contact_from(scene: Scene, c: StyleContact | Contact, d: Any) -> Contact:
+    """A :class:`Contact` of ``c``'s link from a link-object distance, with its physical normal."""
+    normal, edge = physical_contact(scene.target, d)
+    return Contact(
+        c.finger, c.link, c.joint, np.asarray(d.point_b, float), np.asarray(d.point_a, float),
+        normal, float(d.distance), edge,
+    )  # fmt: skip
+
+
+def link_object(scene: Scene, q: FloatArray, link: str) -> Any:
+    """The nearest distance result between one link (all its geometries) and the object."""
+    col = _collision()
+    return min(
+        (col.distance(g.obj, scene.target) for g in col.link_geometries(scene.robot, q, [link])),
+        key=lambda r: r.distance,
+    )
+
+
+def grasp_collisions(
+    scene: Scene, q: FloatArray, contacts: list[str], moving: list[str] | None = None
+) -> str | None:
+    """Why the grasp at ``q`` is not collision free, or None.
+
+    ``contacts``: the contact links (they must touch, not penetrate, within ``threshold``);
+    every other hand link must stay off the object (deeper than ``planner.penetration`` [m] if
+    it is > 0); ``moving`` (default: the hand) and the hand must stay off the environment; no
+    two non-adjacent hand links may touch.
+    """
+    robot, p = scene.robot, scene.cfg["planner"]
+    hand = _hand_links(robot)
+    if _touches_environment(scene, q, sorted(set(hand) | set(moving or []))):
+        return "environment"
+    others = [lk for lk in hand if lk not in set(contacts)]
+    if _penetrates(scene, q, others, float(p["penetration"])):
+        return "object"
+    for link in contacts:
+        d = link_object(scene, q, link)
+        if not 0.0 < d.distance < float(p["threshold"]):
+            return "contact"
+    if _self_collision(robot, q) is not None:
+        return "self"
+    return None
+
+
+def clearance(scene: Scene, q: FloatArray, contacts: list[str]) -> tuple[float, list[str]]:
+    """The smallest distance [m] at ``q`` and between what.
+
+    Over the non-contact hand links and the object, every robot link and the environment, and
+    the pairs of :func:`hand_pairs`; the second item names the two things.
+    """
+    col = _collision()
+    robot = scene.robot
+    best: tuple[float, list[str]] = (float("inf"), [])
+    others = [lk for lk in _hand_links(robot) if lk not in set(contacts)]
+    for g in col.link_geometries(robot, q, others):
+        dist = col.distance(g.obj, scene.target).distance
+        if dist < best[0]:
+            best = (dist, [g.link, "object"])
+    for g in col.link_geometries(robot, q):
+        for e in scene.environment:
+            dist = col.distance(g.obj, e).distance
+            if dist < best[0]:
+                best = (dist, [g.link, e.name])
+    for (a, b), r in col.self_distances(robot, q, hand_pairs(robot)).items():
+        if r.distance < best[0]:
+            best = (r.distance, [a, b])
+    return float(best[0]), best[1]
 
 
 # --- fingers ----------------------------------------------------------------------------------
@@ -197,22 +370,18 @@ def _close_contact(
     c: StyleContact,
     guard: list[str],
     later: StyleContact | None = None,
-    alternates: list[str] | None = None,
     open_by: float | None = None,
-) -> tuple[FloatArray, Any, str] | None:
+) -> tuple[FloatArray, Any] | None:
     """Close the assigned joint of ``c`` until its link is within ``threshold`` of the object.
 
     The joint starts ``open_by`` (default the scenario's ``open``) [rad] before its value in
     ``q``; a step that penetrates is bisected.
     ``later`` is the finger's next contact (the distal link of an envelope finger): when it
     touches first, its joint is opened by steps until it is free and the closing goes on.
-    ``alternates`` are links that may take the contact instead when they touch first (the
-    middle link of an envelope finger, between its two contacts).
-    Returns the configuration, the distance result and the touching link, or None when the
-    joint limit is reached, a ``guard`` link hits the object first, or the link already touches
-    when open.
+    Returns the configuration and the distance result, or None when the joint limit is reached,
+    a ``guard`` link hits the object first, or the link already touches when open.
     """
-    capable = [c.link, *(alternates or [])]
+    capable = [c.link]
     p = scene.cfg["planner"]
     robot = scene.robot
     i = robot.q_index(c.joint)
@@ -245,10 +414,11 @@ def _close_contact(
     opening = float(p["open"]) if open_by is None else float(open_by)
     while True:  # open further (up to `open`) while the finger starts inside the object
         value = float(np.clip(q[i] - s * opening, lo[i], hi[i]))
-        blocked, d, which = _probe(scene, at(value), capable, guard, tol)
+        blocked, d, _ = _probe(scene, at(value), capable, guard, tol)
         if not (blocked or d is None):
             break
         if opening >= float(p["open"]):
+            scene.count("closing_touch_when_open")
             return None  # the finger still touches the object when open
         opening = min(2.0 * opening + step, float(p["open"]))
     while True:
@@ -257,28 +427,33 @@ def _close_contact(
         if (nxt - limit) * s > 0:
             nxt = limit
         if later is not None and not make_room(nxt):
+            scene.count("closing_no_room")
             return None
-        blocked, d, which = _probe(scene, at(nxt), capable, guard, tol)
+        blocked, d, _ = _probe(scene, at(nxt), capable, guard, tol)
         if d is None:  # penetrated: bisect between the last free value and this one
             free, hit = value, nxt
             for _ in range(7):
                 scene.count("closing_steps")
                 mid = 0.5 * (free + hit)
-                blocked_m, dm, which = _probe(scene, at(mid), capable, guard, tol)
+                blocked_m, dm, _ = _probe(scene, at(mid), capable, guard, tol)
                 if dm is None:
                     hit = mid
                     continue
                 if blocked_m:
+                    scene.count("closing_guard")
                     return None
                 free = mid
                 if dm.distance < threshold:
-                    return at(mid), dm, which
+                    return at(mid), dm
+            scene.count("closing_bisection")
             return None
         if blocked:
+            scene.count("closing_guard")
             return None  # a guarded link hit the object first
         if d.distance < threshold:
-            return at(nxt), d, which
+            return at(nxt), d
         if nxt == limit:
+            scene.count("closing_limit")
             return None
         value = nxt
 
@@ -300,10 +475,10 @@ def _place_finger(
     tip = robot.tips[finger]
     fingertip = not style.kind.startswith("envelope")
     open_by = float(p["open"])
-    for j in range(int(p["finger_samples"])):
+    for _ in range(int(p["finger_samples"])):
         scene.count("finger_samples")
         qf = q.copy()
-        dp = np.zeros(3) if j == 0 else scene.rng.uniform(-1.0, 1.0, 3) * float(p["finger_offset"])
+        dp = scene.rng.uniform(-1.0, 1.0, 3) * float(p["finger_offset"])
         ref = robot.frame_pose(q, tip)[:3, 3]
         if fingertip:
             # finger IK puts the tip on the object's surface point nearest to its reference
@@ -313,7 +488,7 @@ def _place_finger(
             target = point + palm_pose[:3, :3] @ dp
         else:
             target = ref + palm_pose[:3, :3] @ dp
-        if fingertip or j > 0:
+        if fingertip or float(p["finger_offset"]) > 0:
             r = _finger_ik(scene, q, finger, tip, target)
             if not (r.success or r.position_error < float(p["finger_ik_tol"])):
                 continue  # the closing below makes up for a miss within finger_ik_tol
@@ -330,21 +505,14 @@ def _place_finger(
         found: list[tuple[StyleContact, Any]] = []
         for n, c in enumerate(mine):
             later = mine[n + 1] if n + 1 < len(mine) else None
-            alternates = []
-            if style.kind.startswith("envelope"):
-                used = {x.link for x, _ in found}
-                between = guarded_between(robot, style, finger)
-                if len(mine) == 1:  # the thumb: the link before its contact link lies along
-                    chain = robot.links[finger]
-                    between = chain[max(0, chain.index(c.link) - 1) : chain.index(c.link)]
-                alternates = [lk for lk in between if lk not in used | {c.link}]
-            skip = {c.link, *(alternates), later.link if later else ""}
+            # every other link of the finger is guarded: it may not touch the object first
+            skip = {c.link, later.link if later else ""}
             guard = [lk for lk in robot.links[finger] if lk not in skip]
-            out = _close_contact(scene, qf, c, guard, later, alternates, open_by)
+            out = _close_contact(scene, qf, c, guard, later, open_by)
             if out is None:
                 break
-            qf, d, which = out
-            found.append((StyleContact(c.finger, which, c.joint, c.direction), d))
+            qf, d = out
+            found.append((c, d))
         else:
             return qf, found
     return None
@@ -379,6 +547,33 @@ def check(scene: Scene, cs: ContactSet) -> Any:
 
 
 # --- Algorithm 1 -------------------------------------------------------------------------------
+def _accepts(scene: Scene, cs: ContactSet) -> tuple[bool, Any, Any, bool]:
+    """The acceptance of a contact set: (accepted, the check's Quality, socp's, untested).
+
+    The scenario's check always runs (its verdict is recorded); with fewer contacts than
+    ``planner.min_contacts_tested`` the grasp is accepted whatever it says (the plugin's gripper
+    shortcut, off by default). With ``planner.accept: exact`` the exact ``socp`` test must pass
+    as well; its Quality is returned whenever it ran.
+    """
+    p = scene.cfg["planner"]
+    quality = check(scene, cs)
+    untested = cs.m < int(p["min_contacts_tested"])
+    ok = bool(quality.force_closure) or untested
+    exact = None
+    if ok and p["accept"] == "exact":
+        exact = quality if scene.cfg["method"] == "socp" else exact_check(scene, cs)
+        ok = bool(exact.force_closure)
+    return ok, quality, exact, untested
+
+
+def exact_check(scene: Scene, cs: ContactSet) -> Any:
+    """The exact ``socp`` test of a contact set (timed as ``exact_s``)."""
+    start = time.perf_counter()
+    out = methods.evaluate(cs, method="socp")
+    scene.add_time("exact_s", time.perf_counter() - start)
+    return out
+
+
 def algorithm1(
     scene: Scene, cand: PalmCandidate, level: str, q_start: FloatArray
 ) -> tuple[Grasp | None, int]:
@@ -390,17 +585,15 @@ def algorithm1(
     hand_ref = np.array(list(style.posture.values()))
     env_links = moving_links(robot, level)  # the others stand where they stood
     grc_rot = cand.grc_pose[:3, :3]
-    non_contact = [lk for lk in _hand_links(robot) if lk not in {c.link for c in style.contacts}]
     half = np.broadcast_to(np.asarray(p["palm_offset"], dtype=float), (3,))
     attempts = 0
-    for attempt in range(int(p["attempts"])):
+    for _ in range(int(p["attempts"])):
         if time.perf_counter() > scene.deadline:
             break
         attempts += 1
         solved = None
-        for s in range(int(p["arm_samples"])):
-            first = attempt == 0 and s == 0
-            dp_p = np.zeros(3) if first else scene.rng.uniform(-1, 1, 3) * half
+        for _ in range(int(p["arm_samples"])):
+            dp_p = scene.rng.uniform(-1, 1, 3) * half
             target = cand.palm_pose.copy()
             target[:3, 3] -= grc_rot @ dp_p  # the OCP moves by dp_p w.r.t. the GRC
             scene.count("ik_calls")
@@ -437,34 +630,31 @@ def algorithm1(
             continue
         scene.add_time("collision_s", time.perf_counter() - t0)
         t0 = time.perf_counter()
-        found: list[Contact] = []
+        pairs: list[tuple[StyleContact, Any]] = []
         ok = True
         for finger in style.fingers:
             out = _place_finger(scene, q, style, finger, palm_pose)
             if out is None:
                 ok = False
                 break
-            q, pairs = out
-            for c, d in pairs:
-                found.append(
-                    Contact(c.finger, c.link, c.joint, np.asarray(d.point_b),
-                            np.asarray(d.point_a), -np.asarray(d.normal_b), float(d.distance))
-                )  # fmt: skip
+            q, placed = out
+            pairs.extend(placed)
         scene.add_time("fingers_s", time.perf_counter() - t0)
         if not ok:
             scene.count("rejected_fingers")
             continue
         t0 = time.perf_counter()
-        bad = _touches_environment(scene, q, _hand_links(robot)) or _penetrates(
-            scene, q, non_contact, float(p["penetration"])
-        )
+        links = [c.link for c, _ in pairs]
+        why = grasp_collisions(scene, q, links)
         scene.add_time("collision_s", time.perf_counter() - t0)
-        if bad:
-            scene.count("rejected_collision")
+        if why is not None:
+            scene.count(f"rejected_{why}")
             continue
+        # the contacts at the final posture (every finger has closed)
+        found = [contact_from(scene, c, link_object(scene, q, c.link)) for c, _ in pairs]
         cs = contact_set(scene, found)
-        quality = check(scene, cs)
-        if quality.force_closure:
-            return Grasp(q, palm_pose, cs, found, quality, r.squat), attempts
-        scene.count("rejected_check")
+        accepted, quality, exact, untested = _accepts(scene, cs)
+        if accepted:
+            return Grasp(q, palm_pose, cs, found, quality, r.squat, exact, untested), attempts
+        scene.count("rejected_check" if exact is None else "rejected_exact")
     return None, attempts

@@ -29,6 +29,10 @@ def register(sub: Any) -> None:
     p.set_defaults(func=_run)
 
 
+def _mm(value: float | None) -> str:
+    return "None" if value is None else f"{value * 1e3:.1f} mm"
+
+
 def _run(args: argparse.Namespace) -> int:
     from graspbench.exceptions import ConfigError
 
@@ -49,11 +53,15 @@ def _run(args: argparse.Namespace) -> int:
         f" style={result.style} region={result.region}/{result.regions} fallback={result.fallback}"
         f" method={result.method} force_closure={result.force_closure}"
         f" margin={summary['margin']} exact={result.exact_force_closure}"
+        f" accept={result.accept} clearance={_mm(result.clearance)}"
+        f" edge_contacts={result.edge_contacts}"
         f" attempts={result.attempts} total={result.timings['total_s'] * 1e3:.0f} ms"
         f" (force closure {result.timings['force_closure_s'] * 1e3:.2f} ms)"
     )
     print(line)
-    if not result.success:
+    if result.exact_rejected:  # never "success" alone for a grasp the exact test rejects
+        print(f"  accepted by {result.method}, rejected by the exact test")
+    if not result.success or result.accepted_untested:
         print(f"  {result.message}")
     if args.json:
         result.write_json(args.json)

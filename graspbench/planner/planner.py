@@ -2,7 +2,8 @@
 
 Object -> OCP boxes (regions, free faces) -> styles by eq. (1)-(5), ranked by eq. (3) -> palm
 candidates (faces x 4 rotations, IK, wrist norm) -> Algorithm 1 per candidate -> on failure the
-next fallback level (arm, waist, squat) -> the accepted grasp, also checked by the exact ``socp``.
+next fallback level (arm, waist, squat) -> the accepted grasp, also checked by the exact ``socp``
+(its verdict always recorded; with ``planner.accept: exact`` Algorithm 1 requires it).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import numpy as np
 
 import graspbench.methods as methods
 from graspbench.exceptions import GraspbenchError, PlanningError
-from graspbench.planner.algorithm import Scene, algorithm1
+from graspbench.planner.algorithm import Scene, algorithm1, clearance, exact_check
 from graspbench.planner.ocp import OCP, mark_touching, split_regions
 from graspbench.planner.palm import palm_candidates
 from graspbench.planner.refine import refine_grasp
@@ -119,6 +120,7 @@ def plan(
     timings["setup_s"] = time.perf_counter() - t0
     robot = world["robot"]
     result = PlanResult(False, "", cfg["name"], cfg["method"], method_options(cfg))
+    result.accept = p["accept"]
     result.object_pose = world["object_pose"]
     t0 = time.perf_counter()
     boxes, world_boxes = object_boxes(cfg, world)
@@ -167,6 +169,12 @@ def plan(
                 timings["refine_s"] = time.perf_counter() - t1
             result.success = True
             result.message = "grasp found"
+            if grasp.accepted_untested:
+                result.accepted_untested = True
+                result.message = (
+                    f"grasp found; {grasp.contacts.m} contacts < planner.min_contacts_tested ="
+                    f" {p['min_contacts_tested']}: accepted without the check's verdict"
+                )
             result.style = cand.match.style.name
             result.region = cand.match.ocp.region
             result.face, result.rotation = cand.face, cand.rotation
@@ -181,14 +189,17 @@ def plan(
             result.found = grasp.found
             result.force_closure = bool(grasp.quality.force_closure)
             result.margin = float(grasp.quality.margin)
-            if p["exact_check"]:
-                t1 = time.perf_counter()
-                exact = grasp.quality
-                if cfg["method"] != "socp":
-                    exact = methods.evaluate(grasp.contacts, method="socp")
-                timings["exact_s"] = time.perf_counter() - t1
-                result.exact_force_closure = bool(exact.force_closure)
-                result.exact_margin = float(exact.margin)
+            exact = grasp.exact
+            if exact is None:  # always recorded, whatever the check and the acceptance
+                exact = grasp.quality if cfg["method"] == "socp" else None
+                exact = exact if exact is not None else exact_check(scene, grasp.contacts)
+            result.exact_force_closure = bool(exact.force_closure)
+            result.exact_margin = float(exact.margin)
+            t1 = time.perf_counter()
+            result.clearance, result.clearance_between = clearance(
+                scene, grasp.q, result.contacts_on
+            )
+            timings["clearance_s"] = time.perf_counter() - t1
             return _finish(result, scene, timings, t_start)
         if time.perf_counter() > scene.deadline:
             result.message = f"gave up after planner.max_time = {p['max_time']} s"

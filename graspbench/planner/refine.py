@@ -14,11 +14,11 @@ The approximation (documented, checked afterwards):
   ``|dp| <= planner.refine_radius`` (5 mm by default) and with every joint within
   ``radius / 1 cm`` rad of its start, both halved up to ``planner.refine_halvings`` times while
   the result is rejected;
-- after the solve each point is re-projected onto the object mesh (trimesh closest point, with
-  that face's normal); the refined grasp is rejected if a point left the surface by more than the
-  planner's contact ``threshold``, if a contact link is no longer within ``threshold`` of the
-  object (or enters it deeper than ``penetration`` and than before), or if the hand now collides
-  (environment, or a non-contact link deeper than ``penetration`` in the object);
+- after the solve the refined grasp is rejected if a moved point left the surface by more than
+  the planner's contact ``threshold``, if a contact link is no longer within ``threshold`` of
+  the object or penetrates it, or if the hand now collides (the planner's
+  ``grasp_collisions``); the contacts are then re-measured at the refined posture, with their
+  physical normals (``physical_contact``);
 - options: those of the planner's check when it is ``ellipsoid``, else the seed defaults
   (variant one). Variant two (the plugin's max over 2^m ellipsoid choices, not smooth) is
   optimised for the choice that is best at the start: a lower bound of the true margin.
@@ -40,11 +40,11 @@ import graspbench.methods as methods
 from graspbench.planner.algorithm import (
     Grasp,
     Scene,
-    _hand_links,
-    _penetrates,
-    _touches_environment,
     check,
+    contact_from,
     contact_set,
+    grasp_collisions,
+    link_object,
 )
 from graspbench.planner.result import Contact
 from graspbench.planner.scenario import method_options
@@ -235,10 +235,8 @@ def _accept(
     info: dict[str, Any],
 ) -> tuple[Grasp | None, str]:  # fmt: skip
     """Re-project the moved contacts and re-check them: (the refined grasp or None, why)."""
-    from graspbench.robots import collision as col
-
     robot, p = scene.robot, scene.cfg["planner"]
-    threshold, depth = float(p["threshold"]), float(p["penetration"])
+    threshold = float(p["threshold"])
     found: list[Contact] = []
     info["moved_mm"], info["margin_after"] = 0.0, None
     for c, r in zip(grasp.found, local, strict=True):
@@ -248,17 +246,14 @@ def _accept(
         gap = float(np.linalg.norm(moved - point))
         if gap > threshold:
             return None, f"{c.link} left the surface by {gap * 1e3:.2f} mm"
-        dist, was = (min(col.distance(g.obj, scene.target).distance
-                         for g in col.link_geometries(robot, qq, [c.link]))
-                     for qq in (q, grasp.q))  # fmt: skip
-        if not min(-depth, was) <= dist < threshold:  # no deeper than depth or than before
-            return None, f"{c.link} at {dist * 1e3:.2f} mm from the object"
-        found.append(Contact(c.finger, c.link, c.joint, point, moved, -outward, dist))
+        d = link_object(scene, q, c.link)
+        if not 0.0 < d.distance < threshold:  # touching, not penetrating
+            return None, f"{c.link} at {d.distance * 1e3:.2f} mm from the object"
+        found.append(contact_from(scene, c, d))
         info["moved_mm"] = max(info["moved_mm"], float(np.linalg.norm(moved - c.link_point)) * 1e3)
-    contacts = {c.link for c in found}
-    others = [lk for lk in _hand_links(robot) if lk not in contacts]
-    if _touches_environment(scene, q, _hand_links(robot)) or _penetrates(scene, q, others, depth):
-        return None, "the refined hand collides"
+    why = grasp_collisions(scene, q, [c.link for c in found])
+    if why is not None:
+        return None, f"the refined hand collides ({why})"
     cs = contact_set(scene, found)
     after = methods.evaluate(cs, method="ellipsoid", **info["options"])
     info["margin_after"] = float(after.margin)

@@ -25,8 +25,10 @@ class Contact:
     finger, link, joint : the finger, its touching link and the joint closed onto the object.
     point : (3,) contact point on the object surface, world frame [m].
     link_point : (3,) nearest point of the link [m].
-    normal : (3,) inward contact normal, world frame.
-    distance : link-object distance when the closing stopped [m].
+    normal : (3,) inward contact normal, world frame: the face normal inside a face, the
+        direction from ``link_point`` to ``point`` on an edge or a vertex.
+    distance : link-object distance at the final posture [m].
+    edge : True if ``point`` lies on a sharp edge or vertex of the object's mesh.
     """
 
     finger: str
@@ -36,6 +38,7 @@ class Contact:
     link_point: FloatArray
     normal: FloatArray
     distance: float
+    edge: bool = False
 
 
 @dataclass
@@ -44,7 +47,8 @@ class PlanResult:
 
     Attributes
     ----------
-    success : whether a grasp passed the chosen check.
+    success : whether a grasp passed the scenario's acceptance: its check (``planner.accept:
+        check``), or its check and the exact ``socp`` test (``exact``).
     message : what happened (the reason when it failed).
     scenario : the scenario name.
     method, options : the force-closure check and its options.
@@ -63,7 +67,15 @@ class PlanResult:
     contacts : the ContactSet (object frame) that was checked.
     found : the contacts with links and world points.
     force_closure, margin : the chosen check's verdict and margin.
-    exact_force_closure, exact_margin : the exact ``socp`` verdict and margin (None if not run).
+    exact_force_closure, exact_margin : the exact ``socp`` verdict and margin of the accepted
+        grasp (None when no grasp was found).
+    accept : ``"check"`` or ``"exact"`` (``planner.accept``).
+    accepted_untested : True if the grasp had fewer contacts than
+        ``planner.min_contacts_tested`` and was accepted whatever its check said.
+    clearance : [m] the smallest distance between a non-contact hand link and the object, any
+        robot link and the environment, or two non-adjacent hand links (None on failure).
+    clearance_between : the two things at that distance.
+    edge_contacts : how many contacts lie on a sharp edge or vertex of the object.
     attempts : outer iterations of Algorithm 1 over all candidates and levels.
     counts : IK calls, finger samples, checks run, candidates tried.
     timings : seconds per stage (``total_s``, ``force_closure_s``, ...).
@@ -93,12 +105,31 @@ class PlanResult:
     margin: float = math.nan
     exact_force_closure: bool | None = None
     exact_margin: float | None = None
+    accept: str = "check"
+    accepted_untested: bool = False
+    clearance: float | None = None
+    clearance_between: list[str] = field(default_factory=list)
     attempts: int = 0
     counts: dict[str, int] = field(default_factory=dict)
     timings: dict[str, float] = field(default_factory=dict)
     regions: int = 0
     candidates: list[str] = field(default_factory=list)
     refinement: dict[str, Any] | None = None
+
+    @property
+    def contacts_on(self) -> list[str]:
+        """The links that touch the object, one per contact."""
+        return [c.link for c in self.found]
+
+    @property
+    def edge_contacts(self) -> int:
+        """How many contacts lie on a sharp edge or vertex of the object."""
+        return sum(1 for c in self.found if c.edge)
+
+    @property
+    def exact_rejected(self) -> bool:
+        """True if the grasp was accepted by its check and rejected by the exact test."""
+        return self.success and self.exact_force_closure is False
 
     @property
     def kind(self) -> str | None:
@@ -125,6 +156,7 @@ class PlanResult:
                 "links": [c.link for c in self.found],
                 "joints": [c.joint for c in self.found],
                 "distance": [float(c.distance) for c in self.found],
+                "edge": [bool(c.edge) for c in self.found],
             }
         margin = None if not math.isfinite(self.margin) else float(self.margin)
         return {
@@ -150,6 +182,12 @@ class PlanResult:
             "margin": margin,
             "exact_force_closure": self.exact_force_closure,
             "exact_margin": self.exact_margin,
+            "accept": self.accept,
+            "accepted_untested": bool(self.accepted_untested),
+            "contacts_on": self.contacts_on,
+            "edge_contacts": self.edge_contacts,
+            "clearance": self.clearance,
+            "clearance_between": list(self.clearance_between),
             "attempts": self.attempts,
             "counts": dict(self.counts),
             "timings": {k: float(v) for k, v in self.timings.items()},

@@ -77,10 +77,13 @@ DEFAULTS: dict[str, Any] = {
         "precontact": 0.015,  # fingertip IK target: this far off the surface [m] (fingertip)
         "step": 0.05,  # closing step [rad] (then bisection)
         "threshold": 0.001,  # contact distance [m]
-        "penetration": 0.001,  # deepest a non-contact hand link may enter the object [m]
+        "penetration": 0.0,  # deepest a non-contact hand link may enter the object [m]
         "cost_weight": 10.0,  # [rad/m] eq. (3) against the wrist norm
-        "exact_check": True,  # also run socp on the accepted grasp
-        "max_time": 20.0,  # [s] give up after this long
+        # check: a grasp the scenario's check passes is accepted; exact: it must also pass socp
+        "accept": "check",
+        # grasps of fewer contacts are accepted untested (the plugin's gripper shortcut: 3)
+        "min_contacts_tested": 0,
+        "max_time": 300.0,  # [s] safety limit only: the budget is `attempts`
         "refine": False,  # maximise the ellipsoid margin of the accepted grasp (refine.py)
         "refine_radius": 0.005,  # [m] trust region of each contact on its tangent plane
         "refine_iterations": 50,  # Ipopt iterations of the refinement
@@ -186,7 +189,8 @@ _NUMBER_RULES: dict[str, tuple[Any, str]] = {
     "planner.seed": (lambda v: _is_int(v) and v >= 0, "an integer >= 0"),
     "planner.refine_iterations": (lambda v: _is_int(v) and v >= 1, "an integer >= 1"),
     "planner.refine_halvings": (lambda v: _is_int(v) and v >= 0, "an integer >= 0"),
-    "planner.exact_check": (lambda v: isinstance(v, bool), "true or false"),
+    "planner.accept": (lambda v: v in ("check", "exact"), "check or exact"),
+    "planner.min_contacts_tested": (lambda v: _is_int(v) and v >= 0, "an integer >= 0"),
     "planner.refine": (lambda v: isinstance(v, bool), "true or false"),
 }
 for _key in ("candidates", "per_style", "attempts", "arm_samples", "finger_samples"):

@@ -55,6 +55,12 @@ OPEN_SIDE = 0.30
 THUMB_WRAP = np.radians(160.0)
 #: clearance [m] between the palm surface and GRCmax
 PALM_CLEARANCE = 0.005
+#: least gap [m] between a finger link that is not adjacent to the palm and the palm box in a
+#: reference posture (the hand must not collide with itself)
+PALM_GAP = 0.006
+#: gap [m] between the envelope's non-contact links and the reference cylinder: the contact
+#: links (thumb distal, the fingers' proximal and distal links) touch first when closing
+WRAP_GAP = 0.004
 
 
 @dataclass(frozen=True)
@@ -232,14 +238,17 @@ def load_styles(hand: str = "hdh", names: list[str] | None = None) -> list[Grasp
 
 #: (kind, size) -> (reference diameter D [m], x of the far contacts (fingertip) or of the
 #: cylinder axis (envelope) [m], z of the contact plane (fingertip) or clearance between the
-#: cylinder and the palm (envelope) [m], thumb contact y [m], mass range [kg])
+#: cylinder and the palm (envelope) [m], thumb contact y [m], mass range [kg]). A fingertip
+#: thumb opposes the centroid of its fingers (y = 0 for four fingers, between the index and the
+#: middle for three): the normal forces then balance about the spread axis, which eq. (10)'s
+#: ellipsoids, centred at fmax along each normal, demand.
 _SPECS: dict[tuple[str, str], tuple[float, float, float, float, tuple[float, float]]] = {
-    ("fingertip3", "small"): (0.030, 0.100, 0.07, -0.03, (0.0, 0.25)),
-    ("fingertip3", "mid"): (0.045, 0.105, 0.07, -0.03, (0.0, 0.25)),
-    ("fingertip3", "large"): (0.055, 0.115, 0.065, -0.03, (0.0, 0.25)),
-    ("fingertip4", "small"): (0.030, 0.100, 0.07, -0.03, (0.0, 0.30)),
-    ("fingertip4", "mid"): (0.045, 0.105, 0.07, -0.03, (0.0, 0.30)),
-    ("fingertip4", "large"): (0.055, 0.115, 0.065, -0.03, (0.0, 0.30)),
+    ("fingertip3", "small"): (0.030, 0.100, 0.07, -0.016, (0.0, 0.25)),
+    ("fingertip3", "mid"): (0.045, 0.105, 0.07, -0.016, (0.0, 0.25)),
+    ("fingertip3", "large"): (0.055, 0.115, 0.065, -0.016, (0.0, 0.25)),
+    ("fingertip4", "small"): (0.030, 0.100, 0.07, 0.0, (0.0, 0.30)),
+    ("fingertip4", "mid"): (0.045, 0.105, 0.07, 0.0, (0.0, 0.30)),
+    ("fingertip4", "large"): (0.055, 0.115, 0.065, 0.0, (0.0, 0.30)),
     ("envelope4", "small"): (0.050, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "mid"): (0.065, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "large"): (0.080, 0.07, 0.006, -0.03, (0.20, 1.5)),
@@ -267,6 +276,19 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         poses = robot.frame_poses(robot.apply_couplings(qq), [palm, frame])
         t = np.linalg.solve(poses[palm], poses[frame])
         return t[:3, 3]
+
+    from graspbench.robots.hdh_urdf import PALM_EXTENTS, PALM_ORIGIN
+
+    palm_half = 0.5 * np.asarray(PALM_EXTENTS)
+    palm_centre = np.array([palm_half[0], 0.0, 0.0]) - np.asarray(PALM_ORIGIN)  # palm frame
+
+    def palm_gap(qq: FloatArray, a: str, b: str) -> float:
+        """Signed distance [m] from the segment a-b (link axis) to the palm box."""
+        pa, pb = palm_point(qq, a), palm_point(qq, b)
+        pts = pa + np.linspace(0.0, 1.0, 11)[:, None] * (pb - pa)
+        e = np.abs(pts - palm_centre) - palm_half
+        sdf = np.linalg.norm(np.maximum(e, 0.0), axis=1) + np.minimum(e.max(axis=1), 0.0)
+        return float(sdf.min())
 
     def seg(qq: FloatArray, a: str, b: str, c: FloatArray) -> float:
         """Distance from the segment a-b to the cylinder axis (the palm-y line through c)."""
@@ -302,25 +324,50 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
             pairs: Any = pairs,
             target: FloatArray = target,
             wrap: bool = envelope and finger != "thumb",
+            thumb_wrap: bool = envelope and finger == "thumb",
         ) -> Any:
             qq = base.copy()
             qq[idx] = x
+            # no link that is not adjacent to the palm within PALM_GAP of the palm box
+            off_palm = [
+                max(0.0, r + PALM_GAP - palm_gap(qq, links[k], links[k + 1]))
+                for k in range(1, len(links) - 1)
+            ]
             # no segment of the finger inside the cylinder but the touching ones
             keep_out = [
                 max(0.0, radius + r + 0.002 - seg(qq, links[k], links[k + 1], center))
                 for k in range(len(links) - (1 if wrap or envelope else 2))
             ]
-            if wrap:
-                d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
-                # no other segment of the finger inside the cylinder
+            if thumb_wrap:
+                # the envelope's thumb: the distal capsule's end on the cylinder, its other
+                # links WRAP_GAP off it, the tip round the cylinder by THUMB_WRAP (softer)
+                base_d, tip_d = palm_point(qq, links[-2]), palm_point(qq, links[-1])
+                end = tip_d - r * (tip_d - base_d) / max(
+                    float(np.linalg.norm(tip_d - base_d)), 1e-9
+                )
+                d = [float(np.linalg.norm((end - center)[[0, 2]])) - (radius + r)]
                 inside = [
-                    max(0.0, radius + r + 0.002 - seg(qq, links[k], links[k + 1], center))
+                    max(0.0, radius + r + WRAP_GAP - seg(qq, links[k], links[k + 1], center))
+                    for k in range(len(links) - 2)
+                ]
+                where = 0.1 * (tip_d - target)
+                return np.r_[d, 3.0 * np.array(inside), where, 3.0 * np.array(off_palm), 0.003 * x]
+            if wrap:
+                # the contact links on the cylinder, every other link WRAP_GAP off it
+                d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
+                inside = [
+                    max(0.0, radius + r + WRAP_GAP - seg(qq, links[k], links[k + 1], center))
                     for k in range(len(links) - 1)
                     if (k, k + 1) not in pairs and (k - len(links), k + 1 - len(links)) not in pairs
                 ]
-                return np.r_[d, 3.0 * np.array(inside), 0.003 * x]
+                return np.r_[d, 3.0 * np.array(inside), 3.0 * np.array(off_palm), 0.003 * x]
             # fingertips, and the envelope's thumb: the tip on the far side of the cylinder
-            return np.r_[palm_point(qq, links[-1]) - target, 3.0 * np.array(keep_out), 0.01 * x]
+            return np.r_[
+                palm_point(qq, links[-1]) - target,
+                3.0 * np.array(keep_out),
+                3.0 * np.array(off_palm),
+                0.01 * x,
+            ]
 
         starts = [np.full(len(idx), 0.5)]
         if envelope and finger == "thumb":  # several starts: the wrap has local minima
@@ -339,22 +386,31 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         if envelope and finger != "thumb":
             pairs_links = [(links[0], joints[1]), (links[-2], joints[2])]
         elif finger == "thumb" and envelope:
-            # the thumb's joint and closing sign whose opening by OPEN takes the thumb farthest
-            # off the reference cylinder (the closing starts there)
+            # the thumb's joint and closing sign that, closing from OPEN before the posture,
+            # brings the distal link onto the reference cylinder first, with the other links
+            # farthest off it at that moment
             best: tuple[float, str, float] | None = None
+            touch = radius + r
             for j in joints:
                 k = robot.q_index(j)
                 for sgn in (1.0, -1.0):
-                    qo = q.copy()
-                    qo[k] = np.clip(q[k] - sgn * OPEN, lo[k], hi[k])
-                    if abs(qo[k] - q[k]) < 0.5 * OPEN:
+                    start = float(np.clip(q[k] - sgn * OPEN, lo[k], hi[k]))
+                    if abs(start - q[k]) < 0.5 * OPEN:
                         continue  # the limit leaves no room to open that way
-                    qo = robot.apply_couplings(qo)
-                    clear = min(
-                        seg(qo, links[i], links[i + 1], center) for i in range(len(links) - 1)
-                    )
-                    if best is None or clear > best[0]:
-                        best = (clear, j, sgn)
+                    end = float(np.clip(q[k] + sgn * CLOSE, lo[k], hi[k]))
+                    for value in np.linspace(start, end, 41):
+                        qo = q.copy()
+                        qo[k] = value
+                        qo = robot.apply_couplings(qo)
+                        gaps = [seg(qo, links[i], links[i + 1], center) - touch
+                                for i in range(len(links) - 1)]  # fmt: skip
+                        if min(gaps) <= 0.0:
+                            # the distal link first; score: the others' gap
+                            lead = gaps[-1] <= 0.0 and value != start
+                            score = min(gaps[:-1]) if lead else -np.inf
+                            if best is None or score > best[0]:
+                                best = (score, j, sgn)
+                            break
             assert best is not None
             thumb_sign = best[2]
             pairs_links = [(robot.links[finger][-1], best[1])]

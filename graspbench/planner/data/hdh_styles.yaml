@@ -12,7 +12,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
+      joint: thumb_mcp
       direction: -1.0
     - finger: index
       link: index_distal
@@ -23,11 +23,11 @@ styles:
       joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.7467
-      thumb_abd: 0.26215
-      thumb_mcp: 0.6056
-      thumb_ip: 0.33392
-      thumb_dip: 0.33392
+      thumb_rot: 1.33276
+      thumb_abd: 0.04292
+      thumb_mcp: 0.13646
+      thumb_ip: 0.47355
+      thumb_dip: 0.47355
       index_abd: 0.0
       index_mcp: 0.67592
       index_pip: 0.46588
@@ -47,7 +47,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.08658
+        - 0.0771
         - 0.3
         - 0.3
       min:
@@ -86,8 +86,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_pip
@@ -97,11 +97,11 @@ styles:
       joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.47864
-      thumb_abd: 0.41174
-      thumb_mcp: 0.84137
-      thumb_ip: 0.34548
-      thumb_dip: 0.34548
+      thumb_rot: 1.12415
+      thumb_abd: -0.01579
+      thumb_mcp: 0.42327
+      thumb_ip: 0.49185
+      thumb_dip: 0.49185
       index_abd: -0.0
       index_mcp: 0.67107
       index_pip: 0.40935
@@ -121,7 +121,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.10223
+        - 0.10805
         - 0.3
         - 0.3
       min:
@@ -160,8 +160,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_pip
@@ -171,11 +171,11 @@ styles:
       joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.26667
-      thumb_abd: 0.63786
-      thumb_mcp: 1.08258
-      thumb_ip: 0.1617
-      thumb_dip: 0.1617
+      thumb_rot: 1.14738
+      thumb_abd: -0.02667
+      thumb_mcp: 0.3119
+      thumb_ip: 0.62978
+      thumb_dip: 0.62978
       index_abd: -0.0
       index_mcp: 0.5081
       index_pip: 0.44791
@@ -195,7 +195,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11309
+        - 0.1153
         - 0.3
         - 0.3
       min:
@@ -204,7 +204,7 @@ styles:
         - -0.016
         - 0.065
         edges:
-        - 0.01934
+        - 0.01335
         - 0.042
         - 0.01
       des:
@@ -235,7 +235,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
+      joint: thumb_mcp
       direction: -1.0
     - finger: index
       link: index_distal
@@ -250,11 +250,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.7467
-      thumb_abd: 0.26215
-      thumb_mcp: 0.6056
-      thumb_ip: 0.33392
-      thumb_dip: 0.33392
+      thumb_rot: 1.40593
+      thumb_abd: 0.0473
+      thumb_mcp: 0.39539
+      thumb_ip: 0.28416
+      thumb_dip: 0.28416
       index_abd: 0.0
       index_mcp: 0.67592
       index_pip: 0.46588
@@ -274,7 +274,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.08592
+        - 0.07897
         - 0.3
         - 0.3
       min:
@@ -314,8 +314,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_pip
@@ -329,11 +329,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.47864
-      thumb_abd: 0.41174
-      thumb_mcp: 0.84137
-      thumb_ip: 0.34548
-      thumb_dip: 0.34548
+      thumb_rot: 1.26362
+      thumb_abd: 0.01555
+      thumb_mcp: 0.61167
+      thumb_ip: 0.27946
+      thumb_dip: 0.27946
       index_abd: -0.0
       index_mcp: 0.67107
       index_pip: 0.40935
@@ -353,7 +353,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.10142
+        - 0.1076
         - 0.3
         - 0.3
       min:
@@ -393,8 +393,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_ip
-      direction: -1.0
+      joint: thumb_abd
+      direction: 1.0
     - finger: index
       link: index_distal
       joint: index_pip
@@ -408,11 +408,11 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 0.26667
-      thumb_abd: 0.63786
-      thumb_mcp: 1.08258
-      thumb_ip: 0.1617
-      thumb_dip: 0.1617
+      thumb_rot: 1.25614
+      thumb_abd: 0.01768
+      thumb_mcp: 0.61215
+      thumb_ip: 0.32991
+      thumb_dip: 0.32991
       index_abd: -0.0
       index_mcp: 0.5081
       index_pip: 0.44791
@@ -432,7 +432,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11223
+        - 0.11448
         - 0.3
         - 0.3
       min:
@@ -441,7 +441,7 @@ styles:
         - 0.0
         - 0.065
         edges:
-        - 0.01943
+        - 0.01394
         - 0.074
         - 0.01
       des:
@@ -499,23 +499,23 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.18515
-      thumb_abd: -0.10292
+      thumb_rot: 1.65883
+      thumb_abd: -0.11311
       thumb_mcp: -0.2
-      thumb_ip: 1.33238
-      thumb_dip: 1.33238
-      index_abd: -0.0003
-      index_mcp: 0.3372
-      index_pip: 0.81404
-      index_dip: 0.81404
-      middle_abd: 0.0
-      middle_mcp: 0.40344
-      middle_pip: 0.95599
-      middle_dip: 0.95599
-      third_abd: 0.0001
-      third_mcp: 0.30311
-      third_pip: 0.81207
-      third_dip: 0.81207
+      thumb_ip: 1.0753
+      thumb_dip: 1.0753
+      index_abd: 0.00036
+      index_mcp: 0.29259
+      index_pip: 0.83622
+      index_dip: 0.83622
+      middle_abd: 0.00015
+      middle_mcp: 0.3614
+      middle_pip: 0.96618
+      middle_dip: 0.96618
+      third_abd: 0.00015
+      third_mcp: 0.25886
+      third_pip: 0.83436
+      third_dip: 0.83436
     grc:
       max:
         center:
@@ -523,7 +523,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.09935
+        - 0.10158
         - 0.3
         - 0.3
       min:
@@ -532,7 +532,7 @@ styles:
         - 0.0
         - 0.031
         edges:
-        - 0.02344
+        - 0.01992
         - 0.074
         - 0.01
       des:
@@ -590,23 +590,23 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.13603
-      thumb_abd: -0.23021
-      thumb_mcp: -0.08415
-      thumb_ip: 1.23743
-      thumb_dip: 1.23743
-      index_abd: -2.0e-05
-      index_mcp: 0.30991
-      index_pip: 0.66874
-      index_dip: 0.66874
-      middle_abd: 0.0006
-      middle_mcp: 0.36127
-      middle_pip: 0.79184
-      middle_dip: 0.79184
-      third_abd: 0.00022
-      third_mcp: 0.28165
-      third_pip: 0.66781
-      third_dip: 0.66781
+      thumb_rot: 1.63216
+      thumb_abd: -0.24179
+      thumb_mcp: -0.2
+      thumb_ip: 1.06685
+      thumb_dip: 1.06685
+      index_abd: 0.00023
+      index_mcp: 0.26588
+      index_pip: 0.70222
+      index_dip: 0.70222
+      middle_abd: -0.00018
+      middle_mcp: 0.32047
+      middle_pip: 0.81441
+      middle_dip: 0.81441
+      third_abd: -0.0002
+      third_mcp: 0.23777
+      third_pip: 0.70138
+      third_dip: 0.70138
     grc:
       max:
         center:
@@ -614,7 +614,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11561
+        - 0.11691
         - 0.3
         - 0.3
       min:
@@ -623,7 +623,7 @@ styles:
         - 0.0
         - 0.0385
         edges:
-        - 0.03043
+        - 0.02758
         - 0.074
         - 0.01
       des:
@@ -654,7 +654,7 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_mcp
+      joint: thumb_abd
       direction: -1.0
     - finger: index
       link: index_proximal
@@ -681,23 +681,23 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.0296
-      thumb_abd: -0.34122
-      thumb_mcp: 0.15098
-      thumb_ip: 1.07652
-      thumb_dip: 1.07652
-      index_abd: 2.0e-05
-      index_mcp: 0.29065
-      index_pip: 0.56196
-      index_dip: 0.56196
-      middle_abd: 7.0e-05
-      middle_mcp: 0.33187
-      middle_pip: 0.67125
-      middle_dip: 0.67125
-      third_abd: 0.00048
-      third_mcp: 0.26648
-      third_pip: 0.5613
-      third_dip: 0.5613
+      thumb_rot: 1.59139
+      thumb_abd: -0.36081
+      thumb_mcp: -0.2
+      thumb_ip: 1.06302
+      thumb_dip: 1.06302
+      index_abd: 3.0e-05
+      index_mcp: 0.2468
+      index_pip: 0.60283
+      index_dip: 0.60283
+      middle_abd: -7.0e-05
+      middle_mcp: 0.29164
+      middle_pip: 0.70182
+      middle_dip: 0.70182
+      third_abd: 0.00043
+      third_mcp: 0.22265
+      third_pip: 0.60235
+      third_dip: 0.60235
     grc:
       max:
         center:
@@ -705,7 +705,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.12913
+        - 0.11829
         - 0.3
         - 0.3
       min:
@@ -714,7 +714,7 @@ styles:
         - 0.0
         - 0.046
         edges:
-        - 0.04465
+        - 0.04839
         - 0.074
         - 0.01
       des:
