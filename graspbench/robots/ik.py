@@ -17,6 +17,7 @@ joint limits.
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -579,8 +580,12 @@ class _Balance:
     payload: tuple[float, FloatArray] | None
 
     def inequality(self, model: Any, data: Any, q: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """``(G, h)`` with ``G dq <= h`` the linearised constraint at ``q``."""
-        jac = pin.jacobianCenterOfMass(model, data, q, False)[:2]
+        """``(G, h)`` with ``G dq <= h`` the linearised constraint at ``q``.
+
+        ``data`` must hold ``computeJointJacobians(model, data, q)``.
+        """
+        # after computeJointJacobians at q (the IK's step did it): no second kinematics pass
+        jac = pin.jacobianCenterOfMass(model, data, False)[:2]
         com = np.asarray(data.com[0][:2])
         if self.payload is not None and self.payload[0] > 0.0:
             w = float(data.mass[0]) / (float(data.mass[0]) + self.payload[0])
@@ -632,18 +637,17 @@ def _solve_qp_ik(
         pin.computeJointJacobians(model, data, q)
         pin.updateFramePlacements(model, data)
         rows = []
-        current = data.oMf[fid]
-        pe, re = _pose_errors(current, target)
+        errors = []
         for frame_id, pose in [(fid, target)] + foot_ids:  # the palm first, then the soles
-            err_se3 = data.oMf[frame_id].actInv(pose)
+            current = data.oMf[frame_id]
+            err_se3 = current.actInv(pose)
             err = pin.log6(err_se3).vector
             jac = pin.Jlog6(err_se3) @ pin.getFrameJacobian(model, data, frame_id, pin.LOCAL)
             rows.append((jac, err))
-        fe = 0.0
-        for frame_id, pose in foot_ids:
-            a, b = _pose_errors(data.oMf[frame_id], pose)
-            fe = max(fe, a + 0.1 * b)
-        return _Attempt(q.copy(), pe, re, fe, 0), rows
+            gap = current.translation - pose.translation
+            errors.append((math.sqrt(gap @ gap), math.sqrt(err[3:] @ err[3:])))  # [m], [rad]
+        fe = max((a + 0.1 * b for a, b in errors[1:]), default=0.0)
+        return _Attempt(q.copy(), errors[0][0], errors[0][1], fe, 0), rows
 
     best, rows = evaluate(q)
     stall, it = 0, 0
@@ -672,7 +676,7 @@ def _solve_qp_ik(
         for foot_jac, foot_err in rows[1:]:  # the soles stay where they are: equalities
             blocks.append((foot_jac, foot_err, foot_err, 5))
         if body.floating:  # the pelvis stays upright (it may drop, shift and turn): equalities
-            g, h = _upright(q, nv)
+            g, h = _upright(data.oMi[1].rotation, nv)
             blocks.append((g, h, h, 5))
         a_mat = np.vstack([b[0] for b in blocks])
         bupper = np.concatenate([upper] + [b[1] for b in blocks])
@@ -701,19 +705,25 @@ def _progress(best: _Attempt, now: _Attempt, stall: int) -> tuple[_Attempt, int]
     return best, stall + 1
 
 
-def _upright(q: FloatArray, nv: int) -> tuple[FloatArray, FloatArray]:
+def _upright(rot: FloatArray, nv: int) -> tuple[FloatArray, FloatArray]:
     """``(G, h)``: ``G dq = h`` turns the free flyer's z axis back to the vertical.
 
-    The pelvis's angular velocity is ``omega = R v[3:6]`` (world); its components across the
-    current z axis ``z`` are set to the rotation vector ``z x e_z`` that makes it vertical.
+    ``rot`` is the free flyer's orientation (world); its angular velocity is
+    ``omega = rot v[3:6]``, whose components across the current z axis ``z`` are set to the
+    rotation vector ``z x e_z`` that makes it vertical.
     """
-    rot = pin.Quaternion(q[3:7]).normalized().toRotationMatrix()
     z = rot[:, 2]
-    err = np.cross(z, np.array([0.0, 0.0, 1.0]))
-    x_axis = np.cross(np.array([0.0, 1.0, 0.0]), z)
-    x_axis /= np.linalg.norm(x_axis)
-    y_axis = np.cross(z, x_axis)
-    across = np.stack([x_axis, y_axis])
+    err = np.array([z[1], -z[0], 0.0])  # z x e_z
+    x_axis = np.array([z[2], 0.0, -z[0]])  # e_y x z
+    x_axis /= math.sqrt(x_axis @ x_axis)
+    y_axis = np.array(
+        [
+            z[1] * x_axis[2] - z[2] * x_axis[1],
+            z[2] * x_axis[0] - z[0] * x_axis[2],
+            z[0] * x_axis[1] - z[1] * x_axis[0],
+        ]
+    )  # z x x_axis (numpy's cross costs more than the rest of this function)
+    across = np.array([x_axis, y_axis])
     g = np.zeros((2, nv))
     g[:, 3:6] = across @ rot
     return g, across @ err
