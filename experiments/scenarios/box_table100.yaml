@@ -1,0 +1,6 @@
+# The same box at breast height.
+name: box_table100
+robot: talos_hdh
+object: {name: box, mass: 0.3, xy: [0.45, -0.25], yaw: 0.0, max_regions: 1}
+environment: {kind: table, height: 1.0, distance: 0.3}
+method: ellipsoid
