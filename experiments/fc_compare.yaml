@@ -38,4 +38,5 @@ timing:
 executor:
   kind: processes          # labelling in 2 worker processes; timing stays sequential
   workers: 2
-output: results/fc_compare
+# output: runs/fc_compare/ by default (git ignores runs/); --output results/fc_compare writes the
+# committed folder instead
