@@ -10,15 +10,20 @@ has ``mu_i`` read as 1 there, ``f_n,i >= s`` for a frictionless point contact). 
 decided by the first of these that applies:
 
 1. ``"rank"``: rank G < 6 (never force closure). Rank 6 is certified without an SVD when
-   ``sigma_min / sigma_max`` of G, bounded from below through the 6 x 6 matrix M of step 2, is
-   above 1e3 times :data:`graspbench.wrench.RANK_TOL`; otherwise the singular values decide,
-   as in ``socp``.
+   ``sigma_min / sigma_max`` of G, bounded from below through the 6 x 6 matrix M of step 2
+   (``lam_min(M) >= 1 / |M^-1|_F``, or ``1 / |L^-1|_F^2`` from its Cholesky factor L;
+   ``lam_max(M) <= trace M``; the ratio of the extreme semi-axes), is above 1e3 times
+   :data:`graspbench.wrench.RANK_TOL`; otherwise the singular values decide, as in ``socp``.
 2. ``"certified_positive"``: an internal force strictly inside every cone. It is the projection
    of the cone axes onto N(G) in the metric of the seed's ellipsoids (the ``ellipsoid`` check's
    variant-one 6 x 6 system): with ``H`` the grasp matrix over the contact frames, columns
    scaled by the semi-axes ``(c_t mu, c_t mu, alpha[, c_t mu_t])`` (c_t = 1/sqrt 2, alpha = 1/2),
    ``M = H H^T``, ``d = G N`` (the wrenches of unit normal forces), ``y = M^-1 d`` and
-   ``f_i = n_i - D_i^2 W_i^T y``, so that ``G f = d - M y = 0``. It is then verified in floating
+   ``f_i = n_i - D_i^2 W_i^T y``, so that ``G f = d - M y = 0``. Up to three more rounds follow
+   on a grasp that neither certificate decides: each contact's ellipsoid is re-centred at the
+   normal force just found (at least 1 % of the mean), semi-axes scaled with it and a tangential
+   semi-axis of 0.3 mu (an affine-scaling step towards the cones' interior), and both
+   certificates are tried again. Each candidate is verified in floating
    point: its residual ``r = G f`` is recomputed from the contacts, a correction in N(G)'s
    complement of length at most ``|r| / sigma_min(G)`` makes ``G f = 0`` exact, and the
    smallest cone slack, less that correction times the slacks' Lipschitz constant (the
@@ -28,8 +33,8 @@ decided by the first of these that applies:
    exact wrench set (``DESIGN.md``, :func:`graspbench.wrench.contact_support`) is negative,
    ``h_i(u) < -1e-9 * scale`` (the **safety margin**: ``scale`` bounds |h_i| for a unit u, so
    that rounding, ~1e-16 scale, cannot flip a sign). Then ``u . G f < 0`` for every nonzero f in
-   the cones, so no internal force exists at all. Candidates: ``-y/|y|`` (the direction away
-   from the ellipsoid's centre) and ``-d/|d|``; the one with the smaller largest support value.
+   the cones, so no internal force exists at all. Candidates: ``-y/|y|`` of every round (the
+   direction away from the ellipsoid's centre) and ``-d/|d|``; the best one is kept.
 4. ``"socp"``: the SOCP itself (options ``tol``, ``max_iter`` as ``socp``).
 
 Margin (a bound on s* with the exact verdict's sign):
@@ -48,6 +53,11 @@ Margin (a bound on s* with the exact verdict's sign):
 ``max_support``, ``safety_margin``, ``s_upper``, ``direction``) carry the certificate, and the
 positive certificate's internal force, scaled to ``sum f_n = m``, is ``Quality.force`` (so
 ``Quality.residual()`` rechecks it).
+
+The batch form (``evaluate_batch(..., method="cascade")``, :func:`decide_many`) computes the
+certificates of all grasps at once in numpy (an unrolled Cholesky across the batch) and hands the
+undecided ones to ``socp``'s batch form; the single form does the same steps for one grasp on
+``socp``'s G with few numpy calls. Both give the same verdicts.
 """
 
 from __future__ import annotations
@@ -57,6 +67,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.linalg import lapack
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
@@ -419,8 +430,10 @@ def certify(
 
 def _decide(out: Certificates, idx: Any, floor: float) -> None:
     """Mark grasps ``idx`` decided by a certificate that now holds."""
-    positive = out.rank_certified[idx] & (out.s_lower[idx] > floor)
-    negative = out.max_support[idx] < -out.support_safety[idx]
+    # as in the single form, a grasp whose rank 6 is not certified is left to the rank test
+    certified = out.rank_certified[idx]
+    positive = certified & (out.s_lower[idx] > floor)
+    negative = certified & (out.max_support[idx] < -out.support_safety[idx])
     out.decided[idx] = np.where(positive, 2, np.where(negative, 3, 0))
 
 
@@ -455,62 +468,231 @@ def _wrench_order(cs: ContactSet, force: FloatArray) -> FloatArray:
     return np.asarray(f[:, order][mask[:, order]])
 
 
+class _Layout:
+    """Where each contact's columns sit in ``socp``'s G over the wrench basis (one structure)."""
+
+    def __init__(self, st: Any) -> None:
+        self.m = st.m
+        self.contacts: list[tuple[int, int, int]] = []  # (f_n, first tangent or -1, tau or -1)
+        tcols: list[int] = []
+        tcontacts: list[int] = []
+        taucols: list[int] = []
+        taucontacts: list[int] = []
+        for i, ((friction, torsion), fn) in enumerate(zip(st.kinds, st.fn_cols, strict=True)):
+            t = fn + 1 if friction else -1
+            tau = fn + 1 + 2 * friction if torsion else -1
+            self.contacts.append((fn, t, tau))
+            if friction:
+                tcols += [fn + 1, fn + 2]
+                tcontacts += [i, i]
+            if torsion:
+                taucols.append(tau)
+                taucontacts.append(i)
+        self.fn_cols = np.array(st.fn_cols, dtype=np.intp)
+        self.tcols, self.tcontacts = (
+            np.array(tcols, dtype=np.intp),
+            np.array(tcontacts, dtype=np.intp),
+        )
+        self.taucols = np.array(taucols, dtype=np.intp)
+        self.taucontacts = np.array(taucontacts, dtype=np.intp)
+        self.col_contact = np.empty(st.n, dtype=np.intp)
+        for i, (fn, t, tau) in enumerate(self.contacts):
+            for col in (fn, t, t + 1 if t >= 0 else -1, tau):
+                if col >= 0:
+                    self.col_contact[col] = i
+        self.centre = np.zeros(st.n)
+        self.centre[self.fn_cols] = 1.0
+        # per column: the factor turning (alpha, mu, mu_t) into the first and later semi-axes
+        self.first = np.where(self.centre > 0, 1.0, TANGENTIAL)
+        self.later = np.where(self.centre > 0, 1.0, TANGENTIAL_REWEIGHTED)
+
+    def params(self, mu: FloatArray, mut: FloatArray | None) -> FloatArray:
+        """(n,) per column: alpha (normal), mu (tangential), mu_t (torsion)."""
+        out = np.full(self.col_contact.size, ALPHA)
+        if self.tcols.size:
+            out[self.tcols] = mu[self.tcontacts]
+        if self.taucols.size:
+            assert mut is not None
+            out[self.taucols] = mut[self.taucontacts]
+        return out
+
+
+_layouts: dict[int, tuple[Any, _Layout]] = {}
+
+
+def _layout(st: Any) -> _Layout:
+    entry = _layouts.get(id(st))
+    if entry is None or entry[0] is not st:
+        entry = (st, _Layout(st))
+        _layouts[id(st)] = entry
+    return entry[1]
+
+
+def _slack_min(lay: _Layout, f: list[float], mu1: list[float], ratio: list[float]) -> float:
+    """Smallest cone slack ``mu f_n - |(f_t, (mu / mu_t) tau)|`` of local forces f."""
+    worst = math.inf
+    for (fn, t, tau), lead, r in zip(lay.contacts, mu1, ratio, strict=True):
+        tt = 0.0
+        if t >= 0:
+            tt = f[t] * f[t] + f[t + 1] * f[t + 1]
+        if tau >= 0:
+            tt += (r * f[tau]) ** 2
+        worst = min(worst, lead * f[fn] - math.sqrt(tt))
+    return worst
+
+
+def _support_max(
+    lay: _Layout, q: list[float], mu: list[float], mut: list[float]
+) -> tuple[float, list[float]]:
+    """``max_i h_i(u)`` and the normal parts ``a_i`` from ``q = G^T u`` (wrench basis)."""
+    worst = -math.inf
+    normal = []
+    for (fn, t, tau), mu_i, mut_i in zip(lay.contacts, mu, mut, strict=True):
+        quad = 0.0
+        if t >= 0:
+            quad = mu_i * mu_i * (q[t] * q[t] + q[t + 1] * q[t + 1])
+        if tau >= 0:
+            quad += (mut_i * q[tau]) ** 2
+        normal.append(q[fn])
+        worst = max(worst, q[fn] + math.sqrt(quad))
+    return worst, normal
+
+
+def _single(cs: ContactSet, st: Any, g: FloatArray, floor: float, rounds: int) -> dict[str, Any]:
+    """The certificates of one grasp on ``socp``'s G over the wrench basis (as :func:`certify`).
+
+    Returns ``decided_by`` and the certificate's values (see the module docstring); the same
+    steps as the batch form, written for one grasp with few numpy calls.
+    """
+    lay = _layout(st)
+    m = cs.m
+    mu = cs.friction
+    mut = cs.torsional_friction
+    mu_l = mu.tolist()
+    mut_l = [0.0] * m if mut is None else mut.tolist()
+    mu1 = [x if x > 0 else 1.0 for x in mu_l]
+    ratio = [lead / t if t > 0 else 0.0 for lead, t in zip(mu1, mut_l, strict=True)]
+    lipschitz = max(
+        math.sqrt(lead * lead + (max(1.0, r) if mut is not None else 1.0) ** 2)
+        for lead, r in zip(mu1, ratio, strict=True)
+    )
+    params = lay.params(mu, mut)
+    axes = params * lay.first
+    centre = lay.centre
+    fn_cols = lay.fn_cols.tolist()
+    out: dict[str, Any] = {"decided_by": SOCP}
+    best_h = math.inf
+    sigma_lb = math.nan
+    for k in range(rounds):
+        hs = g * axes
+        mmat = hs @ hs.T
+        d = g @ centre
+        chol, y, info = lapack.dposv(mmat, d, lower=1)
+        if info != 0:
+            if k == 0:
+                out["rank_certified"] = False
+            break
+        a_l = axes.tolist()
+        if k == 0:
+            # rank: sigma_min(G) / sigma_max(G) >= sqrt(lam_min / lam_max) amin / amax, with
+            # lam_min(M) >= 1 / |L^-1|_F^2 and lam_max(M) <= trace M
+            linv, info = lapack.dtrtri(chol, lower=1)
+            frob2 = float(np.sum(linv * linv)) if info == 0 else math.inf
+            amax, amin = max(a_l), min(a_l)
+            sigma_lb = 1.0 / (math.sqrt(frob2) * amax) if frob2 > 0 else 0.0
+            sigma_ub = math.sqrt(float(mmat.trace())) / amin
+            out["rank_certified"] = bool(sigma_lb > RANK_CERTIFY * sigma_ub)
+            if not out["rank_certified"]:
+                break
+        yg = (y @ g).tolist()
+        f = [c - a * a * v for c, a, v in zip(centre.tolist(), a_l, yg, strict=True)]
+        f_arr = np.array(f)
+        resid = g @ f_arr
+        delta = math.sqrt(float(resid @ resid)) / sigma_lb
+        min_slack = _slack_min(lay, f, mu1, ratio)
+        safety = lipschitz * delta
+        total = sum(f[c] for c in fn_cols) + math.sqrt(m) * delta
+        s_lower = (min_slack - safety) * m / total if total > 0 else -math.inf
+        if s_lower > floor:
+            scale = m / (total - math.sqrt(m) * delta)
+            return {
+                "decided_by": POSITIVE,
+                "rank_certified": True,
+                "force": f_arr * scale,
+                "min_cone_slack": min_slack * scale,
+                "safety_margin": safety * scale,
+                "s_lower": s_lower,
+            }
+        # separating directions: -y (q = G^T u from y G already at hand), and -d in round 0
+        cands = [(y, yg)] if k else [(y, yg), (d, (d @ g).tolist())]
+        for vec, vq in cands:
+            norm = math.sqrt(float(vec @ vec))
+            if norm == 0:
+                continue
+            h, normal = _support_max(lay, [-v / norm for v in vq], mu_l, mut_l)
+            if h < best_h:
+                best_h = h
+                den = sum((h - a) / lead for a, lead in zip(normal, mu1, strict=True))
+                out.update(max_support=h, direction=(vec / -norm).tolist(), den=den)
+        if best_h < 0 and best_h < -(safety_neg := _support_safety(cs, mu_l, mut_l)):
+            den = out.pop("den")
+            return {
+                **out,
+                "decided_by": NEGATIVE,
+                "safety_margin": safety_neg,
+                "s_upper": m * best_h / den if den > 0 else -math.inf,
+            }
+        fn = [f[c] for c in fn_cols]
+        low = REWEIGHT_FLOOR * sum(fn) / m
+        w = [max(x, low) for x in fn]
+        wv = np.array(w)[lay.col_contact] * (m / sum(w))
+        axes = params * lay.later * wv
+        centre = lay.centre * wv
+    return out
+
+
+def _support_safety(cs: ContactSet, mu: list[float], mut: list[float]) -> float:
+    """The negative certificate's margin: SUPPORT_SAFETY times a bound on |h_i(u)|, |u| = 1."""
+    arm = np.sqrt(np.sum((cs.positions - cs.center) ** 2, axis=1)).tolist()
+    gamma = cs.torque_scale
+    return SUPPORT_SAFETY * max(
+        (1.0 + a * gamma) * (1.0 + x) + t * gamma for a, x, t in zip(arm, mu, mut, strict=True)
+    )
+
+
 def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
     """Decide force closure of ``cs`` exactly; see the module docstring."""
-    tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
-    mu = cs.friction[None]
-    cert = certify(
-        cs.positions[None],
-        cs.frames[None],
-        mu,
-        tors,
-        cs.center[None],
-        np.array([cs.torque_scale]),
-        10.0 * float(tol),
-    )
+    st, g = _socp.single_data(cs)
+    cert = _single(cs, st, g, 10.0 * float(tol), ROUNDS)
     extras: dict[str, Any] = {}
-    if not cert.rank_certified[0]:
-        g = frame_columns(
-            cs.positions[None],
-            cs.frames[None],
-            cs.center[None],
-            np.array([cs.torque_scale]),
-            tors is not None,
-        )
-        rank = int(exact_rank(g, mu, tors)[0])
+    if not cert["rank_certified"]:
+        rank = _socp.rank(g)
         extras["rank"] = rank
         if rank < 6:
             extras["decided_by"] = RANK
             return Quality(False, 0.0, status=RANK_DEFICIENT, extras=extras)
+        cert["decided_by"] = SOCP  # the certificates need the rank bound
     else:
         extras["rank"] = 6
-    code = int(cert.decided[0])
-    if code == 2:
-        force = cert.force[0].reshape(cs.m, -1)
-        scale = cs.m / float(force[:, 2].sum())
+    path = cert["decided_by"]
+    if path == POSITIVE:
         extras.update(
             decided_by=POSITIVE,
-            min_cone_slack=float(cert.min_slack[0]) * scale,
-            safety_margin=float(cert.safety[0]) * scale,
-            s_lower=float(cert.s_lower[0]),
+            min_cone_slack=cert["min_cone_slack"],
+            safety_margin=cert["safety_margin"],
+            s_lower=cert["s_lower"],
         )
-        return Quality(
-            True,
-            float(cert.s_lower[0]),
-            status=OPTIMAL,
-            extras=extras,
-            force=_wrench_order(cs, force * scale),
-        )
-    if code == 3:
+        return Quality(True, cert["s_lower"], status=OPTIMAL, extras=extras, force=cert["force"])
+    if path == NEGATIVE:
         extras.update(
             decided_by=NEGATIVE,
-            max_support=float(cert.max_support[0]),
-            safety_margin=float(cert.support_safety[0]),
-            s_upper=float(cert.s_upper[0]),
-            direction=cert.direction[0].tolist(),
+            max_support=cert["max_support"],
+            safety_margin=cert["safety_margin"],
+            s_upper=cert["s_upper"],
+            direction=cert["direction"],
         )
-        return Quality(False, float(cert.s_upper[0]), status=OPTIMAL, extras=extras)
-    q = _socp.run(cs, tol=tol, max_iter=max_iter)
+        return Quality(False, cert["s_upper"], status=OPTIMAL, extras=extras)
+    q = _socp.answer_data(cs, st, g, tol=tol, max_iter=max_iter)
     extras.update(q.extras)
     extras["decided_by"] = SOCP
     return Quality(q.force_closure, q.margin, status=q.status, extras=extras, force=q.force)

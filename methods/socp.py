@@ -128,6 +128,8 @@ class _Structure:
         self.m, self.n, self.rows = m, n, row
         self.soft = soft
         self.order = np.array(order, dtype=np.intp)
+        self.kinds = kinds
+        self.fn_cols = fn_cols  # the f_n column of each contact
         # the cone coefficients, then a constant 1.0 (rows sum f_n and the s column)
         self.coef_base = np.array([*coef_base, 1.0])
         self.tors_cols = np.array(tors_cols, dtype=np.intp)
@@ -223,12 +225,9 @@ def _problem(st: _Structure, values: np.ndarray) -> tuple[Any, ...]:
 
 
 def _single(cs: ContactSet) -> tuple[_Structure, np.ndarray, np.ndarray]:
-    st = _structure(*_kinds(cs))
-    g = _columns(
-        cs.positions[None], cs.frames[None], cs.center[None], np.array([cs.torque_scale]), st
-    )
+    st, g = single_data(cs)
     tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
-    return st, g[0], _values(g, cs.friction[None], tors, st)[0]
+    return st, g, _values(g[None], cs.friction[None], tors, st)[0]
 
 
 def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]:
@@ -304,6 +303,33 @@ def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
     tol, max_iter = float(tol), int(max_iter)
     sol = _solve(st, values, tol, max_iter)
     return _answer(sol, _rank(g), st.n, tol)
+
+
+def single_data(cs: ContactSet) -> tuple[Any, np.ndarray]:
+    """``(structure, G (6, n))`` of one grasp, G over the wrench basis in this SOCP's order.
+
+    For checks that work with G first and may then need :func:`answer_data` (``cascade``).
+    """
+    st = _structure(*_kinds(cs))
+    g = _columns(
+        cs.positions[None], cs.frames[None], cs.center[None], np.array([cs.torque_scale]), st
+    )
+    return st, g[0]
+
+
+def answer_data(
+    cs: ContactSet, st: Any, g: np.ndarray, *, tol: float = 1e-8, max_iter: int = 100
+) -> Quality:
+    """:func:`run` on the data of :func:`single_data` (the same answer, G not recomputed)."""
+    tol, max_iter = float(tol), int(max_iter)
+    tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
+    values = _values(g[None], cs.friction[None], tors, st)[0]
+    return _answer(_solve(st, values, tol, max_iter), _rank(g), st.n, tol)
+
+
+def rank(g: np.ndarray) -> int:
+    """Numerical rank of G (6, n) as :func:`graspbench.wrench.matrix_rank`."""
+    return _rank(g)
 
 
 def solve_many(
