@@ -1,0 +1,92 @@
+"""The planner's whole-body fallback: squat depth from standing, the object's mass in the balance,
+and the measured limit that stops a body which cannot reach."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import graspbench.robots as robots
+from graspbench.planner import wholebody
+from graspbench.planner.planner import build_world, object_boxes
+from graspbench.planner.scenario import load_scenario
+from graspbench.planner.selection import select_styles
+from graspbench.planner.styles import load_styles
+from graspbench.robots import balance
+
+
+@pytest.fixture(scope="module")
+def talos():
+    return robots.load("talos_hdh")
+
+
+def _pelvis_z(robot, q):
+    return float(q[robot.model.idx_qs[robot.model.getJointId("root_joint")] + 2])
+
+
+def _palm_down(x, y, z):
+    pose = np.eye(4)
+    pose[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    pose[:3, 3] = [x, y, z]
+    return pose
+
+
+def test_squat_is_measured_from_standing_not_from_the_start(talos):
+    low = wholebody.reach(talos, "squat", talos.q0, _palm_down(0.42, -0.25, 0.5), restarts=3)
+    assert low.success and low.squat > 0.1
+    # start the next solve already squatting: the depth still counts from the standing posture
+    lower = wholebody.reach(talos, "squat", low.q, _palm_down(0.42, -0.25, 0.45), restarts=3)
+    assert lower.success
+    assert lower.squat == pytest.approx(_pelvis_z(talos, talos.q0) - _pelvis_z(talos, lower.q))
+    assert lower.squat > low.squat
+    assert wholebody.squat_depth(talos, talos.q0) == 0.0
+
+
+def test_reach_counts_the_payload_in_its_balance_margin(talos):
+    target = _palm_down(0.45, -0.25, 0.6)
+    payload = (3.0, target[:3, 3])
+    r = wholebody.reach(talos, "squat", talos.q0, target, restarts=3, payload=payload)
+    assert r.success and r.balance_margin is not None and r.balance_margin >= 0.0
+    assert r.balance_margin == pytest.approx(
+        balance.balance_margin(talos, r.q, payload=payload), abs=1e-12
+    )
+    # 500 kg held 0.45 m ahead cannot be balanced on these soles: the IK says so, measured
+    heavy = wholebody.reach(
+        talos, "squat", talos.q0, target, restarts=1, payload=(500.0, target[:3, 3]), diagnose=True
+    )
+    assert not heavy.success and "stopped by balance" in heavy.limit
+
+
+def test_payload_of_takes_the_scenario_mass_or_the_objects_own():
+    pose = np.eye(4)
+    pose[:3, 3] = [0.4, -0.2, 0.8]
+    cfg = load_scenario({"object": {"name": "capsule", "mass": 0.5}})
+    mass, point = wholebody.payload_of(cfg, pose)
+    assert mass == 0.5 and np.allclose(point, [0.4, -0.2, 0.8])
+    cfg = load_scenario({"object": {"name": "capsule"}})
+    assert wholebody.payload_of(cfg, pose)[0] == pytest.approx(0.2)  # the capsule's own mass
+
+
+def test_unreached_names_the_limit_it_measured():
+    cfg = load_scenario(
+        {
+            "object": {"name": "can_200ml", "mass": 0.15, "xy": [1.5, -0.25], "max_regions": 1},
+            "environment": {"kind": "table", "height": 0.75, "distance": 0.3},
+        }
+    )
+    world = build_world(cfg)
+    robot = world["robot"]
+    boxes, world_boxes = object_boxes(cfg, world)
+    matches = select_styles(load_styles("hdh", None), boxes, world["mass"])
+    payload = wholebody.payload_of(cfg, world["object_pose"])
+    text = wholebody.unreached(robot, "squat", robot.q0, matches, world_boxes, payload)
+    # 1.2 m past the table's edge: the centre of mass would leave the soles' polygon
+    assert text.startswith("at the squat level, palm ")
+    assert "stopped by balance" in text
+    assert wholebody.unreached(robot, "arm", robot.q0, matches, world_boxes, payload) == ""
+
+
+def test_levels_for_robots_without_a_body():
+    assert wholebody.levels_for(robots.load("floating_hdh"), ["arm", "waist", "squat"]) == ["arm"]
+    with pytest.raises(Exception, match="not in"):
+        wholebody.levels_for(robots.load("talos_hdh"), ["kneel"])
