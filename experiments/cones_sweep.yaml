@@ -1,5 +1,5 @@
 # Accuracy and time of the polyhedral checks versus the number of cone edges k = 3..32.
-# Run: graspbench run experiments/cones_sweep.yaml   (l1_hull at k = 32 dominates; 84 s on an idle 2-core machine)
+# Run: graspbench run experiments/cones_sweep.yaml   (l1_hull at k = 32 dominates the time)
 name: cones_sweep
 seed: 7
 dataset:
@@ -16,4 +16,5 @@ methods:
   - {name: linf_hull, edges: [3, 4, 5, 6], max_contacts: 3, optional: true}
 timing: {repeats: 3, budget: 0.05}
 executor: {kind: processes}
-output: results/cones_sweep
+# output: runs/cones_sweep/ by default (git ignores runs/); --output results/cones_sweep writes the
+# committed folder instead

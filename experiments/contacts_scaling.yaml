@@ -18,4 +18,5 @@ methods:
   - {name: all}
 timing: {repeats: 5, budget: 0.05}
 executor: {kind: processes}
-output: results/contacts_scaling
+# output: runs/contacts_scaling/ by default (git ignores runs/); --output results/contacts_scaling writes the
+# committed folder instead

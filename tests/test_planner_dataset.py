@@ -94,3 +94,93 @@ def test_plan_command_names_a_file_it_cannot_write(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith("graspbench plan: error:") and str(blocker) in err
     assert "Traceback" not in err
+
+
+# --- the planner experiment on the harness's executors, and a real dask scheduler ---------------
+VERDICT_COLUMNS = ["method", "scenario", "pose", "success", "style", "fallback", "checks",
+                   "exact_force_closure", "error"]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def dask_scheduler(tmp_path_factory):
+    """A ``dask scheduler`` and one ``dask worker`` process on loopback; yields the address."""
+    import subprocess
+    import sys
+    import time
+
+    from distributed import Client
+
+    folder = tmp_path_factory.mktemp("dask")
+    info = folder / "scheduler.json"
+    log = open(folder / "dask.log", "w")  # noqa: SIM115 - closed below
+    common = ["--no-dashboard", "--scheduler-file", str(info)]
+    scheduler = subprocess.Popen(
+        [sys.executable, "-m", "dask", "scheduler", "--host", "127.0.0.1", "--port", "0", *common],
+        stdout=log, stderr=log,
+    )  # fmt: skip
+    procs = [scheduler]
+    try:
+        deadline = time.monotonic() + 60
+        while not info.exists() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert info.exists(), "the dask scheduler did not start"
+        worker = subprocess.Popen(
+            [sys.executable, "-m", "dask", "worker", "--nworkers", "1", "--nthreads", "1",
+             "--name", "w1", *common],
+            stdout=log, stderr=log,
+        )  # fmt: skip
+        procs.append(worker)
+        address = json.loads(info.read_text())["address"]
+        assert address.startswith("tcp://127.0.0.1:")
+        with Client(address, timeout=30) as client:
+            client.wait_for_workers(1, timeout=60)
+        yield address
+    finally:
+        for proc in reversed(procs):
+            proc.terminate()
+        for proc in procs:
+            proc.wait(timeout=30)
+        log.close()
+
+
+def test_planner_experiment_runs_on_a_real_dask_scheduler(tmp_path, dask_scheduler):
+    """The same plan here and on a dask worker process: the same row (the processes executor is
+    the harness's, tested with its labels)."""
+    small = {"methods": ["socp"], "dataset": {"scenarios": [CAN], "poses": 1}}
+    tables = {}
+    for kind, executor in [("local", {"kind": "local"}),
+                           ("dask", {"kind": "dask", "address": dask_scheduler})]:  # fmt: skip
+        out = tmp_path / kind
+        text = run_experiment(
+            "experiments/planner_methods.yaml", {**small, "executor": executor}, out=out
+        )
+        assert f"executor {kind};" in text and "success_95ci" in text
+        tables[kind] = pd.read_csv(out.with_suffix(".csv"))
+    local = tables["local"]
+    assert list(local["method"]) == ["socp"] and (local["total_s"] > 0).all()
+    pd.testing.assert_frame_equal(local[VERDICT_COLUMNS], tables["dask"][VERDICT_COLUMNS])
+    with pytest.raises(ConfigError, match=r"executor.kind: 'cloud' is invalid"):
+        run_experiment("experiments/planner_methods.yaml", {**small, "executor": {"kind": "cloud"}})
+
+
+def test_harness_labels_on_a_real_dask_scheduler(tmp_path, dask_scheduler):
+    import yaml
+    from rich.console import Console
+
+    from graspbench.harness.runner import run_experiment as run_harness
+
+    frames = []
+    for executor in ({"kind": "local"}, {"kind": "dask", "address": dask_scheduler, "chunk": 2}):
+        config = {
+            "name": "labels", "seed": 5, "dataset": {"kind": "random", "n": 6},
+            "methods": [{"name": "ellipsoid"}], "timing": {"repeats": 1},
+            "ground_truth": {"epsilon_norms": ["l1"]}, "executor": executor,
+            "output": {"dir": str(tmp_path / executor["kind"]), "figures": False},
+        }  # fmt: skip
+        cfg = tmp_path / f"{executor['kind']}.yaml"
+        cfg.write_text(yaml.safe_dump(config))
+        out = run_harness(cfg, console=Console(quiet=True), progress=False, report=False)
+        frames.append(out.frame)
+    cols = ["case", "exact_force_closure", "exact_margin", "exact_status", "exact_eps_l1"]
+    assert frames[0]["exact_force_closure"].notna().all()
+    pd.testing.assert_frame_equal(frames[0][cols], frames[1][cols])

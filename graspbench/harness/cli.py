@@ -5,6 +5,30 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+#: the examples of ``run --help`` and ``report --help``: (command, what it does); each one is
+#: run by the tests (tests/test_harness_cli.py)
+EXAMPLES: dict[str, list[tuple[str, str]]] = {
+    "run": [
+        ("graspbench run experiments/fc_compare.yaml",
+         "the main job, into runs/fc_compare/ (a folder git ignores)"),
+        ("graspbench run experiments/fc_compare.yaml --output results/fc_compare --rerun",
+         "refresh the committed reference results"),
+        ("graspbench run experiments/fc_compare.yaml --set dataset.parts.0.n=10"
+         " --set dataset.parts.1.n=1 --set output.figures=false --output runs/quick",
+         "a small version: 10 random grasps, 2 boundary cases, no figures"),
+    ],
+    "report": [
+        ("graspbench report runs/quick --no-figures", "report.md again from its results.csv"),
+    ],
+}  # fmt: skip
+
+
+def _epilog(command: str) -> str:
+    lines = ["examples:"]
+    for cmd, what in EXAMPLES[command]:
+        lines += [f"  {cmd}", f"      {what}"]
+    return "\n".join(lines)
+
 
 def register(sub: Any) -> None:
     """Add the ``run`` and ``report`` sub-commands."""
@@ -12,7 +36,9 @@ def register(sub: Any) -> None:
         "run",
         help="run (or resume) an experiment: every check on every case, timed, then a report",
         description="Run an experiment file (for example experiments/fc_compare.yaml). A rerun"
-        " of the same config resumes where it stopped.",
+        " of the same config resumes where it stopped; one run at a time per output folder.",
+        epilog=_epilog("run"),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("config", help="experiment YAML file")
     p.add_argument(
@@ -21,7 +47,8 @@ def register(sub: Any) -> None:
         action="append",
         default=[],
         metavar="KEY.PATH=VALUE",
-        help="override a config key (value read as YAML); repeatable, e.g. --set dataset.n=20",
+        help="override a config key (value read as YAML, list items by index); repeatable,"
+        " e.g. --set timing.repeats=5",
     )
     p.add_argument("--rerun", action="store_true", help="recompute every row (no resume)")
     p.add_argument(
@@ -40,6 +67,8 @@ def register(sub: Any) -> None:
     r = sub.add_parser(
         "report",
         help="rewrite report.md and every figure of a results folder from its table",
+        epilog=_epilog("report"),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     r.add_argument("results_dir", help="a results folder (holding results.csv)")
     r.add_argument("--no-figures", action="store_true", help="only the Markdown report")

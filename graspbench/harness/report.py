@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -16,7 +17,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from graspbench.exceptions import ResultsError
+from graspbench.exceptions import GraspbenchError, ResultsError
 from graspbench.harness.config import TimingConfig
 from graspbench.harness.results import (
     CRASHED,
@@ -426,11 +427,20 @@ def draw_figures(directory: Path, console: Any = None) -> list[Path]:
 
     matplotlib.use("Agg")
     for script in sorted(FIGURE_DIR.glob("fig_*.py")):
-        spec = importlib.util.spec_from_file_location(f"paper_figs_{script.stem}", script)
+        name = f"paper_figs_{script.stem}"
+        spec = importlib.util.spec_from_file_location(name, script)
         assert spec is not None and spec.loader is not None
         module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        out = module.main(directory, directory / "figures")
+        sys.modules[name] = module  # as an import would (dataclasses look their module up)
+        try:
+            spec.loader.exec_module(module)
+            out = module.main(directory, directory / "figures")
+        except GraspbenchError as error:  # the script cannot draw these results: say so
+            if console is not None:
+                console.print(f"[yellow]{script.name}[/]: {error}")
+            continue
+        finally:
+            sys.modules.pop(name, None)
         if out is not None:
             written.append(Path(out))
         elif console is not None:
@@ -450,11 +460,11 @@ def write_report(directory: str | Path, console: Any = None, figures: bool = Tru
 
 
 def wide_console() -> Any:
-    """A rich console; 130 columns wide when writing to a file or a pipe."""
+    """A rich console; 180 columns wide when writing to a file or a pipe."""
     from rich.console import Console
 
     console = Console()
-    return console if console.is_terminal else Console(width=130)
+    return console if console.is_terminal else Console(width=180)
 
 
 def print_summary(frame: pd.DataFrame, timing: TimingConfig, console: Any) -> None:
@@ -465,7 +475,8 @@ def print_summary(frame: pd.DataFrame, timing: TimingConfig, console: Any) -> No
     table = Table(title=f"{frame['case'].nunique()} cases: accuracy against socp, and time")
     for col in SUMMARY_COLUMNS:
         left = col == "method"
-        table.add_column(col, justify="left" if left else "right", no_wrap=left, min_width=None)
+        rate = col in ("accuracy", "FP rate", "FN rate")  # a rate and its interval on one line
+        table.add_column(col, justify="left" if left else "right", no_wrap=left or rate)
     for row in summary_rows(summary):
         table.add_row(*row)
     console.print(table)

@@ -166,8 +166,76 @@ _EXPERIMENT = {
     "methods": "all",  # or a list of names
     "options": {},  # method -> options (merged over the scenarios' own)
     "dataset": {},  # planner_cases params (scenarios, poses, jitter_xy, jitter_yaw, set)
+    "executor": {},  # where the plans run: kind local | processes | dask, workers, address
     "out": "results/planner/planner_methods",
 }
+
+#: (scenario as planned, check, scenario name, pose) of one plan of the experiment
+PlanTask = tuple[dict[str, Any], str, str, int]
+_WARM: set[str] = set()  # robots this process has planned with once (models and meshes loaded)
+
+
+def plan_row(task: PlanTask) -> dict[str, Any]:
+    """Plan one pose with one check: the experiment's row (runs in a worker; it pickles).
+
+    The first plan of a process with a robot is repeated untimed first, so that no row pays
+    for loading the models and meshes.
+    """
+    from graspbench.planner.planner import plan
+
+    scen, name, scenario, k = task
+    robot = str(scen.get("robot"))
+    if robot not in _WARM:
+        try:
+            plan(copy.deepcopy(scen), method=name)
+        except GraspbenchError:
+            pass  # the timed call below reports it
+        _WARM.add(robot)
+    try:
+        r = plan(scen, method=name)
+        err = ""
+    except GraspbenchError as error:  # a check refusing the input is a row too
+        r, err = None, f"{type(error).__name__}: {error}"
+    return {
+        "method": name,
+        "scenario": scenario,
+        "pose": k,
+        "success": bool(r is not None and r.success),
+        "style": None if r is None else r.style,
+        "fallback": None if r is None else r.fallback,
+        "total_s": np.nan if r is None else r.timings["total_s"],
+        "force_closure_s": np.nan if r is None else r.timings["force_closure_s"],
+        "checks": 0 if r is None else r.counts.get("checks", 0),
+        "exact_force_closure": None if r is None else r.exact_force_closure,
+        **_refinement_columns(r),
+        "error": err,
+    }
+
+
+def _crashed_plan(task: PlanTask, why: str) -> dict[str, Any]:
+    scen, name, scenario, k = task
+    return {"method": name, "scenario": scenario, "pose": k, "success": False, "style": None,
+            "fallback": None, "total_s": np.nan, "force_closure_s": np.nan, "checks": 0,
+            "exact_force_closure": None, **_refinement_columns(None),
+            "error": f"crashed: {why}"}  # fmt: skip
+
+
+def _executor(cfg: Mapping[str, Any], where: str) -> Any:
+    from pydantic import ValidationError
+
+    from graspbench.harness.config import ExecutorConfig
+
+    try:
+        return ExecutorConfig.model_validate(dict(cfg))
+    except ValidationError as error:
+        bad = "; ".join(
+            f"executor.{'.'.join(str(x) for x in e['loc'])}: {e.get('input')!r} is invalid:"
+            f" {e['msg']}"
+            for e in error.errors()
+        )
+        raise ConfigError(
+            f"{where}: {bad}; accepted keys: {list(ExecutorConfig.model_fields)}"
+        ) from None
 
 
 def load_experiment(
@@ -200,14 +268,18 @@ def run_experiment(
     """Plan every pose with every check; write ``<out>.csv`` and ``<out>.md``; return the table.
 
     Rows: one per (check, scenario, pose) with success, style, fallback, total and check time,
-    the check's verdict and the exact verdict of the grasp it accepted. The summary per check:
-    success rate, median planning time, median time in the check, and the number of accepted
-    grasps that ``socp`` rejects.
+    the check's verdict and the exact verdict of the grasp it accepted. The plans run on the
+    experiment's ``executor`` (``local``, ``processes`` or ``dask``, as the harness's labels do:
+    :func:`graspbench.harness.executors.map_tasks`); each process plans once untimed before its
+    first row, so no row pays for loading models, and the rows do not depend on where they ran.
+    The summary per check: success rate (with its 95 % Wilson interval), median planning time,
+    median time in the check, and the number of accepted grasps that ``socp`` rejects.
     """
     import pandas as pd
 
+    from graspbench.harness.executors import map_tasks
+    from graspbench.harness.report import rate_cell
     from graspbench.methods import available_methods
-    from graspbench.planner.planner import plan
 
     cfg = load_experiment(path, overrides)
     names = available_methods() if cfg["methods"] == "all" else list(cfg["methods"])
@@ -215,11 +287,10 @@ def run_experiment(
     if unknown:
         raise ConfigError(f"methods: {unknown} not installed; installed: {available_methods()}")
     p = _params(cfg["dataset"])
-    rows = []
+    executor = _executor(cfg["executor"], str(path))
     folder = Path(path).resolve().parent
     files = [scenario_path(s, folder) for s in p["scenarios"]]
-    plan(load_scenario(files[0], p["set"]))  # warm-up: models and meshes load once
-    start = time.perf_counter()
+    tasks: list[PlanTask] = []
     for file in files:
         base = load_scenario(file, p["set"])
         for k in range(int(p["poses"])):
@@ -228,27 +299,9 @@ def run_experiment(
                 scen = _merge(base, over)
                 if name in cfg["options"]:
                     scen["options"] = {**scen["options"], name: cfg["options"][name]}
-                try:
-                    r = plan(scen, method=name)
-                    err = ""
-                except GraspbenchError as error:  # a check refusing the input is a row too
-                    r, err = None, f"{type(error).__name__}: {error}"
-                rows.append(
-                    {
-                        "method": name,
-                        "scenario": base["name"],
-                        "pose": k,
-                        "success": bool(r is not None and r.success),
-                        "style": None if r is None else r.style,
-                        "fallback": None if r is None else r.fallback,
-                        "total_s": np.nan if r is None else r.timings["total_s"],
-                        "force_closure_s": np.nan if r is None else r.timings["force_closure_s"],
-                        "checks": 0 if r is None else r.counts.get("checks", 0),
-                        "exact_force_closure": None if r is None else r.exact_force_closure,
-                        **_refinement_columns(r),
-                        "error": err,
-                    }
-                )
+                tasks.append((scen, name, base["name"], k))
+    start = time.perf_counter()
+    rows = list(map_tasks(plan_row, tasks, executor, on_crash=_crashed_plan))
     df = pd.DataFrame(rows).sort_values(["method", "scenario", "pose"]).reset_index(drop=True)
     ok = df[df["success"]]
     summary = (
@@ -261,6 +314,10 @@ def run_experiment(
         )
         .reset_index()
     )
+    counts = df.groupby("method")["success"].agg(["sum", "size"])
+    summary.insert(3, "success_95ci", [
+        rate_cell(int(counts.loc[m, "sum"]), int(counts.loc[m, "size"])) for m in summary["method"]
+    ])  # fmt: skip
     false_accept = ok.assign(bad=ok["exact_force_closure"].eq(False)).groupby("method")["bad"].sum()
     summary["accepted_but_not_fc"] = summary["method"].map(false_accept).fillna(0).astype(int)
     refined = df[df["refine_kept"].notna()]
@@ -276,8 +333,10 @@ def run_experiment(
     text = (
         f"# {cfg['name']}: force-closure checks inside the planner\n\n"
         f"{len(p['scenarios'])} scenarios x {p['poses']} seeded poses x {len(names)} checks,"
-        f" seed {cfg['seed']}; run time {elapsed:.0f} s. `accepted_but_not_fc`: grasps the check"
-        " accepted that the exact socp test rejects.\n\n" + _markdown(summary) + "\n"
+        f" seed {cfg['seed']}; executor {executor.kind}; run time {elapsed:.0f} s."
+        " `accepted_but_not_fc`: grasps the check accepted that the exact socp test rejects.\n\n"
+        + _markdown(summary)
+        + "\n"
     )
     target.with_suffix(".md").write_text(text)
     return text
