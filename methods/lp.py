@@ -23,10 +23,16 @@ primitive wrenches reaches the origin the LP is infeasible: margin ``-inf``, sta
 When ``t* >= 0`` the optimal weights are returned as an internal force (local coordinates of
 :mod:`graspbench.wrench`, total normal force 1 N), so :meth:`Quality.residual` can check it;
 with ``t* < 0`` some weights are negative, no force inside the cones exists, and none is returned.
+When HiGHS stops without an answer the status is ``solver_failed`` with margin nan.
+
+Hot path: for point contacts with friction the primitive wrenches and the rank of G come from one
+product of the frame axes with the contacts' cross-product matrices, and the HiGHS model and its
+matrix buffer are kept per thread (only the coefficients change between calls).
 """
 
 from __future__ import annotations
 
+import functools
 import threading
 from typing import Any
 
@@ -39,6 +45,7 @@ from graspbench.methods._common import decided
 from graspbench.methods._highs import run as run_highs
 from graspbench.methods._highs import thread_highs
 from graspbench.methods._hull import check_edges, primitive_points, unit_ring, wrench_rank
+from graspbench.methods._linalg import SKEW
 from graspbench.quality import (
     INFEASIBLE,
     OPTIMAL,
@@ -46,7 +53,7 @@ from graspbench.quality import (
     SOLVER_FAILED,
     Quality,
 )
-from graspbench.wrench import local_cone_points
+from graspbench.wrench import RANK_TOL, local_cone_points, matrix_rank
 
 #: ``t*`` at or below this is read as "not strictly positive" (simplex noise is ~1e-16)
 T_TOL = 1e-10
@@ -69,11 +76,16 @@ def _highs() -> highspy.Highs:
     )
 
 
-def _template(n_pts: int) -> highspy.HighsLp:
-    """The LP's fixed part for N primitives (bounds, cost, sparsity), kept per thread."""
-    cache: dict[int, highspy.HighsLp] = _local.__dict__.setdefault("templates", {})
-    lp = cache.get(n_pts)
-    if lp is None:
+def _template(n_pts: int) -> tuple[highspy.HighsLp, np.ndarray]:
+    """The LP's fixed part for N primitives and its (N + 1, 7) matrix values, kept per thread.
+
+    The fixed part: bounds, cost, sparsity; the values come with their constant entries filled.
+    """
+    cache: dict[int, tuple[highspy.HighsLp, np.ndarray]] = _local.__dict__.setdefault(
+        "templates", {}
+    )
+    entry = cache.get(n_pts)
+    if entry is None:
         lp = highspy.HighsLp()
         lp.num_col_ = n_pts + 1
         lp.num_row_ = 7
@@ -92,21 +104,60 @@ def _template(n_pts: int) -> highspy.HighsLp:
         lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
         lp.a_matrix_.start_ = np.arange(0, 7 * (n_pts + 2), 7, dtype=np.int32)
         lp.a_matrix_.index_ = np.tile(np.arange(7, dtype=np.int32), n_pts + 1)
-        cache[n_pts] = lp
-    return lp
+        values = np.empty((n_pts + 1, 7))
+        values[:n_pts, 6] = 1.0
+        values[n_pts, 6] = float(n_pts)
+        entry = cache[n_pts] = (lp, values)
+    return entry
 
 
 def _lp(points: np.ndarray) -> highspy.HighsLp:
     """The LP of the module docstring: columns ``mu_1 .. mu_N, t``, rows (w; 1) and (sum w; N)."""
     n_pts = points.shape[0]
-    cols = np.empty((n_pts + 1, 7))
-    cols[:n_pts, :6] = points
-    cols[:n_pts, 6] = 1.0
-    cols[n_pts, :6] = points.sum(axis=0)
-    cols[n_pts, 6] = float(n_pts)
-    lp = _template(n_pts)
-    lp.a_matrix_.value_ = cols.ravel()
+    lp, values = _template(n_pts)
+    values[:n_pts, :6] = points
+    np.sum(points, axis=0, out=values[n_pts, :6])
+    lp.a_matrix_.value_ = values.ravel()
     return lp
+
+
+@functools.lru_cache(maxsize=64)
+def _ring(edges: int) -> np.ndarray:
+    """(k, 3) ring coefficients ``(1, cos th_j, sin th_j)`` of the unit-friction generators."""
+    ring = np.ascontiguousarray(unit_ring(edges)[:, :3])
+    ring.setflags(write=False)
+    return ring
+
+
+@functools.lru_cache(maxsize=64)
+def _ring_t1_t2_n(edges: int) -> np.ndarray:
+    """(k, 3) the same coefficients in the frame's column order ``(cos th_j, sin th_j, 1)``."""
+    ring = np.ascontiguousarray(_ring(edges)[:, [1, 2, 0]])
+    ring.setflags(write=False)
+    return ring
+
+
+def _point_contact_data(cs: ContactSet, edges: int) -> tuple[np.ndarray, int]:
+    """Primitive wrenches (m k, 6) and rank G for point contacts that all have friction.
+
+    G's columns per contact are its frame axes ``(t1, t2, n)`` and their torques; each generator
+    ``n + mu (cos th t1 + sin th t2)`` is a combination of them, so one product with the
+    cross-product matrices gives both the rank (the singular values of
+    :func:`graspbench.methods._hull.wrench_rank`'s columns) and the points
+    (:func:`graspbench.methods._hull.primitive_points`'s rows, equal up to rounding).
+    """
+    m = cs.m
+    frames = cs.frames  # (m, 3, 3): columns t1, t2, n
+    cross = (cs.lever_arms @ SKEW).reshape(m, 3, 3)  # [r_i]x
+    basis = np.empty((m, 6, 3))
+    basis[:, :3] = frames
+    np.matmul(cross, frames, out=basis[:, 3:])
+    basis[:, 3:] *= cs.torque_scale
+    rank = matrix_rank(basis.transpose(1, 0, 2).reshape(6, 3 * m), RANK_TOL)
+    scale = np.ones((m, 1, 3))
+    scale[:, 0, :2] = cs.friction[:, None]
+    points = np.matmul(_ring_t1_t2_n(edges) * scale, basis.transpose(0, 2, 1))
+    return points.reshape(m * edges, 6), rank
 
 
 def _local_generators(cs: ContactSet, edges: int) -> list[np.ndarray]:
@@ -128,8 +179,7 @@ def _local_generators(cs: ContactSet, edges: int) -> list[np.ndarray]:
 def internal_force(cs: ContactSet, edges: int, weights: np.ndarray) -> np.ndarray:
     """(n,) local force coordinates of ``sum_j weights_j w_j`` (weights over primitives)."""
     if cs.model == "point" and bool(np.all(cs.friction > 0.0)):
-        ring = unit_ring(edges)[:, :3]  # (k, 3): (1, cos, sin)
-        per = weights.reshape(cs.m, edges) @ ring  # (m, 3): (sum lam, sum lam cos, sum lam sin)
+        per = weights.reshape(cs.m, edges) @ _ring(edges)  # (m, 3): sums of lam, lam cos, lam sin
         per[:, 1:] *= cs.friction[:, None]
         return per.ravel()
     parts: list[np.ndarray] = []
@@ -142,8 +192,12 @@ def internal_force(cs: ContactSet, edges: int, weights: np.ndarray) -> np.ndarra
 
 def run(cs: ContactSet, *, edges: int = 8) -> Quality:
     """Solve the LP of the module docstring for ``cs``."""
-    points = primitive_points(cs, edges)
-    rank = wrench_rank(cs)
+    uniform = cs.model == "point" and bool(np.all(cs.friction > 0.0))
+    if uniform:
+        points, rank = _point_contact_data(cs, edges)
+    else:
+        points = primitive_points(cs, edges)
+        rank = wrench_rank(cs)
     n_pts = points.shape[0]
     extras: dict[str, Any] = {"rank": rank, "points": n_pts}
     h = _highs()
@@ -159,12 +213,20 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
         )
     if status != highspy.HighsModelStatus.kOptimal:
         extras["solver_status"] = h.modelStatusToString(status)
-        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     x = np.asarray(h.getSolution().col_value, dtype=float)
     t_star = float(x[-1])
     extras["t_star"] = t_star
     # lam = mu + t* is a force inside the cones only when t* >= 0
-    force = internal_force(cs, edges, x[:n_pts] + t_star) if t_star >= 0.0 else None
+    force = None
+    if t_star >= 0.0:
+        lam = x[:n_pts] + t_star
+        if uniform:  # internal_force's point-contact branch, inline
+            per = lam.reshape(cs.m, edges) @ _ring(edges)
+            per[:, 1:] *= cs.friction[:, None]
+            force = per.ravel()
+        else:
+            force = internal_force(cs, edges, lam)
     if rank < 6:
         return Quality(False, min(t_star, 0.0), status=RANK_DEFICIENT, extras=extras, force=force)
     fc, margin = decided(t_star, T_TOL)
