@@ -1,0 +1,58 @@
+"""The general planner experiment: its scenes span the tables and shelves a humanoid meets, and
+the low ones are reached by squatting, balanced, with the squat measured from standing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import graspbench.robots as robots
+from graspbench.planner.dataset import load_experiment, scenario_path
+from graspbench.planner.planner import plan
+from graspbench.planner.scenario import load_scenario
+
+EXPERIMENTS = [
+    "experiments/planner_general.yaml",
+    "experiments/scenarios/heldout/planner_heldout.yaml",
+]
+
+
+def _scenarios(path: str) -> list[dict]:
+    cfg = load_experiment(path)
+    folder = Path(path).resolve().parent
+    return [load_scenario(scenario_path(s, folder)) for s in cfg["dataset"]["scenarios"]]
+
+
+@pytest.mark.parametrize("path", EXPERIMENTS)
+def test_scenes_load_with_unique_names_and_span_the_heights(path):
+    scenes = _scenarios(path)
+    names = [s["name"] for s in scenes]
+    assert len(set(names)) == len(names) >= 12
+    tables = [s["environment"]["height"] for s in scenes if s["environment"]["kind"] == "table"]
+    shelves = [
+        s["environment"]["shelf_height"] for s in scenes if s["environment"]["kind"] == "fridge"
+    ]
+    assert min(tables) <= 0.45 and max(tables) >= 1.0
+    assert shelves and 0.4 <= min(shelves) and max(shelves) <= 1.2
+
+
+def test_general_experiment_uses_every_check_and_the_exact_acceptance():
+    cfg = load_experiment("experiments/planner_general.yaml")
+    assert cfg["methods"] == "all"
+    assert cfg["dataset"]["set"]["planner"]["accept"] == "exact"
+    general = {s["name"] for s in _scenarios("experiments/planner_general.yaml")}
+    held = {s["name"] for s in _scenarios(EXPERIMENTS[1])}
+    assert not general & held  # the held-out scenes are not among those developed on
+
+
+def test_a_can_on_a_coffee_table_is_grasped_by_squatting():
+    r = plan("experiments/scenarios/can_table040.yaml", method="socp")
+    assert r.success and r.fallback == "squat", r.message
+    assert r.exact_force_closure
+    talos = robots.load("talos_hdh")
+    iz = talos.model.idx_qs[talos.model.getJointId("root_joint")] + 2
+    # the pelvis drop from the standing posture, not from the IK's (squatting) start
+    assert r.squat == pytest.approx(talos.q0[iz] - r.q[iz], abs=1e-9)
+    assert r.squat > 0.15
+    assert r.balance_margin is not None and r.balance_margin >= 0.0
