@@ -252,29 +252,21 @@ def _project(
     mmat = hs @ hs.transpose(0, 2, 1)
     d = gr.g @ centres[:, :, None]
     minv: FloatArray | None = None
-    if mmat.shape[0] >= UNROLLED_FROM:
+    if inverse or mmat.shape[0] >= UNROLLED_FROM:
+        # the rank bound from L as the single form computes it: |M^-1|_F <= |L^-1|_F^2
         y, inv_norm = _cholesky_solve(mmat, d[:, :, 0])
         y = y[:, :, None]
         minv = inv_norm if inverse else None
     else:
         try:
-            if inverse:
-                inv = np.linalg.inv(mmat)
-                y = inv @ d
-                minv = np.asarray(np.sqrt(np.sum(inv * inv, axis=(1, 2))), dtype=float)
-            else:
-                y = np.asarray(np.linalg.solve(mmat, d), dtype=float)
-        except np.linalg.LinAlgError:
+            y = np.asarray(np.linalg.solve(mmat, d), dtype=float)
+        except np.linalg.LinAlgError:  # some M singular: those grasps get nan
             y = np.full_like(d, np.nan)
-            minv = np.full(mmat.shape[0], np.nan) if inverse else None
             for k in range(mmat.shape[0]):
                 try:
-                    inv_k = np.linalg.inv(mmat[k])
+                    y[k] = np.linalg.solve(mmat[k], d[k])
                 except np.linalg.LinAlgError:
                     continue
-                y[k] = inv_k @ d[k]
-                if minv is not None:
-                    minv[k] = np.sqrt(np.sum(inv_k * inv_k))
     force = centres - axes**2 * (gr.g.transpose(0, 2, 1) @ y)[:, :, 0]
     return y[:, :, 0], force, minv
 
@@ -597,6 +589,7 @@ def _single(cs: ContactSet, st: Any, g: FloatArray, floor: float, rounds: int) -
             # rank: sigma_min(G) / sigma_max(G) >= sqrt(lam_min / lam_max) amin / amax, with
             # lam_min(M) >= 1 / |L^-1|_F^2 and lam_max(M) <= trace M
             linv, info = lapack.dtrtri(chol, lower=1)
+            linv = np.tril(linv)  # LAPACK leaves M's upper triangle in place
             frob2 = float(np.sum(linv * linv)) if info == 0 else math.inf
             amax, amin = max(a_l), min(a_l)
             sigma_lb = 1.0 / (math.sqrt(frob2) * amax) if frob2 > 0 else 0.0
