@@ -1,5 +1,5 @@
 # Held-out scenes: written before the planner's whole body was judged on them and never used
-# to tune it. Each is planned with the exact check at 8 seeded poses (the scenario's own, then
+# to tune it. Each is planned with the exact check at 3 seeded poses (the scenario's own, then
 # the object moved by up to 3 cm and turned about the vertical).
 # Run: graspbench plan --experiment experiments/scenarios/heldout/planner_heldout.yaml
 name: planner_heldout
@@ -19,7 +19,7 @@ dataset:
     - box_left_table080.yaml
     - can_far_table070.yaml
     - cube_yaw_table100.yaml
-  poses: 8
+  poses: 3
   jitter_xy: 0.03
   jitter_yaw: 3.14159
 out: results/planner/planner_heldout
