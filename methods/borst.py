@@ -20,9 +20,12 @@ epsilon is the exact epsilon of the Minkowski-sum hull of ``linf_hull``, without
 Bounds. Every support point lies in W, so the inner polytope Q = conv(support points) is inside
 W and its smallest facet distance is a LOWER bound of epsilon (while the origin is inside Q);
 every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. The expansion
-stops when ``upper - lower <= tol * upper`` (option ``tol``) or after ``max_iter`` rounds
-(status ``inaccurate``). The margin is the lower bound, in wrench units (N; torques scaled by
-gamma).
+stops when ``upper - lower <= tol * upper`` (option ``tol``), or after ``max_iter`` rounds or
+once ``max_time`` seconds have passed (status ``inaccurate``: the bounds reached are valid, and
+the verdict stands when their sign is certain; ``extras["timeout"]`` says the clock stopped it).
+Out of time before the sign is certain (the origin neither inside the inner polytope nor cut
+off by a negative support value) there is no verdict: status ``solver_failed``, margin nan.
+The margin is the lower bound, in wrench units (N; torques scaled by gamma).
 
 Signed outside. When some query gives ``h(u) <= 0`` the origin is not interior to W; then the
 method computes ``-dist(0, W)`` (which equals ``min_|u|=1 h(u)``, now <= 0) by a
@@ -34,6 +37,7 @@ grasp (flat W) goes straight to the distance iteration, so its margin is <= 0.
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import numpy as np
@@ -45,7 +49,14 @@ from graspbench.methods import MethodSpec
 from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._common import check_choice, check_float, check_int, decided
 from graspbench.methods._hull import min_norm_weights
-from graspbench.quality import DEGENERATE, INACCURATE, OPTIMAL, RANK_DEFICIENT, Quality
+from graspbench.quality import (
+    DEGENERATE,
+    INACCURATE,
+    OPTIMAL,
+    RANK_DEFICIENT,
+    SOLVER_FAILED,
+    Quality,
+)
 from graspbench.wrench import grasp_rank, primitive_wrenches
 
 FloatArray = NDArray[np.float64]
@@ -189,6 +200,7 @@ def _distance_phase(
     tol: float,
     max_iter: int,
     certify_only: bool = False,
+    deadline: float = float("inf"),
 ) -> tuple[float, float, int, bool, FloatArray]:
     """GJK-style bounds on ``-dist(0, W)``.
 
@@ -196,10 +208,12 @@ def _distance_phase(
     of the inner polytope, ``upper`` the least support value queried; ``points`` the support
     points kept (those that carry x, and the last one). Stops at a gap of
     ``tol * |x| + ABS_TOL``, or (``certify_only``) as soon as ``upper < 0`` proves the origin
-    outside.
+    outside, or unconverged after the round in which ``time.perf_counter()`` passed ``deadline``.
     """
     lower = float("-inf")
     for it in range(1, max_iter + 1):
+        if it > 1 and time.perf_counter() > deadline:
+            return lower, upper, it - 1, False, points
         dist, x, lam = nearest_point(points)
         lower = -dist
         if dist <= CONTAINS_TOL:
@@ -332,9 +346,18 @@ class _InnerHull:
 
 
 def _expand(
-    oracle: SupportOracle, pts: FloatArray, upper: float, tol: float, max_iter: int
+    oracle: SupportOracle,
+    pts: FloatArray,
+    upper: float,
+    tol: float,
+    max_iter: int,
+    deadline: float = float("inf"),
 ) -> dict[str, Any]:
-    """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets."""
+    """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets.
+
+    Stops unconverged, with ``timeout`` set, after the round in which ``time.perf_counter()``
+    passed ``deadline`` (the bounds reached so far stay valid).
+    """
     out: dict[str, Any] = {"converged": False, "rounds": 0}
     try:
         hull = _InnerHull(pts)
@@ -353,6 +376,9 @@ def _expand(
                     hull.rebuild()
                     continue
                 out["converged"] = True
+                break
+            if time.perf_counter() > deadline:
+                out["timeout"] = True
                 break
             out["rounds"] += 1
             h, s = oracle(eq[order, :-1])
@@ -383,6 +409,7 @@ def borst_epsilon(
     tol: float = 1e-3,
     max_iter: int = 500,
     full_rank: bool = True,
+    max_time: float | None = None,
 ) -> dict[str, Any]:
     """Lower and upper bounds of the signed epsilon of ``cs``'s L1 or L-inf wrench space.
 
@@ -396,12 +423,16 @@ def borst_epsilon(
     max_iter : the most rounds per phase (an expansion round queries up to ``BATCH``
         directions, a distance round one).
     full_rank : False when rank G < 6 (W is flat: only the distance iteration runs).
+    max_time : wall-time budget [s] (None: no limit); checked once per round, so a phase stops
+        within one round of it, with ``timeout`` True in the result.
 
     Returns
     -------
     dict with ``lower``, ``upper`` (signed epsilon bounds, wrench units), ``inside`` (the
-    origin was certified interior), ``converged``, ``rounds``, ``queries``, ``n_points``.
+    origin was certified interior), ``outside`` (a support value < 0 certified the origin
+    outside W), ``converged``, ``timeout``, ``rounds``, ``queries``, ``n_points``.
     """
+    deadline = float("inf") if max_time is None else time.perf_counter() + max_time
     oracle = SupportOracle(cs, norm, edges)
     h0, pts = oracle(_DIRECTIONS)
     upper = float(h0.min())
@@ -409,27 +440,34 @@ def borst_epsilon(
     res: dict[str, Any] = {}
     inside = False
     if full_rank and upper > 0.0:
-        res = _expand(oracle, pts, upper, tol, max_iter)
+        res = _expand(oracle, pts, upper, tol, max_iter, deadline)
         rounds += res["rounds"]
         inside = res["lower"] > 0.0
+    timeout = bool(res.get("timeout", False))
+    outside = upper <= 0.0
     if not inside:
         # Is the origin in W1 at all? A GJK distance iteration on the L1 set decides
         # (W1 is inside W-inf, and the origin is interior to one iff to the other).
         o1 = oracle if norm == "l1" else SupportOracle(cs, "l1", edges)
         h1, p1 = o1(_DIRECTIONS)
         low1, up1, r1, conv1, p1 = _distance_phase(
-            o1, p1, float(h1.min()), tol, max_iter, certify_only=norm == "linf"
+            o1, p1, float(h1.min()), tol, max_iter, norm == "linf", deadline
         )
         rounds += r1
+        outside = outside or up1 < 0.0
+        timeout = timeout or (not conv1 and time.perf_counter() > deadline)
         if norm == "linf":
             oracle.queries += o1.queries
         touching = -low1 <= CONTAINS_TOL
         if touching and full_rank:
             # the origin is (within CONTAINS_TOL) in W1: expand the hull around it
             start = np.vstack([pts, p1])
-            res = _expand(oracle, start, min(upper, float(res.get("upper", upper))), tol, max_iter)
+            res = _expand(
+                oracle, start, min(upper, float(res.get("upper", upper))), tol, max_iter, deadline
+            )
             rounds += res["rounds"]
             inside = res["lower"] > 0.0
+            timeout = timeout or bool(res.get("timeout", False))
         if not inside:
             if norm == "l1":
                 res = {"lower": low1, "upper": up1, "converged": conv1 or touching, "points": p1}
@@ -439,7 +477,9 @@ def borst_epsilon(
         "lower": float(res["lower"]),
         "upper": float(res["upper"]),
         "inside": inside,
+        "outside": outside,
         "converged": bool(res["converged"]),
+        "timeout": timeout,
         "rounds": rounds,
         "queries": oracle.queries,
         "n_points": len(res["points"]),
@@ -455,13 +495,17 @@ def run(
     tol: float = 1e-3,
     max_iter: int = 500,
     edges: int | None = None,
+    max_time: float | None = None,
 ) -> Quality:
     """Epsilon of ``cs`` by Borst et al.'s expansion; see the module docstring."""
     rank = grasp_rank(cs)
-    res = borst_epsilon(cs, norm, edges, tol, max_iter, full_rank=rank == 6)
+    res = borst_epsilon(cs, norm, edges, tol, max_iter, rank == 6, max_time)
     extras = {"rank": rank, **res}
     if rank < 6:
         return Quality(False, min(res["lower"], 0.0), status=RANK_DEFICIENT, extras=extras)
+    if res["timeout"] and not (res["inside"] or res["outside"]):
+        # out of time before either bound's sign was certain: no verdict
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     status = OPTIMAL if res["converged"] else INACCURATE
     margin = float(res["lower"])
     if not res["inside"] and margin > 0.0:  # pragma: no cover - the distance bound is <= 0
@@ -474,6 +518,7 @@ def _check(options: dict[str, Any]) -> None:
     check_choice(options, "norm", NORMS)
     check_float(options, "tol", minimum=0.0, strict=True)
     check_int(options, "max_iter", 1)
+    check_float(options, "max_time", minimum=0.0, strict=True, allow_none=True)
     if options["edges"] is not None:
         check_int(options, "edges", 3)
 
@@ -485,6 +530,6 @@ SPEC = MethodSpec(
     margin="lower bound of signed epsilon (L1 or L-inf) of the exact-cone wrench space",
     reference="Borst, Fischer & Hirzinger 1999 (ICRA), with analytic support functions",
     run=run,
-    options={"norm": "l1", "tol": 1e-3, "max_iter": 500, "edges": None},
+    options={"norm": "l1", "tol": 1e-3, "max_iter": 500, "edges": None, "max_time": None},
     check_options=_check,
 )

@@ -146,3 +146,72 @@ def test_oracle_l1_and_linf_relation() -> None:
     assert np.allclose(h1, hi.max(axis=1))
     assert np.allclose(hinf, np.maximum(hi, 0.0).sum(axis=1))
     assert np.allclose(np.einsum("dk,dk->d", u, s), hinf)
+
+
+def _tripod(mu: float) -> gb.ContactSet:
+    """The README's grasp: 3 contacts at 120 degrees on a 5 cm sphere, inward normals."""
+    th = 2 * np.pi * np.arange(3) / 3
+    p = np.c_[np.cos(th), np.sin(th), np.zeros(3)] * 0.05
+    return gb.ContactSet(p, -p, friction=mu)
+
+
+#: the tripod's exact L1 epsilon at mu = 0.5 and mu = 100, from a local minimisation of
+#: max_i h_i(u) over the unit sphere from 60 seeded starts (SLSQP; every start that reached the
+#: lowest value agreed to 1e-6; at mu = 100 the minimisers form a continuum)
+TRIPOD_EPSILON = {0.5: 0.287698, 100.0: 70.70888}
+
+
+def test_symmetric_tripod_bounds_bracket_its_epsilon_within_bounded_rounds() -> None:
+    q = gb.evaluate(_tripod(0.5), "borst", max_iter=40)
+    assert q.force_closure and q.status == "inaccurate" and q.extras["rounds"] == 40
+    assert not q.extras["timeout"]
+    assert 0.2849 <= q.margin <= TRIPOD_EPSILON[0.5] <= q.extras["upper"] + 1e-6
+    assert q.extras["upper"] == pytest.approx(0.291656, abs=1e-5)
+
+
+def test_max_time_bounds_the_large_cone_tripod() -> None:
+    # mu = 100: a continuum of minimising directions; without a budget this ran for a minute
+    q = gb.evaluate(_tripod(100.0), "borst", max_time=0.3)
+    assert q.extras["timeout"] and q.status == "inaccurate" and q.extras["rounds"] < 500
+    assert q.force_closure  # the lower bound's sign is certain
+    assert 0.0 < q.margin <= TRIPOD_EPSILON[100.0] <= q.extras["upper"] + 1e-4
+
+
+@pytest.mark.parametrize("scale", [None, 1.0])
+def test_antipodal_soft_fingers_keep_their_verdict_within_bounded_rounds(
+    scale: float | None,
+) -> None:
+    p = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0]])
+    cs = gb.ContactSet(
+        p, -p, friction=0.2, model="soft", torsional_friction=0.02, torque_scale=scale
+    )
+    q = gb.evaluate(cs, "borst", max_iter=30)
+    assert q.force_closure == gb.evaluate(cs, "socp").force_closure is True
+    assert q.status == "inaccurate" and q.extras["rounds"] == 30
+    assert 0.0 < q.margin <= q.extras["upper"]
+    if scale == 1.0:  # the torsion limits epsilon: mu_t * gamma * 0.5 = 0.01
+        assert q.extras["upper"] == pytest.approx(0.01, abs=1e-9)
+
+
+def test_timeout_before_the_sign_is_certain_gives_no_verdict() -> None:
+    # not force closure (converged margin -0.04539), but one round cannot tell
+    p = [
+        [-0.00015430631637939238, 0.042421997118882025, 0.02646413327517625],
+        [0.02233415398693693, -0.032846636908888095, 0.03036912921806386],
+        [-0.01043987385632957, 0.035060844550566246, -0.034084398384964285],
+        [0.011763997259158292, -0.00970811778365636, 0.04761681234170523],
+    ]
+    n = [
+        [0.07766738155901812, 0.8598618756725679, 0.5045843166474949],
+        [0.5853085394799271, -0.7961832776549544, -0.15331699838729068],
+        [-0.25178784814885097, 0.20468630885258776, -0.9458892083605109],
+        [0.5528104016754455, 0.5161180662078059, -0.6542345157001024],
+    ]
+    cs = gb.ContactSet(p, n, friction=0.3)
+    full = gb.evaluate(cs, "borst")
+    assert full.status == "optimal" and full.margin == pytest.approx(-0.04539, abs=1e-4)
+    q = gb.evaluate(cs, "borst", max_time=1e-9)
+    assert q.extras["timeout"] and q.status == "solver_failed"
+    assert not q.force_closure and np.isnan(q.margin)
+    with pytest.raises(gb.OptionError, match="max_time"):
+        gb.evaluate(cs, "borst", max_time=0.0)
