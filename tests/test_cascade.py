@@ -239,3 +239,46 @@ def test_batch_equals_single(model):
     assert batch.status == tuple(q.status for q in singles)
     assert batch.extras["decided_by"].tolist() == [q.extras["decided_by"] for q in singles]
     np.testing.assert_allclose(batch.margin, [q.margin for q in singles], rtol=1e-8, atol=1e-9)
+
+
+def _extreme_grasps(count=240, seed=123):
+    """Seeded grasps far from the sphere's defaults: m 1-16, mu 1e-3-1e6 with frictionless
+    contacts, soft fingers with and without torsion, torque scales 1e-2-1e3, radii 1 mm-10 m."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(count):
+        m = int(rng.choice([1, 2, 3, 4, 5, 7, 10, 16]))
+        v = rng.normal(size=(m, 3))
+        v /= np.linalg.norm(v, axis=1, keepdims=True)
+        normals = -v + rng.uniform(0, 1) * rng.normal(size=(m, 3))
+        mu = 10 ** rng.uniform(-3, 3, size=m) * (rng.random(m) > 0.2)
+        if rng.random() < 0.1:
+            mu = np.full(m, 1e6)
+        kw = {}
+        if rng.random() < 0.3:
+            mut = 10 ** rng.uniform(-4, -1, size=m) * (rng.random(m) > 0.2)
+            kw = {"model": "soft", "torsional_friction": mut}
+        scale = None if rng.random() < 0.5 else 10 ** rng.uniform(-2, 3)
+        radius = 10 ** rng.uniform(-3, 1)
+        out.append(gb.ContactSet(radius * v, normals, mu, torque_scale=scale, **kw))
+    return out
+
+
+def test_extreme_grasps_agree_with_socp_and_batch_with_single():
+    grasps = _extreme_grasps()
+    singles = []
+    for cs in grasps:
+        q = gb.evaluate(cs, "cascade")
+        r = gb.evaluate(cs, "socp")
+        singles.append(q)
+        s_star = r.extras.get("s_star", 0.0)
+        check_certificate(cs, q, s_star)
+        if r.status == "rank_deficient" or abs(s_star) > 1e-6:
+            assert q.force_closure == r.force_closure
+    groups: dict[tuple[int, str], list[int]] = {}
+    for k, cs in enumerate(grasps):
+        groups.setdefault((cs.m, cs.model), []).append(k)
+    for idx in groups.values():
+        batch = gb.evaluate_batch(ContactBatch([grasps[k] for k in idx]), "cascade")
+        assert batch.force_closure.tolist() == [singles[k].force_closure for k in idx]
+        assert batch.extras["decided_by"].tolist() == [singles[k].extras["decided_by"] for k in idx]
