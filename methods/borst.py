@@ -24,7 +24,7 @@ stops when ``upper - lower <= tol * upper`` (option ``tol``), or after ``max_ite
 once ``max_time`` seconds have passed (status ``inaccurate``: the bounds reached are valid, and
 the verdict stands when their sign is certain; ``extras["timeout"]`` says the clock stopped it).
 Out of time before the sign is certain (the origin neither inside the inner polytope nor cut
-off by a negative support value) there is no verdict: status ``solver_failed``, margin nan.
+off by a negative support value) there is no verdict: status ``timeout``, margin nan.
 The margin is the lower bound, in wrench units (N; torques scaled by gamma).
 
 Signed outside. When some query gives ``h(u) <= 0`` the origin is not interior to W; then the
@@ -54,7 +54,7 @@ from graspbench.quality import (
     INACCURATE,
     OPTIMAL,
     RANK_DEFICIENT,
-    SOLVER_FAILED,
+    TIMEOUT,
     Quality,
 )
 from graspbench.wrench import grasp_rank, primitive_wrenches
@@ -505,7 +505,7 @@ def run(
         return Quality(False, min(res["lower"], 0.0), status=RANK_DEFICIENT, extras=extras)
     if res["timeout"] and not (res["inside"] or res["outside"]):
         # out of time before either bound's sign was certain: no verdict
-        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
+        return Quality(False, float("nan"), status=TIMEOUT, extras=extras)
     status = OPTIMAL if res["converged"] else INACCURATE
     margin = float(res["lower"])
     if not res["inside"] and margin > 0.0:  # pragma: no cover - the distance bound is <= 0

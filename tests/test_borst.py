@@ -211,7 +211,7 @@ def test_timeout_before_the_sign_is_certain_gives_no_verdict() -> None:
     full = gb.evaluate(cs, "borst")
     assert full.status == "optimal" and full.margin == pytest.approx(-0.04539, abs=1e-4)
     q = gb.evaluate(cs, "borst", max_time=1e-9)
-    assert q.extras["timeout"] and q.status == "solver_failed"
+    assert q.extras["timeout"] and q.status == "timeout"
     assert not q.force_closure and np.isnan(q.margin)
     with pytest.raises(gb.OptionError, match="max_time"):
         gb.evaluate(cs, "borst", max_time=0.0)
