@@ -189,7 +189,10 @@ def wilson(k: int, n: int, z: float = 1.959964) -> tuple[float, float]:
     den = 1.0 + z * z / n
     mid = (p + z * z / (2 * n)) / den
     half = z * float(np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))) / den
-    return (max(0.0, mid - half), min(1.0, mid + half))
+    # exact ends at k = 0 and k = n (rounding would leave ~1e-18 there)
+    lo = 0.0 if k == 0 else max(0.0, mid - half)
+    hi = 1.0 if k == n else min(1.0, mid + half)
+    return (lo, hi)
 
 
 def batch_throughput(

@@ -77,7 +77,8 @@ def test_batch_figures_of_the_exact_checks():
 
 def test_wilson_interval():
     lo, hi = wilson(0, 300)
-    assert lo == pytest.approx(0.0, abs=1e-15) and hi == pytest.approx(0.01264, abs=1e-4)
+    assert lo == 0.0 and hi == pytest.approx(0.01264, abs=1e-4)
+    assert wilson(300, 300)[1] == 1.0
     lo, hi = wilson(50, 100)
     assert (lo, hi) == pytest.approx((0.4038, 0.5962), abs=1e-4)
 
