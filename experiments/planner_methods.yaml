@@ -5,7 +5,7 @@ name: planner_methods
 seed: 0
 methods: all
 options:
-  ellipsoid: {variant: two, threshold: 0.01}  # the authors' plugin, as the scenarios use it
+  ellipsoid: {variant: one, threshold: 0.01}  # the seed's eq. (9)-(10), as the scenarios use it
   linf_hull: {edges: 4}  # 4^m Minkowski points; 7 envelope contacts exceed its guard
 dataset:
   scenarios:
@@ -17,5 +17,6 @@ dataset:
   poses: 5
   jitter_xy: 0.03
   jitter_yaw: 3.14159
-  set: {planner: {max_time: 6.0}}
+  # each check's own acceptance (the scenarios' `accept: exact` would hide its false accepts)
+  set: {planner: {accept: check}}
 out: results/planner/planner_methods

@@ -5,7 +5,7 @@ name: planner_refine
 seed: 0
 methods: [ellipsoid]
 options:
-  ellipsoid: {variant: two, threshold: 0.01}  # the authors' plugin, as the scenarios use it
+  ellipsoid: {variant: one, threshold: 0.01}  # the seed's eq. (9)-(10), as the scenarios use it
 dataset:
   scenarios:
     - scenarios/can_breast.yaml
@@ -14,5 +14,5 @@ dataset:
   poses: 3
   jitter_xy: 0.03
   jitter_yaw: 3.14159
-  set: {planner: {max_time: 6.0, refine: true}}
+  set: {planner: {refine: true}}
 out: results/planner/planner_refine

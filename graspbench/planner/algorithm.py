@@ -458,6 +458,62 @@ def _close_contact(
         value = nxt
 
 
+def _driver(robot: Any, link: str) -> str:
+    """The independent joint that moves ``link`` (its own joint, or the joint it is coupled to)."""
+    joint = robot.model.names[robot.model.frames[robot.frame_id(link)].parentJoint]
+    for coupling in robot.couplings:
+        if coupling.joint == joint:
+            return str(coupling.driver)
+    return str(joint)
+
+
+def _hook(
+    scene: Scene, q: FloatArray, c: StyleContact, guard: list[str], open_by: float
+) -> tuple[FloatArray, tuple[Any, str, float]] | None:
+    """Close a lone contact link by two joints when its own closing is blocked.
+
+    The assigned joint brings the finger (from ``open_by`` open) until one of its links is
+    within ``precontact / 3`` [m] of the object; then the joint that drives the contact link
+    (its own, or the one it is coupled to) closes that link alone, the other links guarded.
+    Returns the configuration and (the distance result, the joint, its closing sign).
+    """
+    p = scene.cfg["planner"]
+    robot = scene.robot
+    i = robot.q_index(c.joint)
+    lo, hi = robot.joint_limits
+    gap, step = float(p["precontact"]) / 3.0, float(p["step"])
+    links = [c.link, *guard]
+    qq = q.copy()
+    qq[i] = float(np.clip(q[i] - c.direction * open_by, lo[i], hi[i]))
+    qq = robot.apply_couplings(qq)
+    while True:
+        scene.count("closing_steps")
+        d = _probe(scene, qq, links, [])[1]
+        if d is None:
+            return None  # a link touches the object before the finger is near
+        if d.distance < gap:
+            break
+        nxt = qq[i] + c.direction * step
+        if not lo[i] <= nxt <= hi[i]:
+            return None
+        qq[i] = nxt
+        qq = robot.apply_couplings(qq)
+    joint = _driver(robot, c.link)
+    k = robot.q_index(joint)
+    dq = qq.copy()
+    dq[k] += 1e-3
+    here = _probe(scene, qq, [c.link], [])[1]
+    moved = _probe(scene, robot.apply_couplings(dq), [c.link], [])[1]
+    if here is None or moved is None:
+        return None
+    sign = 1.0 if moved.distance < here.distance else -1.0
+    scene.count("closing_hook")
+    out = _close_contact(scene, qq, StyleContact(c.finger, c.link, joint, sign), guard, None, 0.0)
+    if out is None:
+        return None
+    return out[0], (out[1], joint, sign)
+
+
 def _finger_ik(scene: Scene, q: FloatArray, finger: str, link: str, target: FloatArray) -> Any:
     from graspbench.robots import ik
 
@@ -509,10 +565,13 @@ def _place_finger(
             skip = {c.link, later.link if later else ""}
             guard = [lk for lk in robot.links[finger] if lk not in skip]
             out = _close_contact(scene, qf, c, guard, later, open_by)
+            if out is None and not fingertip and len(mine) == 1:
+                out = _hook(scene, qf, c, guard, open_by)  # the envelope's thumb
             if out is None:
                 break
             qf, d = out
-            found.append((c, d))
+            found.append((StyleContact(c.finger, c.link, d[1], d[2]), d[0]) if isinstance(d, tuple)
+                         else (c, d))  # fmt: skip
         else:
             return qf, found
     return None

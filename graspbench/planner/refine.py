@@ -20,8 +20,9 @@ The approximation (documented, checked afterwards):
   ``grasp_collisions``); the contacts are then re-measured at the refined posture, with their
   physical normals (``physical_contact``);
 - options: those of the planner's check when it is ``ellipsoid``, else the seed defaults
-  (variant one). Variant two (the plugin's max over 2^m ellipsoid choices, not smooth) is
-  optimised for the choice that is best at the start: a lower bound of the true margin.
+  (variant one). Variant two (the plugin's test over 2^m ellipsoid choices, not smooth) is
+  optimised for the choice that decided the verdict at the start (with ``rule="all"`` the
+  worst one); the refined grasp is then re-checked by the full test.
 
 The refined grasp is kept only if the exact ``socp`` test and the planner's own check pass and the
 (exact, numpy) ellipsoid margin improved; otherwise the original grasp is kept and the reason is
@@ -75,9 +76,10 @@ def _axes(
         axes[:, 2] = opts["alpha"] * fm
         return axes, heights
     assert combo is not None
-    for i, k in enumerate(combo):  # 1: E1 (0.5 mu fm, 0.5 mu fm, 0.5 fm) at fm n; 2: E2
+    r2 = np.sqrt(0.5)
+    for i, k in enumerate(combo):  # 1: E1 (mu fm, mu fm, fm) / sqrt 2 at fm n; 2: E2
         if k == 1:
-            axes[i] = (0.5 * friction[i] * fm, 0.5 * friction[i] * fm, 0.5 * fm)
+            axes[i] = (r2 * friction[i] * fm, r2 * friction[i] * fm, r2 * fm)
         else:
             axes[i], heights[i] = (fm, fm, 0.5 * fm), 0.5
     return axes, heights

@@ -406,11 +406,24 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
                                 for i in range(len(links) - 1)]  # fmt: skip
                         if min(gaps) <= 0.0:
                             # the distal link first; score: the others' gap
-                            lead = gaps[-1] <= 0.0 and value != start
-                            score = min(gaps[:-1]) if lead else -np.inf
-                            if best is None or score > best[0]:
-                                best = (score, j, sgn)
+                            if gaps[-1] <= 0.0 and value != start:
+                                score = min(gaps[:-1])
+                                if best is None or score > best[0]:
+                                    best = (score, j, sgn)
                             break
+            if best is None:  # no joint brings the distal link first: the one that opens most
+                for j in joints:
+                    k = robot.q_index(j)
+                    for sgn in (1.0, -1.0):
+                        qo = q.copy()
+                        qo[k] = np.clip(q[k] - sgn * OPEN, lo[k], hi[k])
+                        if abs(qo[k] - q[k]) < 0.5 * OPEN:
+                            continue
+                        qo = robot.apply_couplings(qo)
+                        clear = min(seg(qo, links[i], links[i + 1], center)
+                                    for i in range(len(links) - 1))  # fmt: skip
+                        if best is None or clear > best[0]:
+                            best = (clear, j, sgn)
             assert best is not None
             thumb_sign = best[2]
             pairs_links = [(robot.links[finger][-1], best[1])]

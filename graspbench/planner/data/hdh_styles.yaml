@@ -654,8 +654,8 @@ styles:
     contacts:
     - finger: thumb
       link: thumb_distal
-      joint: thumb_abd
-      direction: -1.0
+      joint: thumb_ip
+      direction: 1.0
     - finger: index
       link: index_proximal
       joint: index_mcp
@@ -705,7 +705,7 @@ styles:
         - 0.0
         - 0.155
         edges:
-        - 0.11829
+        - 0.12949
         - 0.3
         - 0.3
       min:
@@ -714,7 +714,7 @@ styles:
         - 0.0
         - 0.046
         edges:
-        - 0.04839
+        - 0.04591
         - 0.074
         - 0.01
       des:
