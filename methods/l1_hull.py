@@ -35,7 +35,8 @@ builds the hull again joggled (``QJ``) and keeps it only if each facet plane, mo
 original points' support value, shifted by at most 1e-8 of the largest point norm
 (:func:`graspbench.methods._hull.convex_hull`; ``extras["fallback"]`` says so); when that fails
 too, :class:`graspbench.SolverError`. If the distance solve fails on a grasp already known not to be
-force closure, the verdict stands with margin 0 and status ``solver_failed``.
+force closure, the status is ``solver_failed`` with margin nan (an unanswered check carries no
+margin) and ``extras["origin_outside"]`` True (what was known before the solve).
 """
 
 from __future__ import annotations
@@ -66,9 +67,9 @@ def _outside(points: np.ndarray, status: str, extras: dict[str, Any]) -> Quality
     """Not force closure (already decided): the margin is minus the distance to the hull."""
     try:
         dist, _ = distance_to_hull(points)
-    except SolverError as error:  # the verdict stands; only the margin's size is unknown
-        extras["solver_status"] = str(error)
-        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+    except SolverError as error:  # the origin is outside; only the margin's size is unknown
+        extras.update(solver_status=str(error), origin_outside=True)
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     extras.update(distance=dist, distance_from="socp")
     return Quality(False, -dist, status=status, extras=extras)
 

@@ -281,7 +281,7 @@ def run(
         return Quality(False, float("-inf"), status=code, extras=extras)
     if force is None:
         extras["solver_status"] = status
-        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     extras["t_star"] = t_star
     if rank < 6:
         return Quality(False, min(t_star, 0.0), status=RANK_DEFICIENT, extras=extras, force=force)

@@ -198,7 +198,7 @@ def run(cs: ContactSet, *, solver: str = "clarabel", edges: int = 8, tol: float 
             # the axis LPs found the origin in H (r* <= tol): on the boundary
             return Quality(False, 0.0, status=OPTIMAL, extras=extras)
         extras["failed"] = "distance"
-        return Quality(False, 0.0, status=SOLVER_FAILED, extras=extras)
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     dist, dist_low, nearest = found
     extras.update(distance=dist, distance_lower=dist_low, nearest_point=nearest)
     if rank < 6:
@@ -206,7 +206,7 @@ def run(cs: ContactSet, *, solver: str = "clarabel", edges: int = 8, tol: float 
     if extras["axis_margin"] is None and dist_low <= tol:
         # the origin is within tol of H, yet the axis LPs failed: undecided, never a pass
         extras["failed"] = "axis_margin"
-        return Quality(False, -dist, status=SOLVER_FAILED, extras=extras)
+        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
     return Quality(False, -dist, status=OPTIMAL, extras=extras)
 
 

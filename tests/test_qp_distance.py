@@ -99,4 +99,4 @@ def test_backend_without_a_solution_is_a_failure_not_a_pass(
 
     monkeypatch.setattr(qpsolvers, "solve_problem", nothing)
     q = gb.evaluate(GRASPS[0], "qp_distance")
-    assert not q.force_closure and q.status == "solver_failed" and q.margin == 0.0
+    assert not q.force_closure and q.status == "solver_failed" and np.isnan(q.margin)
