@@ -65,25 +65,46 @@ def _defaults(method: str) -> dict[str, Any]:
 
 
 def add_labels(frame: pd.DataFrame) -> pd.DataFrame:
-    """Add a ``label`` column: the method and its options that vary or differ from the defaults."""
+    """Add a ``label`` column: the method and, per row, the options that tell it apart.
+
+    Among the options that vary between a method's rows or differ from its defaults, a row shows
+    an option where its value is not the default, or where another row of the method differs from
+    it in that option alone (so ``alpha`` is shown on both of two rows that differ only in it,
+    and not on a row of another ``variant`` that merely keeps the default ``alpha``).
+    """
     labels: dict[tuple[str, str], str] = {}
     for method, group in frame.groupby("method", sort=True):
         settings = sorted(set(group["settings"]))
         parsed = {s: json.loads(s) if s else {} for s in settings}
         keys = sorted({k for opts in parsed.values() for k in opts})
         defaults = _defaults(str(method))
+        dumped = {s: {k: json.dumps(p.get(k)) for k in keys} for s, p in parsed.items()}
         shown = [
             k
             for k in keys
-            if len({json.dumps(p.get(k)) for p in parsed.values()}) > 1
+            if len({d[k] for d in dumped.values()}) > 1
             or (k in defaults and any(p.get(k) != defaults[k] for p in parsed.values()))
         ]
+
         for s, opts in parsed.items():
-            text = " ".join(f"{k}={_short(opts.get(k))}" for k in shown)
+            text = " ".join(
+                f"{k}={_short(opts.get(k))}"
+                for k in shown
+                if k not in defaults or opts.get(k) != defaults[k] or _sibling(dumped, s, k, shown)
+            )
             labels[(str(method), s)] = f"{method} {text}".strip()
     out = frame.copy()
     out["label"] = [labels[(m, s)] for m, s in zip(out["method"], out["settings"], strict=True)]
     return out
+
+
+def _sibling(dumped: dict[str, dict[str, str]], s: str, key: str, shown: list[str]) -> bool:
+    """True if another row differs from row ``s`` in ``key`` and in no other shown option."""
+    mine = dumped[s]
+    return any(
+        d[key] != mine[key] and all(d[k] == mine[k] for k in shown if k != key)
+        for d in dumped.values()
+    )
 
 
 def _settings_key(settings: str) -> tuple[Any, ...]:
