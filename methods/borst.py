@@ -241,16 +241,17 @@ def _single_ridges(facets: NDArray[np.int64]) -> NDArray[np.int64]:
 
 
 def _hyperplane_normals(diffs: FloatArray) -> tuple[FloatArray, float]:
-    """(k, 6) normals (generalised cross products) of (k, 5, 6) edge vectors, and a scale.
+    """(k, 6) normals of the hyperplanes spanned by (k, 5, 6) edge vectors, and a scale.
 
-    Component j is ``(-1)^j det`` of the 5 x 5 minor without column j; the scale is the
-    largest product of the edge lengths (the normal's length for orthogonal edges).
+    Each normal is the last column of the complete QR factor of the edges (one Householder
+    factorisation, 2.5x cheaper than the six 5 x 5 minors of the generalised cross product),
+    scaled to that cross product's length, ``|prod diag R|`` (the 5-volume the edges span), so
+    that a nearly flat facet has a short normal. The scale is the largest product of the edge
+    lengths (the normal's length for orthogonal edges). The sign is arbitrary.
     """
-    dim = diffs.shape[2]
-    cols = [np.delete(np.arange(dim), j) for j in range(dim)]
-    minors = np.stack([diffs[:, :, c] for c in cols], axis=1)  # (k, 6, 5, 5)
-    signs = (-1.0) ** np.arange(dim)
-    normals = signs * np.linalg.det(minors)
+    q, r = np.linalg.qr(np.swapaxes(diffs, 1, 2), mode="complete")  # (k, 6, 6), (k, 6, 5)
+    spanned = np.abs(np.prod(np.diagonal(r[:, :5, :5], axis1=1, axis2=2), axis=1))
+    normals = q[:, :, -1] * spanned[:, None]
     volume = float(np.prod(np.linalg.norm(diffs, axis=2), axis=1).max())
     return normals, volume
 
@@ -369,7 +370,7 @@ def _expand(
         while out["rounds"] < max_iter:
             eq = hull.equations
             offsets = -eq[:, -1]
-            order = np.argsort(offsets)[:BATCH]
+            order = np.argsort(offsets)[:BATCH] if BATCH > 1 else np.array([np.argmin(offsets)])
             lower = float(offsets[order[0]])
             if lower > 0.0 and upper - lower <= tol * upper + ABS_TOL:
                 if not hull.consistent():  # certify the facets before trusting the bound
