@@ -21,7 +21,7 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -57,7 +57,7 @@ class Case:
     contacts: ContactSet
     descriptors: dict[str, Any] = field(default_factory=dict)
 
-    @property
+    @cached_property  # computed once per case (a resumed run and every row ask for it)
     def fingerprint(self) -> str:
         """SHA-1 of the contact set's canonical JSON (a resumed run drops rows of changed cases)."""
         text = json.dumps(self.contacts.describe(), sort_keys=True, separators=(",", ":"))

@@ -27,6 +27,7 @@ the folder is ``output.dir``, or ``runs/<name>`` when the config names none.
 from __future__ import annotations
 
 import json
+import os
 import signal
 import statistics
 import threading
@@ -263,6 +264,7 @@ class CrashGuard:
         self.fault_log = fault_log
         self.previous: tuple[list[str], int, list[str]] | None = None
         self.endings: list[str] = []
+        self._fd: int | None = None  # kept open: a write per check costs microseconds, not an open
         if path.exists():
             try:
                 data = json.loads(path.read_text())
@@ -311,9 +313,12 @@ class CrashGuard:
             self.endings = self.previous[2]
             self.previous = None
         if attempts <= 2:
-            self.path.write_text(
-                json.dumps({"key": list(key), "attempts": attempts, "endings": self.endings})
-            )
+            data = json.dumps({"key": list(key), "attempts": attempts, "endings": self.endings})
+            if self._fd is None:
+                self._fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            raw = data.encode()
+            os.pwrite(self._fd, raw, 0)  # in the page cache at once: it outlives a killed process
+            os.ftruncate(self._fd, len(raw))
         return attempts
 
     def crash_message(self) -> str:
@@ -323,6 +328,9 @@ class CrashGuard:
 
     def clear(self) -> None:
         """The run ended normally (or the user stopped it): nothing is in flight."""
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
         self.path.unlink(missing_ok=True)
 
 
