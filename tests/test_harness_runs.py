@@ -242,3 +242,14 @@ def test_an_unanswered_check_has_no_verdict_and_no_margin(monkeypatch):
     assert row["status"] == "solver_failed"
     assert row["force_closure"] is None and np.isnan(row["margin"])
     assert row["time_s"] > 0  # the time is still measured
+
+
+def test_a_run_stopped_before_its_first_row_resumes(tmp_path):
+    from graspbench.harness.results import COLUMNS, ResultsStore
+
+    cfg = _config(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "results.csv").write_text(",".join(COLUMNS) + "\n")  # what a Ctrl-C in labelling leaves
+    assert len(ResultsStore(out).existing) == 0
+    assert len(_run(cfg)) == 6

@@ -123,8 +123,11 @@ def write_table(frame: pd.DataFrame, csv_path: Path, parquet: bool = True) -> No
 REQUIRED = (*KEY, "force_closure", "margin", "status", "exact_force_closure")
 
 
-def read_results(path: str | Path) -> pd.DataFrame:
+def read_results(path: str | Path, *, allow_empty: bool = False) -> pd.DataFrame:
     """Read a results table (a folder, a ``.csv`` or a ``.parquet``) with its dtypes fixed.
+
+    ``allow_empty``: a table with a header and no rows (a run stopped before its first row) is
+    read as an empty table instead of refused.
 
     Raises
     ------
@@ -154,7 +157,7 @@ def read_results(path: str | Path) -> pd.DataFrame:
             f"{p}: not a results table: missing column(s) {absent}"
             f" (found {list(frame.columns)[:8]})"
         )
-    if not len(frame):
+    if not len(frame) and not allow_empty:
         raise ResultsError(f"{p}: the table holds no rows (nothing was run into this folder)")
     try:
         return normalise(frame)
@@ -186,9 +189,10 @@ class ResultsStore:
         self.parquet = parquet
         self.every_seconds = every_seconds
         self.every_rows = every_rows
-        self._old = read_results(self.csv_path) if self.csv_path.exists() else normalise(
-            pd.DataFrame(columns=COLUMNS)
-        )  # fmt: skip
+        if self.csv_path.exists():
+            self._old = read_results(self.csv_path, allow_empty=True)
+        else:
+            self._old = normalise(pd.DataFrame(columns=COLUMNS))
         self._new: list[dict[str, Any]] = []
         self._unsaved = 0
         self._last = time.monotonic()
