@@ -1,4 +1,4 @@
-"""Issue 3 checks against the exact ground truth `socp` on seeded random grasps.
+"""Checks against the exact ground truth `socp` on seeded random grasps.
 
 Exact-cone checks (lmi, borst) must give socp's verdict on every grasp whose exact margin is not
 within solver tolerance of zero. Polyhedral checks (inscribed cones with k edges) must say "no"
