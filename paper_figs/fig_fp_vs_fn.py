@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import annotate, cli, colours, load, save  # noqa: E402
@@ -34,9 +35,10 @@ def main(results_dir: Path, out_dir: Path | None = None) -> Path | None:
         # the 95 % Wilson interval of each rate (a 0 % from a few hundred cases is not a zero)
         (xlo, xhi), (ylo, yhi) = (wilson(rows[i][f"{r}_k"], rows[i][f"{r}_n"])
                                   for r in ("fn_rate", "fp_rate"))  # fmt: skip
-        ax.errorbar(fn[i], fp[i], xerr=[[fn[i] - 100 * xlo], [100 * xhi - fn[i]]],
-                    yerr=[[fp[i] - 100 * ylo], [100 * yhi - fp[i]]], color=col[label],
-                    lw=0.8, alpha=0.6, zorder=2)  # fmt: skip
+        xerr = np.clip([[fn[i] - 100 * xlo], [100 * xhi - fn[i]]], 0.0, None)  # rounding
+        yerr = np.clip([[fp[i] - 100 * ylo], [100 * yhi - fp[i]]], 0.0, None)
+        ax.errorbar(fn[i], fp[i], xerr=xerr, yerr=yerr, color=col[label], lw=0.8, alpha=0.6,
+                    zorder=2)  # fmt: skip
     annotate(ax, fn, fp, labels, most=6)  # near the origin names would overlap: a key
     ax.set_xlim(-3, 103)
     ax.set_ylim(-3, 103)
