@@ -267,7 +267,7 @@ def test_flat_qhull_error_is_a_degenerate_verdict(
     assert q.margin <= 0.0
 
 
-def test_failed_distance_solve_keeps_the_verdict(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_failed_distance_solve_gives_no_answer(monkeypatch: pytest.MonkeyPatch) -> None:
     import graspbench.methods.l1_hull as l1
 
     def fail(points: object) -> None:
@@ -277,7 +277,8 @@ def test_failed_distance_solve_keeps_the_verdict(monkeypatch: pytest.MonkeyPatch
     # every finger pushes towards -x: the origin is outside the hull
     outside = gb.ContactSet(P3, [[-1.0, 0.0, 0.0], [-1.0, 0.3, 0.0], [-1.0, -0.2, 0.1]])
     q = gb.evaluate(outside, method="l1_hull")
-    assert (q.force_closure, q.margin, q.status) == (False, 0.0, "solver_failed")
+    # an unanswered check: not force closure, and no margin that could read as an answer
+    assert (q.force_closure, q.status) == (False, "solver_failed") and np.isnan(q.margin)
     assert "MaxIterations" in q.extras["solver_status"]
     assert gb.evaluate(_fc_grasp(), method="l1_hull").force_closure  # inside: no distance
 
