@@ -138,3 +138,14 @@ def test_results_round_trip_keeps_inf_and_missing_verdicts(tmp_path: Path) -> No
         assert table["force_closure"].isna().iloc[1]
         assert table["status"].iloc[1] == "refused"
     assert not list(tmp_path.glob(".*.tmp"))  # no temporary file left behind
+
+
+def test_small_rates_and_bounds_keep_their_digits() -> None:
+    from graspbench.harness.report import rate_cell
+
+    # 0 of 10,000: the upper bound is 0.038 %, which one decimal would print as a zero
+    assert rate_cell(0, 10_000) == "0.0% [0.0, 0.038]"
+    assert rate_cell(10_000, 10_000) == "100.0% [99.962, 100.0]"
+    assert rate_cell(2, 10_000) == "0.02% [0.0055, 0.073]"
+    assert rate_cell(0, 300) == "0.0% [0.0, 1.3]"
+    assert rate_cell(0, 0) == "-"

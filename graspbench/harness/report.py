@@ -159,7 +159,9 @@ def wilson(k: int, n: int, z: float = 1.959964) -> tuple[float, float]:
     p = k / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z / (1 + z * z / n) * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return max(0.0, float(centre - half)), min(1.0, float(centre + half))
+    lo = 0.0 if k <= 0 else max(0.0, float(centre - half))  # exact ends, not rounding residue
+    hi = 1.0 if k >= n else min(1.0, float(centre + half))
+    return lo, hi
 
 
 def answered_rows(group: pd.DataFrame) -> pd.DataFrame:
@@ -269,12 +271,28 @@ def _pct(x: float) -> str:
     return "-" if x != x else f"{100 * x:.1f}%"
 
 
+def _percent(x: float) -> str:
+    """A fraction as a percentage, with the digits a small rate needs.
+
+    One decimal, or two significant digits of the distance to 0 % or 100 % when that is below
+    1 % (an upper bound of 0.04 % must not print as 0.0).
+    """
+    v = 100 * x
+    if 0 < v < 1:
+        return f"{v:.2g}"
+    if 99 < v < 100:
+        gap = f"{100 - v:.2f}" if 100 - v >= 0.1 else f"{100 - v:.2g}"
+        decimals = len(gap.split(".")[1]) if "." in gap and "e" not in gap else 4
+        return f"{100 - float(gap):.{max(1, decimals)}f}"
+    return f"{v:.1f}"
+
+
 def rate_cell(k: int, n: int) -> str:
     """``k / n`` as a percentage with its 95 % Wilson interval: ``"1.2% [0.4, 3.1]"``."""
     if n <= 0:
         return "-"
     lo, hi = wilson(k, n)
-    return f"{100 * k / n:.1f}% [{100 * lo:.1f}, {100 * hi:.1f}]"
+    return f"{_percent(k / n)}% [{_percent(lo)}, {_percent(hi)}]"
 
 
 def _rate(metrics: Any, name: str) -> str:
