@@ -36,6 +36,11 @@ decided by the first of these that applies:
    the cones, so no internal force exists at all. Candidates: ``-y/|y|`` of every round (the
    direction away from the ellipsoid's centre) and ``-d/|d|``; the best one is kept.
 4. ``"socp"``: the SOCP itself (options ``tol``, ``max_iter`` as ``socp``).
+   In the batch form, the grasps left here go first to the batched interior-point method of
+   :mod:`graspbench.methods._ipm` (``"ipm"``): it decides a grasp only by the same two kinds of
+   verified certificate (an internal force with ``s_lower > 10 tol``; a separating direction
+   with every ``h_i(u) < -safety`` and ``s_upper < -10 tol``), found from its iterates; the
+   rest go to ``socp``.
 
 Margin (a bound on s* with the exact verdict's sign):
 
@@ -48,6 +53,7 @@ Margin (a bound on s* with the exact verdict's sign):
   when every ``a_i = H``: the SOCP is infeasible);
 - rank < 6: 0.0 (never force closure, whatever s*);
 - ``socp``: s* as ``socp`` reports it.
+- ``ipm`` (batch form only): ``s_lower`` if closure, ``s_upper`` if not, of its certificate.
 
 ``extras["decided_by"]`` names the step; ``min_cone_slack``, ``safety_margin``, ``s_lower`` (or
 ``max_support``, ``safety_margin``, ``s_upper``, ``direction``) carry the certificate, and the
@@ -103,6 +109,9 @@ NEGATIVE = "certified_negative"
 SOCP = "socp"
 #: the codes of :attr:`Certificates.decided` and the names they stand for
 DECIDED_BY = (SOCP, RANK, POSITIVE, NEGATIVE)
+IPM = "ipm"
+#: the batch form's codes: those of DECIDED_BY, and 4 for the batched interior-point method
+BATCH_DECIDED_BY = (*DECIDED_BY, IPM)
 
 
 class Certificates:
@@ -730,6 +739,19 @@ def decide_many(
         status[low] = RANK_DEFICIENT
     rest = np.flatnonzero(codes == 0)
     if rest.size:
+        # the batched interior-point method first: only its verified certificates decide
+        from graspbench.methods import _ipm
+
+        arrays = (positions, frames, friction, torsional, center, gamma)
+        ipm = _ipm.solve_certified(
+            *(None if a is None else a[rest] for a in arrays), floor=10.0 * float(tol)
+        )
+        done = rest[ipm.decided]
+        codes[done] = 4
+        fc[done] = ipm.force_closure[ipm.decided]
+        margin[done] = np.where(ipm.force_closure, ipm.s_lower, ipm.s_upper)[ipm.decided]
+        rest = rest[~ipm.decided]
+    if rest.size:
         answers = _socp.solve_many(
             positions[rest],
             frames[rest],
@@ -751,7 +773,7 @@ def _batch(
 ) -> tuple[BoolArray, FloatArray, list[str], dict[str, Any]]:
     """Batch form: :func:`decide_many` on a ContactBatch or ArrayBatch; extras ``decided_by``."""
     fc, margin, status, codes = decide_many(*grasp_arrays(batch), tol=tol, max_iter=max_iter)
-    names = np.array(DECIDED_BY, dtype=object)[codes]
+    names = np.array(BATCH_DECIDED_BY, dtype=object)[codes]
     return fc, margin, status, {"decided_by": names}
 
 

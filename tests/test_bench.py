@@ -71,7 +71,7 @@ def test_batch_figures_of_the_exact_checks():
         assert entry["contact_batch"]["grasps_per_s"] > 0 and entry["raw_arrays"]["median_s"] > 0
     split = out["cascade"]["split"]
     assert sum(v["count"] for v in split.values()) == 40
-    assert set(split) <= {"rank", "certified_positive", "certified_negative", "socp"}
+    assert set(split) <= {"rank", "certified_positive", "certified_negative", "ipm", "socp"}
     assert out["cascade"]["wrong_verdicts"] == 0 and out["cascade"]["compared"] > 30
 
 

@@ -236,9 +236,18 @@ def test_batch_equals_single(model):
     batch = gb.evaluate_batch(ContactBatch(grasps), "cascade")
     singles = [gb.evaluate(cs, "cascade") for cs in grasps]
     assert batch.force_closure.tolist() == [q.force_closure for q in singles]
-    assert batch.status == tuple(q.status for q in singles)
-    assert batch.extras["decided_by"].tolist() == [q.extras["decided_by"] for q in singles]
-    np.testing.assert_allclose(batch.margin, [q.margin for q in singles], rtol=1e-8, atol=1e-9)
+    # the batch form's interior-point method ("ipm") decides some of what the single form
+    # solves with socp; its margin is its certificate's bound, of the same sign
+    ipm = batch.extras["decided_by"] == "ipm"
+    rest = [q for q, i in zip(singles, ipm, strict=True) if not i]
+    assert all(q.extras["decided_by"] == "socp" for q, i in zip(singles, ipm, strict=True) if i)
+    assert [st for st, i in zip(batch.status, ipm, strict=True) if not i] == [
+        q.status for q in rest
+    ]
+    assert batch.extras["decided_by"][~ipm].tolist() == [q.extras["decided_by"] for q in rest]
+    np.testing.assert_allclose(batch.margin[~ipm], [q.margin for q in rest], rtol=1e-8, atol=1e-9)
+    ipm_margins = [q.margin for q, i in zip(singles, ipm, strict=True) if i]
+    assert ((batch.margin[ipm] > 0) == (np.array(ipm_margins) > 0)).all()
 
 
 def _extreme_grasps(count=240, seed=123):
@@ -281,4 +290,5 @@ def test_extreme_grasps_agree_with_socp_and_batch_with_single():
     for idx in groups.values():
         batch = gb.evaluate_batch(ContactBatch([grasps[k] for k in idx]), "cascade")
         assert batch.force_closure.tolist() == [singles[k].force_closure for k in idx]
-        assert batch.extras["decided_by"].tolist() == [singles[k].extras["decided_by"] for k in idx]
+        names = ["socp" if n == "ipm" else n for n in batch.extras["decided_by"].tolist()]
+        assert names == [singles[k].extras["decided_by"] for k in idx]
