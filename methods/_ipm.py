@@ -187,9 +187,9 @@ def _solve(mat: FloatArray, rhs: FloatArray) -> FloatArray:
 
 def _max_step(z: FloatArray, dz: FloatArray, jsign: FloatArray) -> FloatArray:
     """(b,) the largest alpha with z + alpha dz in every cone (inf if unbounded)."""
-    qa = np.sum(dz * dz * jsign, axis=2)
-    qb = np.sum(z * dz * jsign, axis=2)
-    qc = np.sum(z * z * jsign, axis=2)
+    qa = _jdot(dz, dz, jsign)
+    qb = _jdot(z, dz, jsign)
+    qc = _jdot(z, z, jsign)
     disc = qb * qb - qa * qc
     with np.errstate(invalid="ignore", divide="ignore"):
         den = -qb + np.sqrt(np.maximum(disc, 0.0))
@@ -197,15 +197,20 @@ def _max_step(z: FloatArray, dz: FloatArray, jsign: FloatArray) -> FloatArray:
     return np.asarray(alpha.min(axis=1))
 
 
+def _dot(x: FloatArray, y: FloatArray) -> FloatArray:
+    """(b, m) ``x^T y`` per cone (einsum: a sum over a short last axis is slow in numpy)."""
+    return np.asarray(np.einsum("bmw,bmw->bm", x, y))
+
+
 def _jdot(x: FloatArray, y: FloatArray, jsign: FloatArray) -> FloatArray:
     """(b, m) ``x^T J y`` per cone."""
-    return np.asarray(np.sum(x * y * jsign, axis=2))
+    return _dot(x * jsign, y)
 
 
 def _circ(x: FloatArray, y: FloatArray) -> FloatArray:
     """The Jordan product ``x o y`` per cone (axis coordinate ``x^T y``)."""
     out = x[:, :, AXIS, None] * y + y[:, :, AXIS, None] * x
-    out[:, :, AXIS] = np.sum(x * y, axis=2)
+    out[:, :, AXIS] = _dot(x, y)
     return np.asarray(out)
 
 
@@ -213,7 +218,7 @@ def _uncirc(lam: FloatArray, r: FloatArray, jsign: FloatArray) -> FloatArray:
     """The solution x of ``lam o x = r`` per cone (lam in the cone's interior)."""
     a = lam[:, :, AXIS]
     r0 = r[:, :, AXIS]
-    ur = np.sum(lam * r, axis=2) - a * r0
+    ur = _dot(lam, r) - a * r0
     x0 = (a * r0 - ur) / _jdot(lam, lam, jsign)
     x = (r - lam * x0[:, :, None]) / a[:, :, None]
     x[:, :, AXIS] = x0
@@ -231,7 +236,7 @@ class _Scaling:
         dw = np.sqrt(_jdot(w, w, jsign))
         zb = z / dz[:, :, None]
         wb = w / dw[:, :, None]
-        gamma = np.sqrt(0.5 * (1.0 + np.sum(zb * wb, axis=2)))
+        gamma = np.sqrt(0.5 * (1.0 + _dot(zb, wb)))
         v = (zb + wb * jsign) / (2.0 * gamma[:, :, None])  # the scaling point, det 1
         v[:, :, AXIS] += 1.0
         self.v = v / np.sqrt(2.0 * v[:, :, AXIS, None])
@@ -241,17 +246,17 @@ class _Scaling:
 
     def times(self, x: FloatArray) -> FloatArray:
         """W x per cone."""
-        vx = np.sum(self.v * x, axis=2)[:, :, None]
+        vx = _dot(self.v, x)[:, :, None]
         return np.asarray(self.beta * (2.0 * vx * self.v - self.jsign * x))
 
     def solve(self, x: FloatArray) -> FloatArray:
         """W^-1 x per cone."""
-        vx = np.sum(self.jv * x, axis=2)[:, :, None]
+        vx = _dot(self.jv, x)[:, :, None]
         return np.asarray((2.0 * vx * self.jv - self.jsign * x) / self.beta)
 
     def columns(self, a_t: FloatArray) -> FloatArray:
         """(b, m, 6, w) A_i W_i from A_i (b, m, 6, w)."""
-        av = np.sum(a_t * self.v[:, :, None, :], axis=3)
+        av = np.einsum("bmkw,bmw->bmk", a_t, self.v)
         beta = self.beta[:, :, :, None]
         return np.asarray(
             beta * (2.0 * av[:, :, :, None] * self.v[:, :, None, :] - a_t * self.jsign)
@@ -344,7 +349,7 @@ def solve_certified(
     for it in range(1, max_iter + 1):
         z, w, y, ok = _iterate(pr, z, w, y)
         out.iterations[active] = it
-        duality = np.sum(z * w, axis=(1, 2)) / pr.total
+        duality = np.einsum("bmw,bmw->b", z, w) / pr.total
         # a certificate can hold once the gap is below |s|; past STALL it will not get better
         near = ok & (duality < np.abs(pr.s_of(z)))
         last = it == max_iter
@@ -414,7 +419,7 @@ def _iterate(
         lam = sc.times(w)
         x = sc.columns(pr.a_t).transpose(0, 2, 1, 3).reshape(nb, 6, m * wd)
         minv = _inverse(x @ x.transpose(0, 2, 1))
-        mu = np.sum(lam * lam, axis=(1, 2)) / m
+        mu = np.einsum("bmw,bmw->b", lam, lam) / m
         # predictor: dz~ + dw~ = -lam; step lengths in the scaled space (lam is far better
         # conditioned than z or w)
         dz_a, dw_a, _ = _directions(pr, sc, minv, r_p, r_d, -lam)
@@ -424,7 +429,7 @@ def _iterate(
         )
         za = lam + alpha_a[:, None, None] * dza_s
         wa = lam + alpha_a[:, None, None] * dwa_s
-        sigma = np.clip(np.sum(za * wa, axis=(1, 2)) / m / mu, 0.0, 1.0) ** 3
+        sigma = np.clip(np.einsum("bmw,bmw->b", za, wa) / m / mu, 0.0, 1.0) ** 3
         # corrector: lam o (dz~ + dw~) = -lam o lam - dz_a~ o dw_a~ + sigma mu e
         rc = -_circ(lam, lam) - _circ(dza_s, dwa_s)
         rc[:, :, AXIS] += (sigma * mu)[:, None]
