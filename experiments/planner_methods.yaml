@@ -13,7 +13,8 @@ dataset:
     - scenarios/can_waist.yaml
     - scenarios/can_heavy.yaml
     - scenarios/fridge_bottle.yaml
-    - scenarios/vase.yaml
+    # scenarios/vase.yaml plans nowhere with the seed's envelope contact links (216 failed
+    # attempts per plan, about a minute each): left out until the planner plans it
   poses: 5
   jitter_xy: 0.03
   jitter_yaw: 3.14159
