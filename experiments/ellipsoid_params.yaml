@@ -1,6 +1,7 @@
 # The seed's ellipsoidal approximation (eq. 9-10): normal semi-axis alpha and tangential factor
 # c_t swept, against the exact test. Shows the false-positive / false-negative trade-off.
-# Run: graspbench run experiments/ellipsoid_params.yaml
+# Run: graspbench run experiments/ellipsoid_params.yaml   (writes runs/ellipsoid_params/)
+# The committed reference: graspbench run experiments/ellipsoid_params.yaml --output results/ellipsoid_params --rerun
 name: ellipsoid_params
 seed: 3
 dataset:
@@ -14,4 +15,3 @@ methods:
   - {name: ellipsoid, variant: two, rule: [all, any]}   # the plugin as written; the union reading
 ground_truth: {exact_epsilon: false}
 timing: {repeats: 3}
-output: results/ellipsoid_params
