@@ -15,7 +15,7 @@ dataset:
 methods:
   - {name: socp}
   - {name: ellipsoid, variant: one}
-  - {name: ellipsoid, variant: two}    # the authors' plugin (point contacts only)
+  - {name: ellipsoid, variant: two}    # the authors' plugin
   - {name: lp}
   - {name: ray_shooting}
   - {name: cascade, optional: true}    # skipped where it is not installed
