@@ -43,9 +43,24 @@ Facts worth knowing (measured, not assumed):
   (``tests/test_ellipsoid.py``): at alpha = 0.5 strictly inside (0.75); at the default 1/sqrt(2)
   exactly inscribed (1.0: it touches the cone along a circle). Either way the set
   ``sum_i x_i^T A_i x_i <= m`` contains more than the product of the ellipsoids, so the test can
-  err both ways against the exact ``socp``. ``results/fc_compare/report.md`` gives the false
-  positive and false negative rates of both settings with their 95 % Wilson intervals, and
-  ``experiments/ellipsoid_params.yaml`` sweeps alpha and c_t.
+  err both ways against the exact ``socp`` (``paper_figs/fig_ellipsoid_sum.py`` draws why).
+  Measured against ``socp`` (false positives among the grasps that are not force closure, false
+  negatives among those that are; 95 % Wilson intervals; ``results/*/report.md``):
+
+  - alpha = 1/sqrt(2), the default: FP 3.5 % [1.5, 7.9] in fc_compare, 3.2 % [2.8, 3.6] in
+    fc_large, 7.4 % [4.4, 12.0] in ellipsoid_params; FN 28.7 % [22.2, 36.2], 13.5 % [12.9,
+    14.2], 28.5 % [23.5, 34.2];
+  - alpha = 0.5: FP 0.0 % [0.0, 2.6] (fc_compare), 0.53 % [0.09, 2.9] (ellipsoid_params); FN
+    52.2 % [44.5, 59.9], 56.3 % [50.3, 62.1];
+  - variant two, rule "all" (the plugin): FP 2.1 % [0.7, 6.0], 3.0 % [2.6, 3.3], 6.3 % [3.6,
+    10.7]; FN 29.9 % [23.3, 37.5], 15.9 % [15.2, 16.6], 30.4 % [25.2, 36.1] (same order);
+  - variant two, rule "any": FP 84.6 % [77.8, 89.6] (fc_compare), 100 % [98.0, 100.0]
+    (ellipsoid_params), FN 0.0 %: its all-E2 choice puts every ellipsoid through the cone's
+    apex, so ``f_c(0) <= m`` for it on every grasp.
+
+  fc_compare: 300 cases (60 of them either side of the exact boundary in mu); ellipsoid_params:
+  460 (160 boundary); fc_large: 20,000 random grasps. Even inscribed ellipsoids claim closure
+  that the exact test rejects on about 3 % of random grasps.
 - Rank G < 6 (over the wrench basis of ``DESIGN.md``: the normal alone for mu = 0) is never force
   closure: status ``"rank_deficient"``, margin 0.0. The rank is certified from the Cholesky factor
   when G is well conditioned and decided by the SVD of G (as :func:`graspbench.wrench.grasp_rank`)

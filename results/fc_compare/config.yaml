@@ -1,4 +1,4 @@
-# effective config of experiments/fc_compare.yaml (graspbench 0.1.0); installed methods: borst, ellipsoid, l1_hull, linf_hull, lmi, lp, qp_distance, ray_shooting, socp
+# effective config of experiments/fc_compare.yaml (graspbench 0.1.0); installed methods: borst, cascade, ellipsoid, l1_hull, linf_hull, lmi, lp, qp_distance, ray_shooting, socp
 name: fc_compare
 seed: 2026
 dataset:
@@ -77,22 +77,42 @@ methods:
   threshold: 0.0
   wrench: null
   variant: one
-  min_contacts: null
+  rule: all
 - name: ellipsoid
-  alpha: 0.5
+  alpha: 0.7071067811865476
+  tangential: 0.7071067811865475
+  fmax: null
+  threshold: 0.0
+  wrench: null
+  variant: one
+  rule: all
+- name: ellipsoid
+  alpha: 0.7071067811865475
   tangential: 0.7071067811865475
   fmax: null
   threshold: 0.0
   wrench: null
   variant: two
-  min_contacts: null
+  rule: all
+- name: ellipsoid
+  alpha: 0.7071067811865475
+  tangential: 0.7071067811865475
+  fmax: null
+  threshold: 0.0
+  wrench: null
+  variant: two
+  rule: any
 - name: borst
   norm: l1
   tol: 0.001
   max_iter: 500
   edges: null
+  max_time: null
+- name: cascade
+  tol: 1.0e-08
+  max_iter: 100
 - name: lmi
-  form: cvxpy
+  form: direct
   solver: clarabel
   tol: 1.0e-08
   max_iter: 200
@@ -108,7 +128,7 @@ methods:
   max_iter: 100
 ground_truth:
   options: {}
-  exact_epsilon: auto
+  exact_epsilon: true
   epsilon_norms:
   - l1
 timing:
