@@ -345,7 +345,7 @@ def _single_one(
 ) -> tuple[bool, float]:
     """(rank G = 6, f(w)) of one grasp, variant one, with as few numpy calls as possible.
 
-    The same numbers as :meth:`_Problem.one` (the batch form), computed in wrench coordinates
+    The same numbers as the batch form (:func:`_frame_free_one`), computed in wrench coordinates
     with torque scale 1: with ``D = diag(1, 1, 1, gamma, gamma, gamma)`` both ``G`` and ``d``
     are multiplied by D, so ``f = d^T (G A^-1 G^T)^-1 d`` does not depend on gamma, while the
     rank certificate below carries the factor ``min(gamma, 1/gamma)`` (the rank itself is
