@@ -561,8 +561,11 @@ def _frame_free_one(
     with ``W_i W_i^T = [[I, -S_i], [S_i, |r_i|^2 I - r_i r_i^T]]``. Arrays are laid out
     (component, contact, grasp), so each of the 21 entries of M is a few contiguous vector
     operations over the grasps; :func:`_cholesky_values` then solves all systems together. The
-    same numbers as :meth:`_Problem.one` up to rounding; rank certificate as
-    :func:`_batch_values` (``1 / (trace(M) trace(M^-1))`` bounds lam_min / lam_max from below).
+    same numbers as the single form up to rounding (``tests/test_ellipsoid.py``: 1e-10). Rank
+    certificate: ``1 / (trace(M) trace(M^-1))`` bounds lam_min / lam_max from below, and
+    sigma_min / sigma_max of G_unit >= sqrt(lam_min / lam_max) times the ratio of the extreme
+    positive semi-axes (an inaccurate inverse of a nearly singular M is large, so it never
+    certifies); the caller decides the rest with the SVD of G.
     """
     n = np.ascontiguousarray(normals.transpose(2, 1, 0))  # (3, m, b)
     r = (positions - center[:, None, :]).transpose(2, 1, 0) * gamma
