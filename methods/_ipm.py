@@ -323,11 +323,7 @@ def solve_certified(
     lam = np.linalg.eigvalsh(gram)
     low = lam[:, 0] - EIG_SAFETY * np.trace(gram, axis1=1, axis2=2)
     sigma_lb = np.where(low > 0, np.sqrt(np.maximum(low, 0.0)), np.nan)
-    arm = np.sqrt(np.sum((positions - center[:, None, :]) ** 2, axis=2)) * gamma[:, None]
-    scale = (1.0 + arm) * (1.0 + friction)
-    if torsional is not None:
-        scale = scale + torsional * gamma[:, None]
-    support_safety = _cascade.SUPPORT_SAFETY * scale.max(axis=1)
+    support_safety = _cascade.support_safety(positions, friction, torsional, center, gamma)
 
     out = IpmAnswer()
     out.decided = np.zeros(nb, dtype=bool)

@@ -345,6 +345,25 @@ def _negative(
     return best_h, best_u, s_upper
 
 
+def support_safety(
+    positions: FloatArray,
+    friction: FloatArray,
+    torsional: FloatArray | None,
+    center: FloatArray,
+    gamma: FloatArray,
+) -> FloatArray:
+    """(b,) the negative certificate's safety margin, shared by the batched IPM.
+
+    :data:`SUPPORT_SAFETY` times a bound on |h_i(u)| for a unit u over the contacts,
+    ``(1 + gamma |p_i - c|) (1 + mu_i) (+ gamma mu_t,i)``.
+    """
+    arm = np.sqrt(np.sum((positions - center[:, None, :]) ** 2, axis=2)) * gamma[:, None]
+    scale = (1.0 + arm) * (1.0 + friction)
+    if torsional is not None:
+        scale = scale + torsional * gamma[:, None]
+    return np.asarray(SUPPORT_SAFETY * scale.max(axis=1))
+
+
 def certify(
     positions: FloatArray,
     frames: FloatArray,
@@ -392,11 +411,7 @@ def certify(
     out.min_slack, out.safety, out.s_lower = _positive(gr, force, sigma_lb)
     normals_sum = g.reshape(b, 6, m, gr.width)[:, :, :, 2].sum(axis=2)
     out.max_support, out.direction, out.s_upper = _negative(gr, (-y, -normals_sum))
-    arm = np.sqrt(np.sum((positions - center[:, None, :]) ** 2, axis=2)) * gamma[:, None]
-    scale = (1.0 + arm) * (1.0 + friction)
-    if torsional is not None:
-        scale = scale + torsional * gamma[:, None]
-    out.support_safety = SUPPORT_SAFETY * scale.max(axis=1)
+    out.support_safety = support_safety(positions, friction, torsional, center, gamma)
     _decide(out, slice(None), floor)
 
     # further rounds on the undecided grasps: re-centre each ellipsoid at the normal force just
