@@ -9,6 +9,7 @@ ContactSet unless one is asked for (``batch[i]``, or a check without a batch for
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -165,8 +166,6 @@ class ArrayBatch(Sequence[ContactSet]):
             gamma = np.where(radius > 1e-12, 1.0 / np.where(radius > 1e-12, radius, 1.0), 1.0)
         else:
             gamma = _per_grasp(torque_scale, b, "torque_scale")
-        t1, t2 = tangent_basis(n.reshape(-1, 3))
-        frames = np.stack((t1.reshape(b, m, 3), t2.reshape(b, m, 3), n), axis=3)
         self.m = m
         self.model = model
         self.positions = p
@@ -176,10 +175,21 @@ class ArrayBatch(Sequence[ContactSet]):
         self.center = c
         self.torque_scale = gamma
         self.fmax = _per_grasp(fmax, b, "fmax")
-        self.frames = frames
-        for arr in (p, n, mu, mut, c, gamma, self.fmax, frames):
+        for arr in (p, n, mu, mut, c, gamma, self.fmax):
             if arr is not None:
                 arr.setflags(write=False)
+
+    @cached_property
+    def frames(self) -> FloatArray:
+        """(b, m, 3, 3) contact frames, columns t1 t2 n, built on first use.
+
+        The frame-free batch forms (the ellipsoid's) never need them.
+        """
+        b, m = self.friction.shape
+        t1, t2 = tangent_basis(self.normals.reshape(-1, 3))
+        out = np.stack((t1.reshape(b, m, 3), t2.reshape(b, m, 3), self.normals), axis=3)
+        out.setflags(write=False)
+        return out
 
     @classmethod
     def from_mapping(cls, data: Mapping[str, Any]) -> ArrayBatch:
