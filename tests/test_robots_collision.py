@@ -169,3 +169,31 @@ def test_convex_penetration_depth_is_exact_for_a_vertex():
     res = col.distance(tip, block)
     assert res.distance == pytest.approx(-(0.05 - 0.047), abs=1e-9)
     np.testing.assert_allclose(res.normal_b, [0, 0, 1], atol=1e-9)
+
+
+def test_nearest_measures_only_the_pairs_that_can_be_nearest():
+    rng = np.random.default_rng(4)
+    balls = [col.from_mesh(trimesh.creation.icosphere(2, 0.01), _pose(rng.uniform(-0.3, 0.3, 3)))
+             for _ in range(12)]  # fmt: skip
+    walls = [col.box([0.02, 0.4, 0.4], _pose((x, 0.0, 0.0))) for x in (-0.5, 0.5)]
+    pairs = [(b, w) for b in balls for w in walls]
+    brute = [col.distance(a, b).distance for a, b in pairs]
+    i, best = col.nearest(pairs)
+    assert best is not None and best.distance == min(brute) and brute[i] == min(brute)
+    assert col.nearest([]) == (-1, None)
+    # the box gap is a lower bound of every distance, exact for two boxes side by side
+    for a, b in pairs:
+        gap = col.box_gap(a.world_bounds(), b.world_bounds())
+        assert gap <= col.distance(a, b).distance + 1e-9
+    side = col.box([0.02, 0.4, 0.4], _pose((0.1, 0.0, 0.0)))
+    assert col.box_gap(walls[1].world_bounds(), side.world_bounds()) == pytest.approx(0.38)
+
+
+def test_min_self_distance_is_the_smallest_of_all_self_distances():
+    hand = robots.load("hdh")
+    rng = np.random.default_rng(2)
+    for _ in range(3):
+        q = hand.random_configuration(rng)
+        every = col.self_distances(hand, q)
+        pair = min(every, key=lambda p: every[p].distance)
+        assert col.min_self_distance(hand, q) == (every[pair].distance, pair)

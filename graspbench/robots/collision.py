@@ -31,6 +31,7 @@ against mesh (the primitive tessellated), which gives world points and triangle 
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -53,6 +54,21 @@ def _bvh(mesh: trimesh.Trimesh) -> Any:
     model.addSubModel(np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int32))
     model.endModel()
     return model
+
+
+#: id(mesh) -> (the mesh, is it convex, its BVH): a mesh's convexity test and BVH cost ~5 ms,
+#: and the planner builds the same object and environment anew for every plan. The mesh is kept
+#: with its entry (its id stays unique); meshes are read, never changed, by this module.
+_SHAPES: dict[int, tuple[trimesh.Trimesh, bool, Any]] = {}
+
+
+def _shape(mesh: trimesh.Trimesh) -> tuple[bool, Any]:
+    """(convex, BVH model) of ``mesh``, computed once per mesh object."""
+    entry = _SHAPES.get(id(mesh))
+    if entry is None or entry[0] is not mesh:
+        entry = (mesh, bool(mesh.is_convex), _bvh(mesh))
+        _SHAPES[id(mesh)] = entry
+    return entry[1], entry[2]
 
 
 def _tf(pose: FloatArray) -> Any:
@@ -112,9 +128,9 @@ class CollisionObject:
         self._corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
                                   for z in (lo[2], hi[2])])  # fmt: skip
         #: convex surface: penetration depths use its face planes (exact and fast)
-        self.convex = bool(self.mesh.is_convex)
+        self.convex, bvh = _shape(self.mesh)
         if self.kind == "mesh":
-            self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
+            self._fcl_mesh = fcl.CollisionObject(bvh, _tf(self.pose))
             self._fcl = self._fcl_mesh
         else:
             self._fcl = fcl.CollisionObject(self.geometry, _tf(self.pose))
@@ -132,7 +148,7 @@ class CollisionObject:
     def mesh_object(self) -> Any:
         """An ``fcl.CollisionObject`` of the surface mesh (built on first use) at the pose."""
         if self._fcl_mesh is None:
-            self._fcl_mesh = fcl.CollisionObject(_bvh(self.mesh), _tf(self.pose))
+            self._fcl_mesh = fcl.CollisionObject(_shape(self.mesh)[1], _tf(self.pose))
         return self._fcl_mesh
 
     def set_pose(self, pose: Any, check: bool = True) -> CollisionObject:
@@ -179,10 +195,22 @@ def from_mesh(mesh: trimesh.Trimesh, pose: Any = None, name: str = "") -> Collis
     return CollisionObject("mesh", mesh, check_pose(pose), name=name)
 
 
+_TESSELLATIONS: dict[tuple[Any, ...], trimesh.Trimesh] = {}
+
+
+def _tessellation(key: tuple[Any, ...], make: Any) -> trimesh.Trimesh:
+    """The surface mesh of a primitive of one kind and size, made once (then shared, read)."""
+    if key not in _TESSELLATIONS:
+        _TESSELLATIONS[key] = make()
+    return _TESSELLATIONS[key]
+
+
 def sphere(radius: float, pose: Any = None, name: str = "") -> CollisionObject:
     """A sphere of ``radius`` [m] centred at the pose's origin."""
     _positive("sphere", radius=radius)
-    mesh = trimesh.creation.icosphere(subdivisions=4, radius=radius)
+    mesh = _tessellation(
+        ("sphere", radius), lambda: trimesh.creation.icosphere(subdivisions=4, radius=radius)
+    )
     return CollisionObject(
         "sphere", mesh, check_pose(pose), {"radius": radius}, name, fcl.Sphere(radius)
     )
@@ -191,7 +219,10 @@ def sphere(radius: float, pose: Any = None, name: str = "") -> CollisionObject:
 def capsule(radius: float, length: float, pose: Any = None, name: str = "") -> CollisionObject:
     """A capsule along the pose's z axis: segment ``length`` [m] centred at the origin."""
     _positive("capsule", radius=radius, length=length)
-    mesh = trimesh.creation.capsule(height=length, radius=radius, count=[48, 24])
+    mesh = _tessellation(
+        ("capsule", radius, length),
+        lambda: trimesh.creation.capsule(height=length, radius=radius, count=[48, 24]),
+    )
     params = {"radius": radius, "length": length}
     return CollisionObject(
         "capsule", mesh, check_pose(pose), params, name, fcl.Capsule(radius, length)
@@ -204,14 +235,17 @@ def box(extents: Sequence[float], pose: Any = None, name: str = "") -> Collision
     if len(ex) != 3:
         raise ModelError(f"box extents must have 3 entries, got {len(ex)}")
     _positive("box", x=ex[0], y=ex[1], z=ex[2])
-    mesh = trimesh.creation.box(extents=ex)
+    mesh = _tessellation(("box", *ex), lambda: trimesh.creation.box(extents=ex))
     return CollisionObject("box", mesh, check_pose(pose), {"extents": ex}, name, fcl.Box(*ex))
 
 
 def cylinder(radius: float, length: float, pose: Any = None, name: str = "") -> CollisionObject:
     """A cylinder along the pose's z axis, ``length`` [m] centred at the origin."""
     _positive("cylinder", radius=radius, length=length)
-    mesh = trimesh.creation.cylinder(radius=radius, height=length, sections=96)
+    mesh = _tessellation(
+        ("cylinder", radius, length),
+        lambda: trimesh.creation.cylinder(radius=radius, height=length, sections=96),
+    )
     params = {"radius": radius, "length": length}
     return CollisionObject(
         "cylinder", mesh, check_pose(pose), params, name, fcl.Cylinder(radius, length)
@@ -568,6 +602,41 @@ def _min_result(results: Iterable[DistanceResult]) -> DistanceResult | None:
     return best
 
 
+def box_gap(bounds_a: FloatArray, bounds_b: FloatArray) -> float:
+    """The distance [m] between two axis-aligned boxes (2, 3) (0 when they overlap).
+
+    A lower bound of the distance between any two bodies inside them.
+    """
+    gap = np.maximum(0.0, np.maximum(bounds_a[0] - bounds_b[1], bounds_b[0] - bounds_a[1]))
+    return math.sqrt(float(gap @ gap))
+
+
+def nearest(
+    pairs: Sequence[tuple[CollisionObject, CollisionObject]],
+) -> tuple[int, DistanceResult | None]:
+    """The pair of smallest signed distance and its :func:`distance` result (exact).
+
+    A broad phase: the pairs are visited by increasing gap between their world boxes
+    (:meth:`CollisionObject.world_bounds`); once that gap is no smaller than the best distance
+    found, no later pair can be nearer, and none is measured. Returns ``(-1, None)`` for no
+    pairs; of equally near pairs, the one with the smaller box gap (then the earlier) wins.
+    """
+    bounds: dict[int, FloatArray] = {}
+    for a, b in pairs:
+        for o in (a, b):
+            if id(o) not in bounds:
+                bounds[id(o)] = o.world_bounds()
+    gaps = [box_gap(bounds[id(a)], bounds[id(b)]) for a, b in pairs]
+    best_i, best = -1, None
+    for i in sorted(range(len(pairs)), key=gaps.__getitem__):
+        if best is not None and gaps[i] >= best.distance:
+            break
+        r = distance(*pairs[i])
+        if best is None or r.distance < best.distance:
+            best_i, best = i, r
+    return best_i, best
+
+
 def link_distances(
     robot: Any, q: Any, obstacle: CollisionObject | Sequence[CollisionObject], links=None
 ) -> dict[str, DistanceResult]:
@@ -583,7 +652,7 @@ def link_distances(
         links = [robot.palm_link] + [lk for v in robot.links.values() for lk in v]
     out: dict[str, DistanceResult] = {}
     for g in link_geometries(robot, q, links):
-        best = _min_result(distance(g.obj, o) for o in obstacles)
+        best = nearest([(g.obj, o) for o in obstacles])[1]
         if best is not None and (g.link not in out or best.distance < out[g.link].distance):
             out[g.link] = best
     return out
@@ -641,15 +710,19 @@ def self_collision_pairs(
     return pairs
 
 
+def _default_pairs(robot: Any) -> list[tuple[str, str]]:
+    key = id(robot.geometry)
+    if key not in _DEFAULT_PAIRS:
+        _DEFAULT_PAIRS[key] = self_collision_pairs(robot)
+    return _DEFAULT_PAIRS[key]
+
+
 def self_distances(
     robot: Any, q: Any, pairs: Sequence[tuple[str, str]] | None = None
 ) -> dict[tuple[str, str], DistanceResult]:
     """Distance of every pair in ``pairs`` (default :func:`self_collision_pairs`) at ``q``."""
     if pairs is None:
-        key = id(robot.geometry)
-        if key not in _DEFAULT_PAIRS:
-            _DEFAULT_PAIRS[key] = self_collision_pairs(robot)
-        pairs = _DEFAULT_PAIRS[key]
+        pairs = _default_pairs(robot)
     needed = {lk for p in pairs for lk in p}
     geoms: dict[str, list[LinkGeometry]] = {}
     for g in link_geometries(robot, q, needed):
@@ -663,9 +736,24 @@ def self_distances(
 
 
 def min_self_distance(robot: Any, q: Any, pairs=None) -> tuple[float, tuple[str, str] | None]:
-    """The smallest self distance [m] at ``q`` and the pair of links that has it."""
-    res = self_distances(robot, q, pairs)
-    if not res:
+    """The smallest self distance [m] at ``q`` and the pair of links that has it.
+
+    ``pairs`` as for :func:`self_distances`; only the pairs that may be the nearest are
+    measured (:func:`nearest`), so this is much cheaper than the minimum of all distances.
+    """
+    if pairs is None:
+        pairs = _default_pairs(robot)
+    needed = {lk for p in pairs for lk in p}
+    geoms: dict[str, list[Any]] = {}
+    for g in link_geometries(robot, q, needed):
+        geoms.setdefault(g.link, []).append(g.obj)
+    objects, labels = [], []
+    for la, lb in pairs:
+        for ga in geoms[la]:
+            for gb in geoms[lb]:
+                objects.append((ga, gb))
+                labels.append((la, lb))
+    i, best = nearest(objects)
+    if best is None:
         return float("inf"), None
-    pair = min(res, key=lambda p: res[p].distance)
-    return res[pair].distance, pair
+    return best.distance, labels[i]
