@@ -75,16 +75,30 @@ def sole_corners(robot: Any, side: str) -> FloatArray:
     return _SOLES[key][1]
 
 
+#: (id(model), the soles' corners) -> (model, polygon): the feet rarely move between queries
+#: (a whole-body IK keeps them where they stand), and qhull costs ~1 ms
+_POLYGONS: dict[tuple[int, bytes], tuple[Any, FloatArray]] = {}
+
+
 def support_polygon(robot: Any, q: Any) -> FloatArray:
     """(K, 2) vertices [m], counter-clockwise, of the convex hull of both soles at ``q``."""
     _require_feet(robot)
     corners = []
+    poses = robot.frame_poses(q, list(robot.feet.values()))
     for side, frame in robot.feet.items():
-        pose = robot.frame_pose(q, frame)
+        pose = poses[frame]
         local = np.c_[sole_corners(robot, side), np.zeros(4)]
         corners.append((local @ pose[:3, :3].T + pose[:3, 3])[:, :2])
     points = np.vstack(corners)
-    return points[ConvexHull(points).vertices]  # qhull: counter-clockwise in 2-D
+    key = (id(robot.model), points.tobytes())
+    hit = _POLYGONS.get(key)
+    if hit is None:
+        if len(_POLYGONS) > 256:
+            _POLYGONS.clear()
+        polygon = points[ConvexHull(points).vertices]  # qhull: counter-clockwise in 2-D
+        polygon.setflags(write=False)
+        hit = _POLYGONS[key] = (robot.model, polygon)
+    return hit[1]
 
 
 def support_halfplanes(robot: Any, q: Any) -> tuple[FloatArray, FloatArray]:

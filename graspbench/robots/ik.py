@@ -99,32 +99,49 @@ class _PoseTask:
 def _dls_pose(
     task: _PoseTask, q: FloatArray, max_iterations: int, tol_position: float, tol_rotation: float
 ) -> tuple[FloatArray, int, float, float]:
-    """Levenberg-Marquardt on log6 with clamped steps; returns (q, iterations, pos, rot)."""
+    """Levenberg-Marquardt on log6 with clamped steps; returns (q, iterations, pos, rot).
+
+    The errors come from the same log6: its rotation part is ``log3(R^T R_target)`` and the
+    norm of the relative translation is the distance of the two origins. An attempt stops
+    once it has stalled (:data:`_STALL` steps in a row that gained less than 2 % on the best
+    ``pos + 0.1 rot``): a joint limit or the target's distance holds it.
+    """
     model, data = task.robot.model, task.robot.data
+    fid = task.fid
     cols = np.r_[task.vidx, task.extra_v].astype(np.int64)
-    n = len(task.qidx)
+    idx = np.r_[task.qidx, task.extra_q].astype(np.int64)
+    lo, hi = np.r_[task.lo, task.extra_lo], np.r_[task.hi, task.extra_hi]
+    eye = np.eye(len(cols))
     q = q.copy()
-    pos_err = rot_err = np.inf
-    it = 0
+    best = (np.inf, q.copy(), np.inf, np.inf)
+    stall, it = 0, 0
     for it in range(1, max_iterations + 1):  # noqa: B007
-        pin.framesForwardKinematics(model, data, q)
-        current = data.oMf[task.fid]
-        err_se3 = current.actInv(task.target)
+        pin.computeJointJacobians(model, data, q)  # the kinematics, once per step
+        pin.updateFramePlacement(model, data, fid)
+        err_se3 = data.oMf[fid].actInv(task.target)
         err = pin.log6(err_se3).vector
-        pos_err, rot_err = _pose_errors(current, task.target)
-        if pos_err < tol_position and rot_err < tol_rotation:
+        gap = err_se3.translation
+        pos_err, rot_err = math.sqrt(gap @ gap), math.sqrt(err[3:] @ err[3:])
+        score = pos_err + 0.1 * rot_err
+        if score < best[0]:
+            stall = stall + 1 if score > 0.98 * best[0] else 0
+            best = (score, q.copy(), pos_err, rot_err)
+        else:
+            stall += 1
+        if (pos_err < tol_position and rot_err < tol_rotation) or stall >= _STALL:
             break
-        jac = pin.computeFrameJacobian(model, data, q, task.fid, pin.LOCAL)[:, cols]
-        jac = pin.Jlog6(err_se3) @ jac
+        jac = pin.Jlog6(err_se3) @ pin.getFrameJacobian(model, data, fid, pin.LOCAL)[:, cols]
         lam = 1e-4 * float(err @ err) + 1e-8
-        dq = np.linalg.solve(jac.T @ jac + lam * np.eye(len(cols)), jac.T @ err)
-        step = float(np.max(np.abs(dq)))
+        dq = np.linalg.solve(jac.T @ jac + lam * eye, jac.T @ err)
+        step = float(np.abs(dq).max())
         if step > 0.5:
             dq *= 0.5 / step
-        q[task.qidx] = np.clip(q[task.qidx] + dq[:n], task.lo, task.hi)
-        if len(task.extra_q):
-            q[task.extra_q] = np.clip(q[task.extra_q] + dq[n:], task.extra_lo, task.extra_hi)
-    return q, it, pos_err, rot_err
+        q[idx] = np.clip(q[idx] + dq, lo, hi)
+    return best[1], it, best[2], best[3]
+
+
+#: an attempt of the damped least squares stops after this many steps in a row without progress
+_STALL = 8
 
 
 def _solve_with_restarts(
@@ -626,25 +643,38 @@ def _solve_qp_ik(
     model, data = body.model, body.data
     nv = model.nv
     fid = model.getFrameId(frame)
-    foot_ids = [(model.getFrameId(n), pose) for n, pose in feet.items()]
+    frames = [(fid, target)] + [(model.getFrameId(n), pose) for n, pose in feet.items()]
     q_idx = np.array([model.idx_qs[j] for j in range(1, model.njoints) if model.nqs[j] == 1])
     v_idx = np.array([model.idx_vs[j] for j in range(1, model.njoints) if model.nvs[j] == 1])
     lo, hi = model.lowerPositionLimit[q_idx], model.upperPositionLimit[q_idx]
-    posture_rows = _W_POSTURE * np.eye(nv)[v_idx]
+    # the posture term |w (q_ref - q)|^2 over the one-dof joints: a constant diagonal Hessian
+    posture_hess = np.zeros((nv, nv))
+    posture_hess[v_idx, v_idx] = _W_POSTURE**2
+    w2 = _W_PALM**2
+    # constraint rows, fixed for the whole solve: balance (<=), the soles and the upright
+    # pelvis (equalities); DAQP takes the bounds first, then the rows of `a_mat`
+    n_balance = 0 if balance_limit is None else len(balance_limit.b)
+    n_rows = n_balance + 6 * len(feet) + (2 if body.floating else 0)
+    a_mat = np.zeros((n_rows, nv))
+    bupper = np.empty(nv + n_rows)
+    blower = np.empty(nv + n_rows)
+    blower[nv : nv + n_balance] = -1e30
+    sense = np.zeros(nv + n_rows, dtype=np.intc)
+    sense[nv + n_balance :] = 5  # equality rows
+    eye = np.eye(nv)
     q = qr.copy()
 
     def evaluate(q: FloatArray) -> tuple[_Attempt, list[tuple[FloatArray, FloatArray]]]:
         pin.computeJointJacobians(model, data, q)
-        pin.updateFramePlacements(model, data)
         rows = []
         errors = []
-        for frame_id, pose in [(fid, target)] + foot_ids:  # the palm first, then the soles
-            current = data.oMf[frame_id]
-            err_se3 = current.actInv(pose)
+        for frame_id, pose in frames:  # the palm first, then the soles
+            pin.updateFramePlacement(model, data, frame_id)
+            err_se3 = data.oMf[frame_id].actInv(pose)
             err = pin.log6(err_se3).vector
             jac = pin.Jlog6(err_se3) @ pin.getFrameJacobian(model, data, frame_id, pin.LOCAL)
             rows.append((jac, err))
-            gap = current.translation - pose.translation
+            gap = err_se3.translation  # its norm: the distance of the two origins
             errors.append((math.sqrt(gap @ gap), math.sqrt(err[3:] @ err[3:])))  # [m], [rad]
         fe = max((a + 0.1 * b for a, b in errors[1:]), default=0.0)
         return _Attempt(q.copy(), errors[0][0], errors[0][1], fe, 0), rows
@@ -658,33 +688,34 @@ def _solve_qp_ik(
             and best.foot_error < 1e-6
         ):
             break
-        palm_jac, palm_err = _W_PALM[:, None] * rows[0][0], _W_PALM * rows[0][1]
-        jac = np.vstack([palm_jac, posture_rows])
-        err = np.concatenate([palm_err, _W_POSTURE * (posture[q_idx] - q[q_idx])])
-        lam = 1e-6 + 1e-4 * float(palm_err @ palm_err)
-        hess = jac.T @ jac + lam * np.eye(nv)
-        grad = -jac.T @ err
-        upper = np.full(nv, _MAX_STEP)
-        lower = -upper
+        palm_jac, palm_err = rows[0]
+        weighted = w2[:, None] * palm_jac
+        lam = 1e-6 + 1e-4 * float(palm_err @ (w2 * palm_err))
+        hess = palm_jac.T @ weighted + posture_hess + lam * eye
+        grad = -(weighted.T @ palm_err)
+        grad[v_idx] -= _W_POSTURE**2 * (posture[q_idx] - q[q_idx])
+        upper, lower = bupper[:nv], blower[:nv]
+        upper.fill(_MAX_STEP)
+        lower.fill(-_MAX_STEP)
         if joint_limits:
-            upper[v_idx] = np.minimum(upper[v_idx], hi - q[q_idx])
-            lower[v_idx] = np.maximum(lower[v_idx], lo - q[q_idx])
-        blocks = [(np.zeros((0, nv)), np.zeros(0), np.zeros(0), 0)]
+            upper[v_idx] = np.minimum(_MAX_STEP, hi - q[q_idx])
+            lower[v_idx] = np.maximum(-_MAX_STEP, lo - q[q_idx])
+        k = 0
         if balance_limit is not None:
             g, h = balance_limit.inequality(model, data, q)
-            blocks.append((g, h, np.full(len(h), -1e30), 0))
+            a_mat[:n_balance] = g
+            bupper[nv : nv + n_balance] = h
+            k = n_balance
         for foot_jac, foot_err in rows[1:]:  # the soles stay where they are: equalities
-            blocks.append((foot_jac, foot_err, foot_err, 5))
+            a_mat[k : k + 6] = foot_jac
+            bupper[nv + k : nv + k + 6] = foot_err
+            blower[nv + k : nv + k + 6] = foot_err
+            k += 6
         if body.floating:  # the pelvis stays upright (it may drop, shift and turn): equalities
             g, h = _upright(data.oMi[1].rotation, nv)
-            blocks.append((g, h, h, 5))
-        a_mat = np.vstack([b[0] for b in blocks])
-        bupper = np.concatenate([upper] + [b[1] for b in blocks])
-        blower = np.concatenate([lower] + [b[2] for b in blocks])
-        sense = np.concatenate(
-            [np.zeros(nv, dtype=np.intc)]
-            + [np.full(len(b[1]), b[3], dtype=np.intc) for b in blocks]
-        )
+            a_mat[k : k + 2] = g
+            bupper[nv + k : nv + k + 2] = h
+            blower[nv + k : nv + k + 2] = h
         dq, _, flag, _ = daqp.solve(hess, grad, a_mat, bupper, blower, sense)
         if flag <= 0:  # no step satisfies the constraints (the balance cannot hold)
             break
