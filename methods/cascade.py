@@ -126,6 +126,9 @@ class Certificates:
     min_slack, safety, s_lower : (b,) the positive certificate.
     max_support, support_safety, s_upper : (b,) the negative certificate.
     direction : (b, 6) the unit direction u of the negative certificate.
+    g : (b, 6, w m) :func:`frame_columns` of the grasps.
+    sigma_lb : (b,) the proved lower bound on sigma_min(G) over the wrench basis (nan where
+        rank 6 is not certified).
     """
 
     decided: NDArray[np.int8]
@@ -138,6 +141,8 @@ class Certificates:
     support_safety: FloatArray
     s_upper: FloatArray
     direction: FloatArray
+    g: FloatArray
+    sigma_lb: FloatArray
 
 
 def frame_columns(
@@ -407,6 +412,7 @@ def certify(
     out = Certificates()
     out.decided = np.zeros(b, dtype=np.int8)
     out.rank_certified = rank_certified
+    out.g, out.sigma_lb = g, sigma_lb
     out.force = force
     out.min_slack, out.safety, out.s_lower = _positive(gr, force, sigma_lb)
     normals_sum = g.reshape(b, 6, m, gr.width)[:, :, :, 2].sum(axis=2)
@@ -759,7 +765,10 @@ def decide_many(
 
         arrays = (positions, frames, friction, torsional, center, gamma)
         ipm = _ipm.solve_certified(
-            *(None if a is None else a[rest] for a in arrays), floor=10.0 * float(tol)
+            *(None if a is None else a[rest] for a in arrays),
+            floor=10.0 * float(tol),
+            g=cert.g[rest],
+            sigma_lb=cert.sigma_lb[rest],
         )
         done = rest[ipm.decided]
         codes[done] = 4
