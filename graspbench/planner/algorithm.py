@@ -157,15 +157,21 @@ def _links_touch_object(scene: Scene, q: FloatArray, links: list[str]) -> bool:
     return any(col.collide(g.obj, scene.target) for g in col.link_geometries(scene.robot, q, links))
 
 
-def _touches_environment(scene: Scene, q: FloatArray, links: list[str] | None) -> bool:
-    if not scene.environment:
-        return False
+def links_in_environment(
+    robot: Any, q: FloatArray, links: list[str] | None, environment: list[Any]
+) -> str | None:
+    """The first of ``links`` (all links: None) that touches the environment at ``q``, or None."""
+    if not environment:
+        return None
     col = _collision()
-    for g in col.link_geometries(scene.robot, q, links):
-        for e in scene.environment:
-            if col.collide(g.obj, e):
-                return True
-    return False
+    for g in col.link_geometries(robot, q, links):
+        if any(col.collide(g.obj, e) for e in environment):
+            return str(g.link)
+    return None
+
+
+def _touches_environment(scene: Scene, q: FloatArray, links: list[str] | None) -> bool:
+    return links_in_environment(scene.robot, q, links, scene.environment) is not None
 
 
 _MOVING: dict[tuple[str, str], list[str]] = {}
@@ -203,7 +209,8 @@ def _penetrates(scene: Scene, q: FloatArray, links: list[str], depth: float) -> 
     return False
 
 
-def _hand_links(robot: Any) -> list[str]:
+def hand_links(robot: Any) -> list[str]:
+    """The hand's links with collision geometry: the palm link and every finger link."""
     return [robot.palm_link] + [lk for v in robot.links.values() for lk in v]
 
 
@@ -215,7 +222,7 @@ def hand_pairs(robot: Any) -> list[tuple[str, str]]:
     if robot.name not in _PAIRS:
         col = _collision()
         _PAIRS[robot.name] = col.self_collision_pairs(
-            robot, _hand_links(robot), drop_touching_at_q0=False
+            robot, hand_links(robot), drop_touching_at_q0=False
         )
     return _PAIRS[robot.name]
 
@@ -323,7 +330,7 @@ def grasp_collisions(
     two non-adjacent hand links may touch.
     """
     robot, p = scene.robot, scene.cfg["planner"]
-    hand = _hand_links(robot)
+    hand = hand_links(robot)
     if _touches_environment(scene, q, sorted(set(hand) | set(moving or []))):
         return "environment"
     others = [lk for lk in hand if lk not in set(contacts)]
@@ -347,7 +354,7 @@ def clearance(scene: Scene, q: FloatArray, contacts: list[str]) -> tuple[float, 
     col = _collision()
     robot = scene.robot
     best: tuple[float, list[str]] = (float("inf"), [])
-    others = [lk for lk in _hand_links(robot) if lk not in set(contacts)]
+    others = [lk for lk in hand_links(robot) if lk not in set(contacts)]
     for g in col.link_geometries(robot, q, others):
         dist = col.distance(g.obj, scene.target).distance
         if dist < best[0]:

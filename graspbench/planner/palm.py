@@ -7,7 +7,14 @@ GRCmax can contain the box moving along the approach vector, i.e. the box's two 
 the approach fit within GRCmax's (and, a planner choice of ours, are at least GRCmin's, so that
 every finger of the style finds the object). The GRCdes centre is put on the box centre across
 the approach; along it, GRCdes is slid towards the face when the box is deeper than GRCdes. The
-palm pose follows from the GRCdes pose in the palm frame; the arm IK is solved there and the
+palm pose follows from the GRCdes pose in the palm frame. A pose where the hand, in the style's
+reference posture, would stand in the environment (a side approach to a short object on a
+table: the palm or the lower fingers in the table top), and stays there with the palm moved
+to any face centre of Algorithm 1's dp_p box, is dropped before any IK
+(:func:`hand_in_environment`): Algorithm 1 could only reject it on every attempt, and it would
+take the place of an approach the environment leaves free (from above). The IK is solved at the
+rest; an answer where a link the fallback level moves, other than the hand's, touches the
+environment (the forearm through a fridge's side wall) is dropped for the same reason; the
 candidates are ranked by wrist-joint norm plus ``cost_weight`` times (eq. (3)'s ``l_ij`` plus the
 oriented fit of the box in the GRC, see :class:`PalmCandidate`).
 """
@@ -23,6 +30,7 @@ from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP, Face
 from graspbench.planner.selection import StyleMatch
+from graspbench.planner.styles import GraspStyle
 from graspbench.planner.wholebody import ReachResult, reach, wrist_norm
 
 FloatArray = NDArray[np.float64]
@@ -109,6 +117,85 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     return out
 
 
+_HAND_AT_PALM: dict[tuple[str, str], list[tuple[str, FloatArray]]] = {}
+
+
+def _hand_from_palm(robot: Any, style: GraspStyle) -> list[tuple[str, FloatArray]]:
+    """(geometry name, its pose in the palm frame) of every hand link in the style's posture."""
+    from graspbench.planner.algorithm import hand_links  # it imports this module
+    from graspbench.robots import collision
+
+    key = (robot.name, style.name)
+    if key not in _HAND_AT_PALM:
+        q = robot.q0.copy()
+        q[robot.q_indices(list(style.posture))] = list(style.posture.values())
+        q = robot.apply_couplings(q)
+        palm_inv = np.linalg.inv(robot.frame_pose(q, robot.palm_frame))
+        _HAND_AT_PALM[key] = [
+            (g.name, palm_inv @ g.pose)
+            for g in collision.link_geometries(robot, q, hand_links(robot))
+        ]
+    return _HAND_AT_PALM[key]
+
+
+def hand_in_environment(
+    robot: Any, style: GraspStyle, palm_pose: FloatArray, environment: Sequence[Any]
+) -> str | None:
+    """The first hand link that touches the environment with the palm at ``palm_pose``, or None.
+
+    The hand stands in ``style``'s reference posture (python-fcl on the hand's meshes, the same
+    test Algorithm 1 applies to every palm pose it reaches); ``environment``: collision objects
+    of :mod:`graspbench.robots.collision` in the world frame.
+    """
+    if not environment:
+        return None
+    from graspbench.planner.algorithm import hand_links
+    from graspbench.robots import collision
+
+    geoms = {g.name: g for g in collision.link_geometries(robot, robot.q0, hand_links(robot))}
+    for name, pose in _hand_from_palm(robot, style):
+        g = geoms[name]
+        g.obj.set_pose(palm_pose @ pose, check=False)
+        if any(collision.collide(g.obj, e) for e in environment):
+            return g.link
+    return None
+
+
+def _hand_clear(
+    robot: Any, cand: PalmCandidate, environment: Sequence[Any], palm_offset: Sequence[float]
+) -> bool:
+    """Whether the hand of a nominal pose is clear of the environment at some palm offset.
+
+    Tried: the nominal pose, then the pose moved to each face centre of Algorithm 1's dp_p box
+    (``palm_offset`` half-widths [m] along the GRC's x, y, z), first clear one wins.
+    """
+    half = np.broadcast_to(np.asarray(palm_offset, dtype=float), (3,))
+    shifts = [np.zeros(3)] + [s * half[k] * np.eye(3)[k] for k in range(3) for s in (1, -1)]
+    rot = cand.grc_pose[:3, :3]
+    for dp in shifts:
+        pose = cand.palm_pose.copy()
+        pose[:3, 3] -= rot @ dp  # as Algorithm 1 moves the palm by dp_p
+        if hand_in_environment(robot, cand.match.style, pose, environment) is None:
+            return True
+    return False
+
+
+def _body_in_environment(robot: Any, q: FloatArray, level: str, environment: Sequence[Any]) -> bool:
+    """Whether a link the level moves, not of the hand, touches the environment at ``q``.
+
+    As Algorithm 1 tests every palm pose it reaches (an arm that reaches into a fridge through
+    its side wall rejects every attempt of the candidate); the hand is screened before the IK,
+    at the palm offsets Algorithm 1 samples (:func:`_hand_clear`).
+    """
+    if not environment:
+        return False
+    from graspbench.planner.algorithm import hand_links, links_in_environment, moving_links
+
+    hand = set(hand_links(robot))
+    body = [lk for lk in moving_links(robot, level) if lk not in hand]
+    return links_in_environment(robot, np.asarray(q), body, list(environment)) is not None
+
+
 _REACH: dict[str, tuple[str, float]] = {}
 
 
@@ -145,6 +232,8 @@ def palm_candidates(
     per_style: int | None = None,
     screen: int = 24,
     group_miss: float = 0.05,
+    environment: Sequence[Any] = (),
+    palm_offset: Sequence[float] = (0.0, 0.0, 0.0),
 ) -> list[PalmCandidate]:
     """Nominal palm poses where the IK at ``level`` solves, best first.
 
@@ -165,8 +254,14 @@ def palm_candidates(
     per_style : keep at most this many candidates of each style.
     screen : solve the IK for at most this many (region, face, rotation) groups.
     group_miss : skip a group whose first IK misses by more than this [m].
+    environment : collision objects of the environment (world frame); a nominal pose where the
+        hand in the style's posture touches one of them is dropped before its IK
+        (:func:`hand_in_environment`) unless it is clear at one of the face centres of the
+        ``palm_offset`` box (Algorithm 1's dp_p half-widths [m]), and so is an IK answer where a
+        link the level moves touches the environment.
     """
     nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
+    nominal = [c for c in nominal if _hand_clear(robot, c, environment, palm_offset)]
     nominal.sort(key=lambda c: c.match.cost + c.fit)
     reach_check = None
     if not robot.floating and level == "arm":
@@ -203,6 +298,8 @@ def palm_candidates(
             r = reach(robot, level, q_init, cand.palm_pose, restarts=effort, max_iterations=60)
             groups[key] = r if (r.success or r.position_error < group_miss) else None
         if not r.success:
+            continue
+        if _body_in_environment(robot, r.q, level, environment):
             continue
         w = wrist_norm(robot, r.q)
         found.append(

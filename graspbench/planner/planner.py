@@ -151,7 +151,8 @@ def plan(
         cands = palm_candidates(
             robot, matches, world_boxes, q_start, level,
             cost_weight=float(p["cost_weight"]), limit=int(p["candidates"]),
-            per_style=int(p["per_style"]),
+            per_style=int(p["per_style"]), environment=world["env_objects"],
+            palm_offset=p["palm_offset"],
         )  # fmt: skip
         scene.add_time("palm_s", time.perf_counter() - t0)
         for cand in cands:
