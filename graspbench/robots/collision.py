@@ -113,6 +113,7 @@ class CollisionObject:
     _fcl: Any = None
     _fcl_mesh: Any = None
     _neighbours: dict[int, NDArray[np.int64]] = field(default_factory=dict)
+    _moved: bool = False  # the pose changed since fcl's transform was set
 
     def __post_init__(self) -> None:
         self.pose = check_pose(self.pose)
@@ -143,22 +144,34 @@ class CollisionObject:
     @property
     def fcl_object(self) -> Any:
         """The ``fcl.CollisionObject`` (primitive or BVH) at the current pose."""
+        if self._moved:
+            self._sync()
         return self._fcl
 
     def mesh_object(self) -> Any:
         """An ``fcl.CollisionObject`` of the surface mesh (built on first use) at the pose."""
+        if self._moved:
+            self._sync()
         if self._fcl_mesh is None:
             self._fcl_mesh = fcl.CollisionObject(_shape(self.mesh)[1], _tf(self.pose))
         return self._fcl_mesh
 
     def set_pose(self, pose: Any, check: bool = True) -> CollisionObject:
-        """Move the object to a world ``pose`` (4, 4); returns self."""
+        """Move the object to a world ``pose`` (4, 4); returns self.
+
+        fcl's transform follows on the next query (building one costs ~10 us, and a robot's
+        links are all moved at every configuration while a query may need a few of them).
+        """
         self.pose = check_pose(pose) if check else pose
+        self._moved = True
+        return self
+
+    def _sync(self) -> None:
         tf = _tf(self.pose)
         self._fcl.setTransform(tf)
         if self._fcl_mesh is not None and self._fcl_mesh is not self._fcl:
             self._fcl_mesh.setTransform(tf)
-        return self
+        self._moved = False
 
     def neighbours(self, tri: int) -> NDArray[np.int64]:
         """Faces sharing a vertex with triangle ``tri`` (itself included)."""
@@ -588,7 +601,7 @@ def link_geometries(robot: Any, q: Any, links: Iterable[str] | None = None) -> l
     for name, (link, joint, placement, obj) in cache.items():
         if wanted is not None and link not in wanted:
             continue
-        pose = np.array(data.oMi[joint].homogeneous) @ placement
+        pose = data.oMi[joint].homogeneous @ placement
         obj.set_pose(pose, check=False)  # a product of rigid transforms
         out.append(LinkGeometry(link, name, obj.mesh, pose, obj))
     return out
