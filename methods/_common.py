@@ -6,8 +6,11 @@ import numbers
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
+from scipy.linalg import lapack
 
 from graspbench.exceptions import OptionError
+from graspbench.wrench import RANK_TOL
 
 
 def check_int(options: dict[str, Any], name: str, minimum: int) -> None:
@@ -71,3 +74,28 @@ def decided(margin: float, tol: float = DECISION_TOL) -> tuple[bool, float]:
     if margin > tol:
         return True, margin
     return False, min(margin, 0.0)
+
+
+#: rank 6 is certified without an SVD when the eigenvalues of G G^T, widened by
+#: ``EIG_SAFETY trace`` for rounding, put sigma_min / sigma_max above ``RANK_CERTIFY``
+EIG_SAFETY = 1e-12
+RANK_CERTIFY = 1e3 * RANK_TOL
+
+
+def rank6_certified(g: NDArray[np.float64]) -> bool:
+    """True if G (6, n) certainly has numerical rank 6 as an SVD with ``RANK_TOL`` counts it.
+
+    From the eigenvalues of the 6 x 6 ``G G^T`` (LAPACK dsyev, cheaper than the SVD of G):
+    ``lam_min - EIG_SAFETY trace > RANK_CERTIFY^2 (lam_max + EIG_SAFETY trace)`` puts
+    sigma_min / sigma_max of G a thousand times clear of ``RANK_TOL`` even after the rounding
+    of forming and solving ``G G^T`` (backward errors of order 1e-15 trace). False means
+    "not certified" (ill-conditioned or rank deficient): the caller decides by the SVD.
+    """
+    if g.shape[0] != 6:
+        return False
+    lam, _, info = lapack.dsyev(g @ g.T, compute_v=0)
+    if info != 0:
+        return False
+    pad = EIG_SAFETY * float(lam.sum())
+    low = float(lam[0]) - pad
+    return low > 0 and low > RANK_CERTIFY * RANK_CERTIFY * (float(lam[-1]) + pad)

@@ -715,7 +715,7 @@ def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
             direction=cert["direction"],
         )
         return Quality(False, cert["s_upper"], status=OPTIMAL, extras=extras)
-    q = _socp.answer_data(cs, st, g, tol=tol, max_iter=max_iter)
+    q = _socp.answer_data(cs, st, g, tol=tol, max_iter=max_iter, rank=extras["rank"])
     extras.update(q.extras)
     extras["decided_by"] = SOCP
     return Quality(q.force_closure, q.margin, status=q.status, extras=extras, force=q.force)

@@ -41,7 +41,7 @@ import numpy as np
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
-from graspbench.methods._common import decided
+from graspbench.methods._common import decided, rank6_certified
 from graspbench.methods._highs import run as run_highs
 from graspbench.methods._highs import thread_highs
 from graspbench.methods._hull import check_edges, primitive_points, unit_ring, wrench_rank
@@ -153,7 +153,8 @@ def _point_contact_data(cs: ContactSet, edges: int) -> tuple[np.ndarray, int]:
     basis[:, :3] = frames
     np.matmul(cross, frames, out=basis[:, 3:])
     basis[:, 3:] *= cs.torque_scale
-    rank = matrix_rank(basis.transpose(1, 0, 2).reshape(6, 3 * m), RANK_TOL)
+    g = basis.transpose(1, 0, 2).reshape(6, 3 * m)
+    rank = 6 if rank6_certified(g) else matrix_rank(g, RANK_TOL)
     scale = np.ones((m, 1, 3))
     scale[:, 0, :2] = cs.friction[:, None]
     points = np.matmul(_ring_t1_t2_n(edges) * scale, basis.transpose(0, 2, 1))

@@ -34,7 +34,7 @@ from graspbench.methods._clarabel import Csc as _Csc
 from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._clarabel import solve as _solve_fresh
 from graspbench.methods._clarabel import solve_reusing as _solve_reusing
-from graspbench.methods._common import check_float, check_int, decided
+from graspbench.methods._common import check_float, check_int, decided, rank6_certified
 from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import (
     INACCURATE,
@@ -257,7 +257,13 @@ def _settings(tol: float, max_iter: int, equilibrate: bool = False) -> Any:
 
 
 def _rank(g: np.ndarray) -> int:
-    """Numerical rank of G as :func:`graspbench.wrench.matrix_rank` (LAPACK gesdd directly)."""
+    """Numerical rank of G as :func:`graspbench.wrench.matrix_rank` (LAPACK directly).
+
+    Rank 6 from :func:`graspbench.methods._common.rank6_certified` when it holds (cheaper);
+    otherwise the SVD (gesdd) decides.
+    """
+    if rank6_certified(g):
+        return 6
     s = lapack.dgesdd(g.T, compute_uv=0)[1]
     if s.size == 0 or s[0] <= 0:
         return 0
@@ -318,13 +324,23 @@ def single_data(cs: ContactSet) -> tuple[Any, np.ndarray]:
 
 
 def answer_data(
-    cs: ContactSet, st: Any, g: np.ndarray, *, tol: float = 1e-8, max_iter: int = 100
+    cs: ContactSet,
+    st: Any,
+    g: np.ndarray,
+    *,
+    tol: float = 1e-8,
+    max_iter: int = 100,
+    rank: int | None = None,
 ) -> Quality:
-    """:func:`run` on the data of :func:`single_data` (the same answer, G not recomputed)."""
+    """:func:`run` on the data of :func:`single_data` (the same answer, G not recomputed).
+
+    ``rank``: the rank of G if the caller has already proved it (else computed here).
+    """
     tol, max_iter = float(tol), int(max_iter)
     tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
     values = _values(g[None], cs.friction[None], tors, st)[0]
-    return _answer(_solve(st, values, tol, max_iter), _rank(g), st.n, tol)
+    sol = _solve(st, values, tol, max_iter)
+    return _answer(sol, _rank(g) if rank is None else rank, st.n, tol)
 
 
 def rank(g: np.ndarray) -> int:

@@ -244,3 +244,28 @@ def test_falls_back_to_scipy_matrices_when_clarabel_wants_them(monkeypatch):
     assert _clarabel._light_csc == [False]
     gb.evaluate(ring(3, 0.5), "socp")
     assert calls[-1] == "csc_matrix"
+
+
+def test_rank_certificate_agrees_with_the_svd_and_never_certifies_a_deficient_matrix():
+    # checked against numpy's SVD count (RANK_TOL), not the eigenvalue route it replaces
+    from graspbench.methods._common import rank6_certified
+    from graspbench.wrench import RANK_TOL
+
+    rng = np.random.default_rng(3)
+    certified = 0
+    for k in range(400):
+        g = rng.normal(size=(6, 12))
+        u, s, vt = np.linalg.svd(g, full_matrices=False)
+        # singular value ratios from 1 down to 1e-12 (rank 5 to the SVD below 1e-9), never
+        # exactly at 1e-9, where two SVDs may round either way
+        s[-1] = s[0] * 10.0 ** -(12 * (k + 0.5) / 400)
+        g = (u * s) @ vt
+        svd_rank = int(np.sum(np.linalg.svd(g, compute_uv=False) > RANK_TOL * s[0]))
+        if rank6_certified(g):
+            certified += 1
+            assert svd_rank == 6, (k, s[-1] / s[0])
+        assert socp.rank(g) == svd_rank, (k, s[-1] / s[0])
+    # ratios above ~1e-5 are certified; the rest went to the SVD and still got its answer
+    assert 150 <= certified <= 250, certified
+    assert not rank6_certified(np.zeros((6, 12)))
+    assert not rank6_certified(rng.normal(size=(6, 5)))  # at most rank 5
