@@ -8,11 +8,11 @@ import pytest
 
 import graspbench.robots as robots
 from graspbench.planner import wholebody
-from graspbench.planner.planner import build_world, object_boxes
+from graspbench.planner.planner import attempts_stopped_by, build_world, object_boxes
 from graspbench.planner.scenario import load_scenario
 from graspbench.planner.selection import select_styles
 from graspbench.planner.styles import load_styles
-from graspbench.robots import balance
+from graspbench.robots import balance, collision
 
 
 @pytest.fixture(scope="module")
@@ -27,6 +27,12 @@ def _pelvis_z(robot, q):
 def _palm_down(x, y, z):
     pose = np.eye(4)
     pose[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    pose[:3, 3] = [x, y, z]
+    return pose
+
+
+def _translation(x, y, z):
+    pose = np.eye(4)
     pose[:3, 3] = [x, y, z]
     return pose
 
@@ -90,3 +96,39 @@ def test_levels_for_robots_without_a_body():
     assert wholebody.levels_for(robots.load("floating_hdh"), ["arm", "waist", "squat"]) == ["arm"]
     with pytest.raises(Exception, match="not in"):
         wholebody.levels_for(robots.load("talos_hdh"), ["kneel"])
+
+
+def test_unreached_names_a_collision_with_the_environment():
+    # a can 5 cm behind a wall that stands between it and the robot: the palm is reached,
+    # through the wall
+    cfg = load_scenario(
+        {
+            "object": {"name": "can_200ml", "mass": 0.15, "xy": [0.45, -0.25], "max_regions": 1},
+            "environment": {"kind": "table", "height": 0.75, "distance": 0.3},
+        }
+    )
+    world = build_world(cfg)
+    robot = world["robot"]
+    boxes, world_boxes = object_boxes(cfg, world)
+    matches = select_styles(load_styles("hdh", None), boxes, world["mass"])
+    payload = wholebody.payload_of(cfg, world["object_pose"])
+    assert wholebody.unreached(robot, "squat", robot.q0, matches, world_boxes, payload) == ""
+    wall = collision.box([0.02, 1.0, 1.0], _translation(0.4, -0.25, 0.9), name="wall")
+    text = wholebody.unreached(
+        robot, "squat", robot.q0, matches, world_boxes, payload, environment=[wall]
+    )
+    assert text.startswith("at the squat level, collision: the ") and "touches wall" in text
+
+
+def test_attempts_stopped_by_counts_every_attempt():
+    counts = {"rejected_environment": 144, "rejected_fingers": 58, "checks": 14,
+              "rejected_check": 14}  # fmt: skip
+    text = attempts_stopped_by(counts, 216)
+    assert text == (
+        "collision with the environment 144 of 216, a finger that did not close onto the"
+        " object 58 of 216, the force-closure check 14 of 216"
+    )
+    assert attempts_stopped_by({"rejected_palm": 2}, 5) == (
+        "no palm pose reached by the IK 3 of 5, the palm in the object 2 of 5"
+    )
+    assert attempts_stopped_by({}, 0) == ""

@@ -210,14 +210,46 @@ def plan(
         f"no grasp found: {len(result.candidates)} palm candidates (levels with IK: {tried}),"
         f" {result.attempts} attempts of Algorithm 1"
     )
+    stopped = attempts_stopped_by(scene.counts, result.attempts)
+    if stopped:
+        result.message += f"; the attempts stopped at: {stopped}"
     levels = levels_for(robot, p["fallbacks"])
     if levels and not any(c.startswith(f"{levels[-1]}:") for c in result.candidates):
         # the body reached no palm pose at its last level: which limit stopped it, measured
         payload = payload_of(cfg, world["object_pose"])
-        why = unreached(robot, levels[-1], q_start, matches, world_boxes, payload)
+        why = unreached(robot, levels[-1], q_start, matches, world_boxes, payload,
+                        environment=world["env_objects"])  # fmt: skip
         if why:
             result.message += f"; {why}"
     return _finish(result, scene, timings, t_start)
+
+
+#: Algorithm 1's rejection counters and what each says stopped an attempt
+_STOPS = {
+    "rejected_environment": "collision with the environment",
+    "rejected_palm": "the palm in the object",
+    "rejected_fingers": "a finger that did not close onto the object",
+    "rejected_object": "a hand link in the object",
+    "rejected_contact": "a contact link off the surface",
+    "rejected_self": "hand self-collision",
+    "rejected_check": "the force-closure check",
+    "rejected_exact": "the exact test",
+}
+
+
+def attempts_stopped_by(counts: Mapping[str, int], attempts: int) -> str:
+    """Where Algorithm 1's failed attempts stopped, most frequent first, from its counters.
+
+    Every attempt ends at one rejection (a ``rejected_*`` counter) or, when no sampled palm
+    pose was reached, at the IK (the attempts less every rejection). "" for no attempts.
+    """
+    stops = [(n, _STOPS.get(k, k.removeprefix("rejected_").replace("_", " ")))
+             for k, n in counts.items() if k.startswith("rejected_") and n > 0]  # fmt: skip
+    ik = attempts - sum(n for n, _ in stops)
+    if ik > 0:
+        stops.append((ik, "no palm pose reached by the IK"))
+    stops.sort(key=lambda t: -t[0])
+    return ", ".join(f"{what} {n} of {attempts}" for n, what in stops)
 
 
 def _finish(

@@ -12,6 +12,7 @@ before it moves to the next; :func:`unreached` says, measured, which limit stopp
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -159,32 +160,51 @@ def unreached(
     boxes_world: list[Any],
     payload: tuple[float, FloatArray] | None = None,
     tries: int = 3,
+    environment: Sequence[Any] = (),
 ) -> str:
     """Which limit keeps the body from the nominal palm poses at ``level``, measured.
 
     The ``tries`` nominal palm poses of lowest eq. (3) cost (plus fit) are solved with the
-    diagnosis on (:func:`graspbench.robots.ik.whole_body_ik`); the text for the one the palm came
-    nearest to is returned, or "" if the level has no whole-body IK or a pose is reached.
+    diagnosis on (:func:`graspbench.robots.ik.whole_body_ik`). A pose reached with the body
+    (any link the level moves, the hand included) touching the ``environment`` is a collision.
+    Returned: the text for the pose the palm came nearest to (a collision counts as reached),
+    or "" if the level has no whole-body IK or a pose is reached free of the environment.
 
     Parameters
     ----------
     matches : style / box pairs (:func:`graspbench.planner.selection.select_styles`).
     boxes_world : the OCPs in the world frame, indexed by region.
+    environment : collision objects of the environment (world frame).
     """
     from graspbench.planner.palm import nominal_poses
+    from graspbench.robots import collision
 
     if level == "arm" or robot.floating or not robot.torso_joints:
         return ""
     nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
     nominal.sort(key=lambda c: c.match.cost + c.fit)
     best: ReachResult | None = None
+    hit: tuple[str, str] | None = None
     for cand in nominal[:tries]:
         r = reach(robot, level, q_init, cand.palm_pose, restarts=2, payload=payload, diagnose=True)
         if r.success:
-            return ""
+            hit = collision.touching(robot, _in_style(robot, r.q, cand), list(environment))
+            if hit is None:
+                return ""
+            continue
         if best is None or r.position_error < best.position_error:
             best = r
+    if hit is not None:
+        return f"at the {level} level, collision: the {hit[0]} touches {hit[1]} at the palm pose"
     return "" if best is None else f"at the {level} level, {best.limit}"
+
+
+def _in_style(robot: Any, q: FloatArray, cand: Any) -> FloatArray:
+    """``q`` with the hand in the candidate style's reference posture (as Algorithm 1 sets it)."""
+    posture = cand.match.style.posture
+    out = np.asarray(q, dtype=float).copy()
+    out[robot.q_indices(list(posture))] = list(posture.values())
+    return np.asarray(robot.apply_couplings(out))
 
 
 def wrist_norm(robot: Any, q: FloatArray) -> float:

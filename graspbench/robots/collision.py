@@ -607,6 +607,22 @@ def link_geometries(robot: Any, q: Any, links: Iterable[str] | None = None) -> l
     return out
 
 
+def touching(
+    robot: Any, q: Any, obstacles: Sequence[CollisionObject], links: Iterable[str] | None = None
+) -> tuple[str, str] | None:
+    """The first link (of ``links``, default all with geometry) touching an obstacle at ``q``.
+
+    Returns ``(link, obstacle name)`` or None (fcl's collision test, no distance).
+    """
+    if not obstacles:
+        return None
+    for g in link_geometries(robot, q, links):
+        for o in obstacles:
+            if collide(g.obj, o):
+                return g.link, o.name
+    return None
+
+
 def _min_result(results: Iterable[DistanceResult]) -> DistanceResult | None:
     best = None
     for r in results:
