@@ -73,18 +73,22 @@ def test_payload_of_takes_the_scenario_mass_or_the_objects_own():
     assert wholebody.payload_of(cfg, pose)[0] == pytest.approx(0.2)  # the capsule's own mass
 
 
-def test_unreached_names_the_limit_it_measured():
+def _can_on_a_table(x):
+    """(robot, matches, world boxes, payload) of a 200 ml can at ``x`` [m] on a 0.75 m table."""
     cfg = load_scenario(
         {
-            "object": {"name": "can_200ml", "mass": 0.15, "xy": [1.5, -0.25], "max_regions": 1},
+            "object": {"name": "can_200ml", "mass": 0.15, "xy": [x, -0.25], "max_regions": 1},
             "environment": {"kind": "table", "height": 0.75, "distance": 0.3},
         }
     )
     world = build_world(cfg)
-    robot = world["robot"]
     boxes, world_boxes = object_boxes(cfg, world)
     matches = select_styles(load_styles("hdh", None), boxes, world["mass"])
-    payload = wholebody.payload_of(cfg, world["object_pose"])
+    return world["robot"], matches, world_boxes, wholebody.payload_of(cfg, world["object_pose"])
+
+
+def test_unreached_names_the_limit_it_measured():
+    robot, matches, world_boxes, payload = _can_on_a_table(1.5)
     text = wholebody.unreached(robot, "squat", robot.q0, matches, world_boxes, payload)
     # 1.2 m past the table's edge: the centre of mass would leave the soles' polygon
     assert text.startswith("at the squat level, palm ")
@@ -101,17 +105,7 @@ def test_levels_for_robots_without_a_body():
 def test_unreached_names_a_collision_with_the_environment():
     # a can 5 cm behind a wall that stands between it and the robot: the palm is reached,
     # through the wall
-    cfg = load_scenario(
-        {
-            "object": {"name": "can_200ml", "mass": 0.15, "xy": [0.45, -0.25], "max_regions": 1},
-            "environment": {"kind": "table", "height": 0.75, "distance": 0.3},
-        }
-    )
-    world = build_world(cfg)
-    robot = world["robot"]
-    boxes, world_boxes = object_boxes(cfg, world)
-    matches = select_styles(load_styles("hdh", None), boxes, world["mass"])
-    payload = wholebody.payload_of(cfg, world["object_pose"])
+    robot, matches, world_boxes, payload = _can_on_a_table(0.45)
     assert wholebody.unreached(robot, "squat", robot.q0, matches, world_boxes, payload) == ""
     wall = collision.box([0.02, 1.0, 1.0], _translation(0.4, -0.25, 0.9), name="wall")
     text = wholebody.unreached(
