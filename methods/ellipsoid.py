@@ -441,7 +441,9 @@ def _finish(
     m: int, rank6: NDArray[np.bool_], values: FloatArray, threshold: float
 ) -> tuple[NDArray[np.bool_], FloatArray, list[str]]:
     margin = np.where(rank6, m - values - threshold, 0.0)
-    statuses = [OPTIMAL if ok else RANK_DEFICIENT for ok in rank6.tolist()]
+    statuses = [OPTIMAL] * rank6.size  # one list, then the few rank-deficient grasps
+    for k in np.flatnonzero(~rank6).tolist():
+        statuses[k] = RANK_DEFICIENT
     return margin > 0.0, margin, statuses
 
 
@@ -537,6 +539,11 @@ def _cholesky_values(
     return value, tr_inv
 
 
+def _contact_sum(x: FloatArray, y: FloatArray) -> FloatArray:
+    """(b,) ``sum_i x_i y_i`` over the contacts of (m, b) arrays, in one pass (no temporary)."""
+    return np.asarray(np.einsum("mb,mb->b", x, y))
+
+
 def _frame_free_one(
     positions: FloatArray,
     normals: FloatArray,
@@ -579,7 +586,7 @@ def _frame_free_one(
     ar = [at2 * x for x in r]  # a_t^2 r_i, per component
     q = [x.sum(axis=0) for x in ar]
     s_at2 = at2.sum(axis=0)
-    r2 = sum((ar[k] * r[k]).sum(axis=0) for k in range(3))
+    r2 = sum(_contact_sum(ar[k], r[k]) for k in range(3))
     axes = [a_t, a_n[None, :]]
     tors: list[FloatArray] | None = None
     if torsion is not None:
@@ -590,7 +597,7 @@ def _frame_free_one(
     mat: list[list[Any]] = [[None] * 6 for _ in range(6)]
     for i in range(6):
         for j in range(i, 6):
-            e = (cu[i] * u[j]).sum(axis=0)
+            e = _contact_sum(cu[i], u[j])
             if i == j and i < 3:
                 e += s_at2
             elif i < 3 <= j:  # top right: sum a_t^2 S_i^T = -[q]x, entry (i, k) = eps_ikl q_l
@@ -598,11 +605,11 @@ def _frame_free_one(
                 if i != k:
                     e += q[3 - i - k] if (k - i) % 3 == 1 else -q[3 - i - k]
             elif i >= 3:
-                e -= (ar[i - 3] * r[j - 3]).sum(axis=0)
+                e -= _contact_sum(ar[i - 3], r[j - 3])
                 if i == j:
                     e += r2
                 if tors is not None:
-                    e += (tors[i - 3] * n[j - 3]).sum(axis=0)
+                    e += _contact_sum(tors[i - 3], n[j - 3])
             mat[i][j] = e
     d = [x.sum(axis=0) * -fm for x in u]  # w - fmax G N with w = -wrench (torques scaled)
     if wrench is not None:
