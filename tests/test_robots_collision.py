@@ -197,3 +197,31 @@ def test_min_self_distance_is_the_smallest_of_all_self_distances():
         every = col.self_distances(hand, q)
         pair = min(every, key=lambda p: every[p].distance)
         assert col.min_self_distance(hand, q) == (every[pair].distance, pair)
+
+
+def test_world_bounds_contain_the_true_primitive_and_collide_agrees_with_fcl():
+    import fcl
+
+    rng = np.random.default_rng(5)
+    shapes = [col.sphere(0.05), col.capsule(0.03, 0.2), col.cylinder(0.04, 0.1),
+              col.box([0.1, 0.2, 0.05])]  # fmt: skip
+    for _ in range(20):
+        for s in shapes:
+            s.set_pose(_pose(rng.uniform(-0.1, 0.1, 3), rng.normal(size=3), rng.uniform(0, 3)))
+        for a in shapes:
+            lo, hi = a.world_bounds()
+            # the primitive's extreme along each world axis, measured from a point 1 km away
+            # on that axis (1e-5 m short at most: 0.1 m off the axis), lies within its bounds
+            probe = fcl.CollisionObject(fcl.Sphere(1e-6), fcl.Transform())
+            for k in range(3):
+                for sign, bound in ((1.0, hi[k]), (-1.0, lo[k])):
+                    far = np.zeros(3)
+                    far[k] = sign * 1e3
+                    probe.setTransform(fcl.Transform(far))
+                    d = fcl.distance(a.fcl_object, probe, fcl.DistanceRequest(True))
+                    extreme = sign * (1e3 - d)
+                    assert sign * extreme <= sign * bound + 1e-5
+            for b in shapes:
+                if a is not b:
+                    slow = fcl.collide(a.fcl_object, b.fcl_object, fcl.CollisionRequest())
+                    assert col.collide(a, b) == (slow > 0)

@@ -114,6 +114,7 @@ class CollisionObject:
     _fcl_mesh: Any = None
     _neighbours: dict[int, NDArray[np.int64]] = field(default_factory=dict)
     _moved: bool = False  # the pose changed since fcl's transform was set
+    _bounds: FloatArray | None = None  # world_bounds at the current pose
 
     def __post_init__(self) -> None:
         self.pose = check_pose(self.pose)
@@ -126,8 +127,12 @@ class CollisionObject:
             "ij,ij->i", self.face_normals, self.vertices[self.faces[:, 0]]
         )
         lo, hi = self.vertices.min(axis=0), self.vertices.max(axis=0)
-        self._corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                                  for z in (lo[2], hi[2])])  # fmt: skip
+        if self.kind in ("sphere", "capsule", "cylinder"):  # the true shape's box, not the
+            r = float(self.params["radius"])  # tessellation's (which lies inside it)
+            half_z = r if self.kind == "sphere" else 0.5 * float(self.params["length"])
+            half_z += r if self.kind == "capsule" else 0.0
+            lo, hi = np.array([-r, -r, -half_z]), np.array([r, r, half_z])
+        self._center, self._half = 0.5 * (lo + hi), 0.5 * (hi - lo)
         #: convex surface: penetration depths use its face planes (exact and fast)
         self.convex, bvh = _shape(self.mesh)
         if self.kind == "mesh":
@@ -164,6 +169,7 @@ class CollisionObject:
         """
         self.pose = check_pose(pose) if check else pose
         self._moved = True
+        self._bounds = None
         return self
 
     def _sync(self) -> None:
@@ -183,9 +189,17 @@ class CollisionObject:
         return out
 
     def world_bounds(self) -> FloatArray:
-        """World axis-aligned bounds of the object, shape (2, 3) [m] (from its local box)."""
-        w = self._corners @ self.pose[:3, :3].T + self.pose[:3, 3]
-        return np.array([w.min(axis=0), w.max(axis=0)])
+        """World axis-aligned bounds of the object, shape (2, 3) [m] (from its local box).
+
+        They contain the object (for a sphere, capsule or cylinder the true shape, not only
+        its tessellation); computed once per pose.
+        """
+        if self._bounds is None:
+            rot = self.pose[:3, :3]
+            center = rot @ self._center + self.pose[:3, 3]
+            half = np.abs(rot) @ self._half
+            self._bounds = np.array([center - half, center + half])
+        return self._bounds
 
     def world_mesh(self) -> trimesh.Trimesh:
         """The surface mesh moved to the world frame."""
@@ -496,9 +510,19 @@ def _mesh_penetration(a: CollisionObject, b: CollisionObject) -> DistanceResult:
     return DistanceResult(-depth, np.asarray(pa), np.asarray(pb), np.asarray(nb, float), tri)
 
 
+_CREQ = fcl.CollisionRequest(num_max_contacts=1, enable_contact=False)
+
+
 def collide(a: CollisionObject, b: CollisionObject) -> bool:
-    """True if ``a`` and ``b`` touch or overlap (fcl collision test, no distance)."""
-    req = fcl.CollisionRequest(num_max_contacts=1, enable_contact=False)
+    """True if ``a`` and ``b`` touch or overlap (fcl collision test, no distance).
+
+    Objects whose world boxes (:meth:`CollisionObject.world_bounds`) are apart do not touch,
+    and fcl is not asked.
+    """
+    ba, bb = a.world_bounds(), b.world_bounds()
+    if (ba[0] > bb[1]).any() or (bb[0] > ba[1]).any():
+        return False
+    req = _CREQ
     oa, ob = (
         (a.fcl_object, b.fcl_object)
         if a.is_primitive and b.is_primitive
