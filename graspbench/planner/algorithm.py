@@ -382,11 +382,12 @@ def _close_contact(
     """Close the assigned joint of ``c`` until its link is within ``threshold`` of the object.
 
     The joint starts ``open_by`` (default the scenario's ``open``) [rad] before its value in
-    ``q``; a step that penetrates is bisected.
+    ``q``, and opens further (doubling, up to its joint limit) while the link or a ``guard``
+    link starts in the object; a step that penetrates is bisected.
     ``later`` is the finger's next contact (the distal link of an envelope finger): when it
     touches first, its joint is opened by steps until it is free and the closing goes on.
     Returns the configuration and the distance result, or None when the joint limit is reached,
-    a ``guard`` link hits the object first, or the link already touches when open.
+    a ``guard`` link hits the object first, or the link touches even with the joint fully open.
     """
     capable = [c.link]
     p = scene.cfg["planner"]
@@ -419,15 +420,16 @@ def _close_contact(
         return False
 
     opening = float(p["open"]) if open_by is None else float(open_by)
-    while True:  # open further (up to `open`) while the finger starts inside the object
+    widest = abs(q[i] - (lo[i] if s > 0 else hi[i]))  # to the joint's opening limit
+    while True:  # open further (up to the joint limit) while the finger starts in the object
         value = float(np.clip(q[i] - s * opening, lo[i], hi[i]))
         blocked, d, _ = _probe(scene, at(value), capable, guard, tol)
         if not (blocked or d is None):
             break
-        if opening >= float(p["open"]):
+        if opening >= widest:
             scene.count("closing_touch_when_open")
-            return None  # the finger still touches the object when open
-        opening = min(2.0 * opening + step, float(p["open"]))
+            return None  # the finger still touches the object when fully open
+        opening = min(2.0 * opening + step, widest)
     while True:
         scene.count("closing_steps")
         nxt = value + s * step

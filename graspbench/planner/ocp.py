@@ -8,7 +8,7 @@ the profile by dynamic programming, keeping a split only where neighbouring regi
 by at least ``min_ratio``.
 
 A box face is *free* (offered to the palm, sec. 3.2) unless it touches another region's box or
-the environment (the table the object stands on, a shelf, ...).
+the environment covers its centre (the table the object stands on, a shelf, ...).
 """
 
 from __future__ import annotations
@@ -414,12 +414,13 @@ def _box_object(edges: ArrayLike, pose: FloatArray) -> fcl.CollisionObject:
     return fcl.CollisionObject(fcl.Box(*e), fcl.Transform(pose[:3, :3], pose[:3, 3]))
 
 
-def _face_slab(box: OCP, k: int, thickness: float) -> fcl.CollisionObject:
+def _face_slab(box: OCP, k: int, thickness: float, size: float = 0.98) -> fcl.CollisionObject:
+    """A slab ``thickness`` [m] thick on face ``k``'s outer side, ``size`` times the face wide."""
     f = box.face(k)
     pose = np.eye(4)
     pose[:3, :3] = np.stack([f.u, f.v, f.normal], axis=1)
     pose[:3, 3] = f.center + 0.5 * thickness * f.normal
-    return _box_object([0.98 * f.extent_u, 0.98 * f.extent_v, thickness], pose)
+    return _box_object([size * f.extent_u, size * f.extent_v, thickness], pose)
 
 
 def _touches(slab: fcl.CollisionObject, other: fcl.CollisionObject) -> bool:
@@ -436,8 +437,12 @@ def mark_touching(
 ) -> list[OCP]:
     """Boxes with ``free`` updated for the faces that touch something.
 
-    A face is not free if a slab ``tol`` [m] thick on its outer side touches another box or an
-    environment object (python-fcl collision objects in the same frame as the boxes).
+    A face is not free if a slab ``tol`` [m] thick on its outer side touches another box, or if
+    the environment (python-fcl collision objects in the same frame as the boxes) covers the
+    face's centre, where the palm approaches it: the slab's middle, ``tol`` wide. A face that
+    the environment only grazes at its rim (the side of a box tilted by an off-centre handle,
+    its lower corner in the table) stays free; the hand's own collision test at each palm pose
+    (:func:`graspbench.planner.palm.hand_in_environment`) decides there.
     """
     others = [_box_object(b.edges, b.pose) for b in boxes]
     out = []
@@ -448,7 +453,10 @@ def mark_touching(
                 continue
             slab = _face_slab(box, k, tol)
             hit = any(_touches(slab, o) for j, o in enumerate(others) if j != i)
-            hit = hit or any(_touches(slab, e) for e in environment)
+            if environment and not hit:
+                f = box.face(k)
+                middle = _face_slab(box, k, tol, tol / max(min(f.extent_u, f.extent_v), tol))
+                hit = any(_touches(middle, e) for e in environment)
             free[k] = not hit
         out.append(replace(box, free=tuple(free)))
     return out

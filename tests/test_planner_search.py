@@ -1,0 +1,141 @@
+"""Where the planner's search looks: palm poses the environment leaves free, faces it covers.
+
+Known answers built by hand or measured once on a scene: a cube on a 0.45 m table offers only
+its top to the hand (every side approach puts the palm or the lower fingers in the table top);
+an arm link inside an obstacle rejects an IK answer, the hand there does not (the hand is
+screened before the IK, at the palm offsets Algorithm 1 samples); a box tilted on a table keeps
+the faces the table only grazes; a finger that starts inside the object opens to its joint
+limit, not only by ``planner.open``, before it closes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from graspbench.planner import algorithm, palm
+from graspbench.planner.ocp import OCP, mark_touching
+from graspbench.planner.planner import build_world, object_boxes
+from graspbench.planner.scenario import load_scenario
+from graspbench.planner.selection import select_styles
+from graspbench.planner.styles import StyleContact, load_styles
+from graspbench.robots import collision, load
+
+CUBE = "experiments/scenarios/heldout/cube_table045.yaml"
+
+
+@pytest.fixture(scope="module")
+def cube_world():
+    cfg = load_scenario(CUBE)
+    world = build_world(cfg)
+    boxes, world_boxes = object_boxes(cfg, world)
+    matches = select_styles(load_styles("hdh"), boxes, world["mass"])
+    return cfg, world, world_boxes, matches
+
+
+def test_a_short_cube_on_a_low_table_is_approached_only_from_above(cube_world):
+    cfg, world, world_boxes, matches = cube_world
+    robot, env = world["robot"], world["env_objects"]
+    assert [m.style.name for m in matches] == ["fingertip3-large", "fingertip3-mid",
+                                               "fingertip3-small"]  # fmt: skip
+    for m in matches:
+        poses = palm.nominal_poses(m, world_boxes[m.ocp.region])
+        assert len(poses) == 20  # 5 free faces (not the bottom) x 4 turns
+        touching = [palm.hand_in_environment(robot, m.style, c.palm_pose, env) for c in poses]
+        at_nominal = [c for c, link in zip(poses, touching, strict=True) if link is None]
+        # at the nominal poses only the top face's approach (straight down) is clear
+        assert {tuple(np.round(c.grc_pose[:3, 2], 2)) for c in at_nominal} == {(0.0, 0.0, -1.0)}
+        assert len(at_nominal) == 4
+        # moved within Algorithm 1's dp_p box (2 cm along the spread), one turn of each side
+        # face clears the table too: 8 of 20 kept, the other 12 never reach the IK
+        kept = [c for c in poses if palm._hand_clear(robot, c, env, cfg["planner"]["palm_offset"])]
+        assert len(kept) == 8 and len({c.face for c in kept}) == 5
+    side = next(c for c in palm.nominal_poses(matches[0], world_boxes[0]) if c.face == 4)
+    assert palm.hand_in_environment(robot, side.match.style, side.palm_pose, env) is not None
+    assert palm.hand_in_environment(robot, side.match.style, side.palm_pose, []) is None
+
+
+def test_an_arm_link_in_an_obstacle_rejects_the_ik_answer_the_hand_does_not(cube_world):
+    robot = cube_world[1]["robot"]
+    q = robot.q0
+    fore = robot.frame_pose(q, "arm_right_5_link")
+    hand = robot.frame_pose(q, robot.palm_frame)
+    around_forearm = collision.box([0.05, 0.05, 0.05], fore, name="post")
+    around_hand = collision.box([0.03, 0.03, 0.03], hand, name="cup")
+    assert algorithm.links_in_environment(robot, q, None, [around_forearm]) is not None
+    assert palm._body_in_environment(robot, q, "arm", [around_forearm])
+    # the hand alone in an obstacle: screened before the IK, not here
+    assert algorithm.links_in_environment(robot, q, algorithm.hand_links(robot), [around_hand])
+    assert not palm._body_in_environment(robot, q, "arm", [around_hand])
+    assert not palm._body_in_environment(robot, q, "arm", [])
+
+
+def _table_top(height: float) -> collision.CollisionObject:
+    pose = np.eye(4)
+    pose[:3, 3] = [0.5, 0.0, height - 0.015]
+    return collision.box([0.6, 1.0, 0.03], pose, name="top")
+
+
+def test_a_tilted_box_keeps_the_faces_the_table_only_grazes():
+    # a 12 x 10 x 8 cm box turned 9 degrees about y (an off-centre handle tilts a mug's box):
+    # its lowest corner 4 mm below the table top, the bottom face's centre on it
+    rot = trimesh.transformations.rotation_matrix(np.radians(9.0), [0, 1, 0])[:3, :3]
+    edges = np.array([0.12, 0.10, 0.08])
+    low = min(float((rot @ (np.array([sx, sy, sz]) * edges / 2))[2])
+              for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1))  # fmt: skip
+    centre_bottom = float((rot @ np.array([0, 0, -0.04]))[2])
+    box = OCP(center=np.array([0.5, 0.0, 0.0]), rotation=rot, edges=edges)
+    top = _table_top(centre_bottom)  # the table's surface through the bottom face's centre
+    assert centre_bottom - low > 0.004  # the corner is in the table
+    (marked,) = mark_touching([box], [top.fcl_object])
+    blocked = [k for k in range(6) if not marked.free[k]]
+    assert blocked == [5]  # -z of the box's frame: the bottom; the sides it grazes stay free
+    # the table 1 cm lower: nothing touches the box, every face is free
+    (lifted,) = mark_touching([box], [_table_top(centre_bottom - 0.01).fcl_object])
+    assert all(lifted.free)
+
+
+def test_regions_touching_each_other_keep_the_whole_face_test():
+    a = OCP(center=np.zeros(3), rotation=np.eye(3), edges=np.array([0.1, 0.06, 0.06]))
+    b = OCP(center=np.array([0.1, 0.0, 0.0]), rotation=np.eye(3), edges=np.array([0.1, 0.1, 0.1]))
+    ma, mb = mark_touching([a, b])
+    assert [k for k in range(6) if not ma.free[k]] == [0]  # a's +x face meets b
+    assert [k for k in range(6) if not mb.free[k]] == [1]
+
+
+def _ball_scene(robot, centre, radius):
+    pose = np.eye(4)
+    pose[:3, 3] = centre
+    mesh = trimesh.creation.icosphere(subdivisions=3, radius=radius)
+    ball = collision.from_mesh(mesh, pose, name="ball")
+    cfg = load_scenario({"object": {"name": "can_200ml"}})
+    return algorithm.Scene(robot, ball, pose, [], cfg, np.random.default_rng(0))
+
+
+def test_a_finger_that_starts_in_the_object_opens_to_its_joint_limit():
+    robot = load("floating_hdh")
+    i = robot.q_index("index_mcp")  # closes by increasing, limits [-0.2, 1.6] rad
+
+    def at(value):
+        q = robot.q0.copy()
+        q[i] = value
+        return robot.apply_couplings(q)
+
+    guard = ["index_proximal", "index_middle"]
+    contact = StyleContact("index", "index_distal", "index_mcp", 1.0)
+    # a 12 mm ball where the fingertip is at 0.35 rad: opened by planner.open (0.35 rad) from
+    # 0.8 rad the distal link is still in it; opened further (0.05 rad) it is clear, and the
+    # closing stops on the ball's near side
+    scene = _ball_scene(robot, robot.frame_pose(at(0.35), "index_tip")[:3, 3], 0.012)
+    assert scene.cfg["planner"]["open"] == pytest.approx(0.35)
+    assert algorithm._probe(scene, at(0.45), ["index_distal"], guard)[1] is None  # inside
+    out = algorithm._close_contact(scene, at(0.8), contact, guard)
+    assert out is not None and "closing_touch_when_open" not in scene.counts
+    q, d = out
+    assert 0.05 < q[i] < 0.35 and 0.0 < d.distance < scene.cfg["planner"]["threshold"]
+    # the ball where the fingertip is at the opening limit (-0.2 rad): the finger cannot open
+    # out of it; no contact, and the count says why
+    scene = _ball_scene(robot, robot.frame_pose(at(-0.2), "index_tip")[:3, 3], 0.012)
+    assert algorithm._close_contact(scene, at(0.15), contact, guard) is None
+    assert scene.counts["closing_touch_when_open"] == 1
