@@ -31,9 +31,10 @@ A grasp counts as decided when ``s_lower > floor`` (force closure), or ``H < -sa
 ``s_upper < -floor`` (no force closure); the iteration stops there (the verdict needs no more),
 unless a ``gap`` is asked for (then also ``s_upper - s_lower <= gap``). Everything else (no
 certificate within the iterations, a stalled gap, |s*| within the band, singular systems, a
-rank question: ``sigma_min(G)`` not bounded away from 0) is left undecided, for the caller to
-hand to Clarabel. The step is Mehrotra's predictor-corrector with Nesterov-Todd scaling (as in
-CVXOPT, Vandenberghe 2010), started from a strictly feasible primal point (the least-norm
+rank question: ``sigma_min(G)`` not bounded away from 0, the last few grasps of a batch after
+:data:`TAIL_AFTER` iterations) is left undecided, for the caller to hand to Clarabel. The
+step is Mehrotra's predictor-corrector with Nesterov-Todd scaling (as in CVXOPT, Vandenberghe
+2010), started from a strictly feasible primal point (the least-norm
 internal force with ``sum f_n = m`` and a low enough s) and the dual point ``y = 0`` (the dual
 slack is then c, inside every cone); each step solves one 6 x 6 system per grasp (the normal
 equations ``A W^2 A^T``), factored once by an unrolled Cholesky across the batch and used for
@@ -67,6 +68,11 @@ TO_BOUNDARY = 0.99
 AXIS = 2
 #: the eigenvalue bound for sigma_min(G) loses this times trace(G G^T) to rounding
 EIG_SAFETY = 1e-12
+#: after TAIL_AFTER iterations, once fewer than TAIL of the batch are still undecided, the
+#: rest is handed on: an iteration costs some 600 numpy calls whatever the number of grasps,
+#: more than Clarabel takes for a handful of them
+TAIL = 0.05
+TAIL_AFTER = 3
 
 
 class IpmAnswer:
@@ -326,11 +332,8 @@ class _Problem:
 
     def transposed(self, y: FloatArray) -> FloatArray:
         """(w, m, b) ``A^T y`` of y (6, b)."""
-        a = self.a
-        out = a[0] * y[0]
-        for i in range(1, 6):
-            out += a[i] * y[i]
-        return out
+        out = np.einsum("ikb,ib->kb", self.flat(), y)
+        return np.asarray(out).reshape(self.w, self.m, self.nb)
 
     def s_of(self, z: FloatArray) -> FloatArray:
         return (self.m - np.einsum("mb,mb->b", self.inv_mu, z[AXIS])) / self.total
@@ -484,6 +487,8 @@ def solve_certified(
         keep &= ok & ~stalled
         if last or not keep.any():
             break
+        if it >= TAIL_AFTER and np.count_nonzero(keep) < TAIL * nb:
+            break  # the few left go to the caller's solver (see TAIL)
         if not keep.all():
             idx = np.flatnonzero(keep)
             pr, z, dual, y = pr.take(idx), z[..., idx], dual[..., idx], y[:, idx]
