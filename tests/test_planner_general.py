@@ -15,6 +15,7 @@ from graspbench.planner.scenario import load_scenario
 EXPERIMENTS = [
     "experiments/planner_general.yaml",
     "experiments/scenarios/heldout/planner_heldout.yaml",
+    "experiments/scenarios/heldout2/planner_heldout2.yaml",
 ]
 
 
@@ -43,7 +44,9 @@ def test_general_experiment_uses_every_check_and_the_exact_acceptance():
     assert cfg["dataset"]["set"]["planner"]["accept"] == "exact"
     general = {s["name"] for s in _scenarios("experiments/planner_general.yaml")}
     held = {s["name"] for s in _scenarios(EXPERIMENTS[1])}
+    held2 = {s["name"] for s in _scenarios(EXPERIMENTS[2])}
     assert not general & held  # the held-out scenes are not among those developed on
+    assert not (general | held) & held2  # nor the second held-out set among either
 
 
 def test_a_can_on_a_coffee_table_is_grasped_by_squatting():
