@@ -534,6 +534,18 @@ def _q_range(model: Any, joint: str) -> NDArray[np.int64]:
     return np.arange(model.idx_qs[jid], model.idx_qs[jid] + model.nqs[jid])
 
 
+_LOWER: dict[tuple[str, int], tuple[Any, NDArray[np.int64]]] = {}
+
+
+def _lower_indices(robot: Any) -> NDArray[np.int64]:
+    """The q indices of the root and the legs (cached per model, kept with its entry)."""
+    key = (robot.name, id(robot.model))
+    if key not in _LOWER:
+        lower = [_ROOT] + [j for side in robot.leg_joints.values() for j in side]
+        _LOWER[key] = (robot.model, np.concatenate([_q_range(robot.model, j) for j in lower]))
+    return _LOWER[key][1]
+
+
 def _body(robot: Any, joints: Sequence[str], floating: bool, q: FloatArray) -> _Body:
     """The reduced model over ``joints`` (+ the root and legs if ``floating``), cached.
 
@@ -545,7 +557,7 @@ def _body(robot: Any, joints: Sequence[str], floating: bool, q: FloatArray) -> _
     keep = list(joints) + (lower if floating else [])
     fixed_idx = np.zeros(0, dtype=int)
     if not floating:  # the root and the legs stay where q has them
-        fixed_idx = np.concatenate([_q_range(model, j) for j in lower])
+        fixed_idx = _lower_indices(robot)
     key = (robot.name, id(model), tuple(keep), np.round(q[fixed_idx], 9).tobytes())
     if key in _BODIES:
         return _BODIES[key][1]
@@ -611,9 +623,32 @@ class _Balance:
         return self.a @ jac, self.b - self.a @ com
 
 
+#: a QP attempt stops after this many steps in a row without 2 % progress
+_STALL_QP = 8
+
 #: task weights: palm position [1/m] and orientation [1/rad], posture [1/rad]
 _W_PALM = np.array([1.0, 1.0, 1.0, 0.2, 0.2, 0.2])
 _W_POSTURE = 1e-3
+
+
+_ONE_DOF: dict[int, tuple[_Body, tuple[Any, ...]]] = {}
+
+
+def _one_dof(body: _Body) -> tuple[Any, ...]:
+    """(q indices, v indices, lower, upper limits, posture Hessian) of the one-dof joints.
+
+    The posture term ``|w (q_ref - q)|^2`` over them has a constant diagonal Hessian. Cached
+    per body (kept with its entry, so its id stays unique).
+    """
+    if id(body) not in _ONE_DOF:
+        model = body.model
+        q_idx = np.array([model.idx_qs[j] for j in range(1, model.njoints) if model.nqs[j] == 1])
+        v_idx = np.array([model.idx_vs[j] for j in range(1, model.njoints) if model.nvs[j] == 1])
+        lo, hi = model.lowerPositionLimit[q_idx], model.upperPositionLimit[q_idx]
+        posture_hess = np.zeros((model.nv, model.nv))
+        posture_hess[v_idx, v_idx] = _W_POSTURE**2
+        _ONE_DOF[id(body)] = (body, (q_idx, v_idx, lo, hi, posture_hess))
+    return _ONE_DOF[id(body)][1]
 
 
 def _solve_qp_ik(
@@ -644,12 +679,7 @@ def _solve_qp_ik(
     nv = model.nv
     fid = model.getFrameId(frame)
     frames = [(fid, target)] + [(model.getFrameId(n), pose) for n, pose in feet.items()]
-    q_idx = np.array([model.idx_qs[j] for j in range(1, model.njoints) if model.nqs[j] == 1])
-    v_idx = np.array([model.idx_vs[j] for j in range(1, model.njoints) if model.nvs[j] == 1])
-    lo, hi = model.lowerPositionLimit[q_idx], model.upperPositionLimit[q_idx]
-    # the posture term |w (q_ref - q)|^2 over the one-dof joints: a constant diagonal Hessian
-    posture_hess = np.zeros((nv, nv))
-    posture_hess[v_idx, v_idx] = _W_POSTURE**2
+    q_idx, v_idx, lo, hi, posture_hess = _one_dof(body)
     w2 = _W_PALM**2
     # constraint rows, fixed for the whole solve: balance (<=), the soles and the upright
     # pelvis (equalities); DAQP takes the bounds first, then the rows of `a_mat`
@@ -723,7 +753,7 @@ def _solve_qp_ik(
         now, rows = evaluate(q)
         now.iterations = it
         best, stall = _progress(best, now, stall)
-        if stall >= 8:  # no longer converging: a limit (or the target's distance) holds it
+        if stall >= _STALL_QP:  # no longer converging: a limit (or the target's distance) holds it
             break
     best.iterations = it
     return best
@@ -905,7 +935,9 @@ def whole_body_ik(
         )
     names = list(robot.arm_joints) + (list(robot.torso_joints) if use_torso else [])
     body = _body(robot, names, use_squat, q)
-    feet = {f: pin.SE3(robot.frame_pose(q, f)) for f in robot.feet.values()} if use_squat else {}
+    feet = {}
+    if use_squat:
+        feet = {f: pin.SE3(p) for f, p in robot.frame_poses(q, list(robot.feet.values())).items()}
     held: _Balance | None = None
     if min_balance_margin is not None:
         a, b = balance.support_halfplanes(robot, q)
@@ -924,7 +956,7 @@ def whole_body_ik(
 
     lo, hi = body.model.lowerPositionLimit, body.model.upperPositionLimit
     start = np.clip(body.reduce(q), lo, hi)
-    moved = np.concatenate([_q_range(body.model, j) for j in names])
+    moved = np.concatenate([_q_range(body.model, j) for j in names])  # the arm (and torso)
     rng = np.random.default_rng(seed)
     best: _Attempt | None = None
     total, attempt = 0, 0
@@ -966,11 +998,14 @@ def _whole_body_result(
     """The checks every whole-body answer passes: palm errors, feet, balance (full model)."""
     iz, _ = _root_z_index(robot)
     q_out = robot.apply_couplings(q_out)
-    pe, re = _pose_errors(pin.SE3(robot.frame_pose(q_out, frame)), target)
+    soles = list(robot.feet.values())
+    before = robot.frame_poses(q, soles)
+    after = robot.frame_poses(q_out, [frame, *soles])
+    pe, re = _pose_errors(pin.SE3(after[frame]), target)
     foot_errors = {
-        side: sum(_pose_errors(pin.SE3(robot.frame_pose(q_out, f)), pin.SE3(
-            robot.frame_pose(q, f)))) for side, f in robot.feet.items()
-    }  # fmt: skip
+        side: sum(_pose_errors(pin.SE3(after[f]), pin.SE3(before[f])))
+        for side, f in robot.feet.items()
+    }
     feet_ok = all(e < 1e-3 for e in foot_errors.values())
     com = balance.center_of_mass(robot, q_out, extra)
     margin = balance.balance_margin(robot, q_out, com)
