@@ -102,6 +102,8 @@ TANGENTIAL_REWEIGHTED = 0.3
 REWEIGHT_FLOOR = 1e-2
 #: batches of at least this many grasps solve their 6 x 6 systems with the unrolled Cholesky
 UNROLLED_FROM = 64
+#: the lower triangle of a 6 x 6 matrix (row and column indices)
+_TRIL6 = np.tril_indices(6)
 
 RANK = "rank"
 POSITIVE = "certified_positive"
@@ -619,8 +621,8 @@ def _single(cs: ContactSet, st: Any, g: FloatArray, floor: float, rounds: int) -
             # rank: sigma_min(G) / sigma_max(G) >= sqrt(lam_min / lam_max) amin / amax, with
             # lam_min(M) >= 1 / |L^-1|_F^2 and lam_max(M) <= trace M
             linv, info = lapack.dtrtri(chol, lower=1)
-            linv = np.tril(linv)  # LAPACK leaves M's upper triangle in place
-            frob2 = float(np.sum(linv * linv)) if info == 0 else math.inf
+            low = linv[_TRIL6]  # LAPACK leaves M's upper triangle in place: the lower one only
+            frob2 = float(low @ low) if info == 0 else math.inf
             amax, amin = max(a_l), min(a_l)
             sigma_lb = 1.0 / (math.sqrt(frob2) * amax) if frob2 > 0 else 0.0
             sigma_ub = math.sqrt(float(mmat.trace())) / amin
@@ -676,7 +678,8 @@ def _single(cs: ContactSet, st: Any, g: FloatArray, floor: float, rounds: int) -
 
 def _support_safety(cs: ContactSet, mu: list[float], mut: list[float]) -> float:
     """The negative certificate's margin: SUPPORT_SAFETY times a bound on |h_i(u)|, |u| = 1."""
-    arm = np.sqrt(np.sum((cs.positions - cs.center) ** 2, axis=1)).tolist()
+    centre = cs.center.tolist()
+    arm = [math.dist(p, centre) for p in cs.positions.tolist()]
     gamma = cs.torque_scale
     return SUPPORT_SAFETY * max(
         (1.0 + a * gamma) * (1.0 + x) + t * gamma for a, x, t in zip(arm, mu, mut, strict=True)
