@@ -153,6 +153,13 @@ class _Structure:
         src2d[:, 6] = 7 * n
         src2d[:, 7] = 6 * n + np.arange(n)
         self.source = np.concatenate((src2d[self.keep], np.full(len(s_rows), 7 * n)))
+        # the same values for one grasp from [G (6 x n) flattened row by row, coefficients]
+        g_entry = self.source < 6 * n
+        self.source_one = np.where(
+            g_entry, (self.source % 6) * n + self.source // 6, self.source
+        ).astype(np.intp)
+        self.fric_idx = np.array(self.fric_cols, dtype=np.intp)
+        self.fric_contact_idx = np.array(self.fric_contacts, dtype=np.intp)
         indptr = [0, *np.cumsum(7 + is_fn.astype(np.int64)).tolist()]
         indptr.append(indptr[-1] + self.n_s)
         self.indptr = indptr
@@ -202,8 +209,8 @@ def _values(
     b = g.shape[0]
     coef = np.empty((b, st.n + 1))
     coef[:] = st.coef_base
-    if st.fric_cols:
-        coef[:, st.fric_cols] = -friction[:, st.fric_contacts]
+    if st.fric_idx.size:
+        coef[:, st.fric_idx] = -friction[:, st.fric_contact_idx]
     if st.tors_cols.size:
         assert torsional is not None
         i = st.tors_contacts
@@ -224,10 +231,23 @@ def _problem(st: _Structure, values: np.ndarray) -> tuple[Any, ...]:
     return st.p, st.q, a, st.b, st.cones
 
 
+def _values_one(
+    g: np.ndarray, friction: np.ndarray, torsional: np.ndarray | None, st: _Structure
+) -> np.ndarray:
+    """:func:`_values` of one grasp, G (6, n) (fewer numpy calls than a batch of one)."""
+    coef = st.coef_base.copy()
+    if st.fric_idx.size:
+        coef[st.fric_idx] = -friction[st.fric_contact_idx]
+    if st.tors_cols.size:
+        assert torsional is not None
+        i = st.tors_contacts
+        coef[st.tors_cols] = -np.where(st.tors_scale, friction[i], 1.0) / torsional[i]
+    return np.concatenate((g.ravel(), coef))[st.source_one]
+
+
 def _single(cs: ContactSet) -> tuple[_Structure, np.ndarray, np.ndarray]:
     st, g = single_data(cs)
-    tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
-    return st, g, _values(g[None], cs.friction[None], tors, st)[0]
+    return st, g, _values_one(g, cs.friction, cs.torsional_friction, st)
 
 
 def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]:
@@ -317,10 +337,18 @@ def single_data(cs: ContactSet) -> tuple[Any, np.ndarray]:
     For checks that work with G first and may then need :func:`answer_data` (``cascade``).
     """
     st = _structure(*_kinds(cs))
-    g = _columns(
-        cs.positions[None], cs.frames[None], cs.center[None], np.array([cs.torque_scale]), st
-    )
-    return st, g[0]
+    frames = cs.frames
+    arms = (cs.positions - cs.center) * cs.torque_scale
+    bottom = (arms @ _SKEW).reshape(cs.m, 3, 3) @ frames
+    if st.soft:
+        cand = np.zeros((cs.m, 6, 4))
+        cand[:, :3, :3] = frames
+        cand[:, 3:, :3] = bottom
+        cand[:, 3:, 3] = frames[:, :, 2] * cs.torque_scale
+    else:
+        cand = np.concatenate((frames, bottom), axis=1)
+    # the columns of :func:`_columns` for this one grasp
+    return st, np.ascontiguousarray(cand.transpose(1, 0, 2).reshape(6, -1)[:, st.order])
 
 
 def answer_data(
@@ -337,8 +365,7 @@ def answer_data(
     ``rank``: the rank of G if the caller has already proved it (else computed here).
     """
     tol, max_iter = float(tol), int(max_iter)
-    tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
-    values = _values(g[None], cs.friction[None], tors, st)[0]
+    values = _values_one(g, cs.friction, cs.torsional_friction, st)
     sol = _solve(st, values, tol, max_iter)
     return _answer(sol, _rank(g) if rank is None else rank, st.n, tol)
 
