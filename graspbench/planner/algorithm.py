@@ -355,18 +355,17 @@ def clearance(scene: Scene, q: FloatArray, contacts: list[str]) -> tuple[float, 
     robot = scene.robot
     best: tuple[float, list[str]] = (float("inf"), [])
     others = [lk for lk in hand_links(robot) if lk not in set(contacts)]
-    for g in col.link_geometries(robot, q, others):
-        dist = col.distance(g.obj, scene.target).distance
-        if dist < best[0]:
-            best = (dist, [g.link, "object"])
-    for g in col.link_geometries(robot, q):
-        for e in scene.environment:
-            dist = col.distance(g.obj, e).distance
-            if dist < best[0]:
-                best = (dist, [g.link, e.name])
-    for (a, b), r in col.self_distances(robot, q, hand_pairs(robot)).items():
-        if r.distance < best[0]:
-            best = (r.distance, [a, b])
+    hand = col.link_geometries(robot, q, others)
+    i, r = col.nearest([(g.obj, scene.target) for g in hand])  # a broad phase, exact
+    if r is not None:
+        best = (r.distance, [hand[i].link, "object"])
+    pairs = [(g, e) for g in col.link_geometries(robot, q) for e in scene.environment]
+    i, r = col.nearest([(g.obj, e) for g, e in pairs])
+    if r is not None and r.distance < best[0]:
+        best = (r.distance, [pairs[i][0].link, pairs[i][1].name])
+    d, pair = col.min_self_distance(robot, q, hand_pairs(robot))
+    if pair is not None and d < best[0]:
+        best = (d, list(pair))
     return float(best[0]), best[1]
 
 
