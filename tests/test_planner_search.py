@@ -5,7 +5,8 @@ its top to the hand (every side approach puts the palm or the lower fingers in t
 an arm link inside an obstacle rejects an IK answer, the hand there does not (the hand is
 screened before the IK, at the palm offsets Algorithm 1 samples); a box tilted on a table keeps
 the faces the table only grazes; a finger that starts inside the object opens to its joint
-limit, not only by ``planner.open``, before it closes.
+limit, not only by ``planner.open``, before it closes; a finger closed into the environment
+fails its own dp_i sample.
 """
 
 from __future__ import annotations
@@ -139,3 +140,25 @@ def test_a_finger_that_starts_in_the_object_opens_to_its_joint_limit():
     scene = _ball_scene(robot, robot.frame_pose(at(-0.2), "index_tip")[:3, 3], 0.012)
     assert algorithm._close_contact(scene, at(0.15), contact, guard) is None
     assert scene.counts["closing_touch_when_open"] == 1
+
+
+def test_a_finger_closed_into_the_table_fails_its_sample_not_the_attempt():
+    robot = load("floating_hdh")
+    style = next(s for s in load_styles("hdh") if s.name == "fingertip3-mid")
+    q = robot.q0.copy()
+    q[robot.q_indices(list(style.posture))] = list(style.posture.values())
+    q = robot.apply_couplings(q)
+    palm_pose = robot.frame_pose(q, robot.palm_frame)
+    # a 3 cm ball just inside the index fingertip (towards the thumb): one dp_i sample closes
+    tip = robot.frame_pose(q, "index_tip")[:3, 3]
+    centre = tip - palm_pose[:3, 0] * 0.034
+    scene = _ball_scene(robot, centre, 0.03)
+    placed = algorithm._place_finger(scene, q, style, "index", palm_pose)
+    assert placed is not None and scene.counts["finger_samples"] == 1
+    # the same with a block where the closed fingertip is: every dp_i sample is refused there
+    block = collision.box([0.03, 0.03, 0.03], robot.frame_pose(placed[0], "index_tip"))
+    scene = _ball_scene(robot, centre, 0.03)
+    scene.environment = [block]
+    assert algorithm._place_finger(scene, q, style, "index", palm_pose) is None
+    samples = scene.cfg["planner"]["finger_samples"]
+    assert scene.counts["finger_in_environment"] == scene.counts["finger_samples"] == samples

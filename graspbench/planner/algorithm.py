@@ -6,7 +6,9 @@ For one palm candidate (style, OCP face, rotation) at one fallback level::
         loop (arm samples): sample dp_p (palm); IK (at squat: dp_s by its virtual joint)
         for each finger
             for j in 1..m: sample dp_i; finger IK; close the assigned joint(s) by small steps
-                until the link-object distance < threshold; break if found
+                until the link-object distance < threshold (a finger that starts in the object
+                opens first, up to its joint limit); break if found and the finger is clear
+                of the environment
             if not found: next attempt
         build the ContactSet; break if the chosen check (graspbench.evaluate by name) passes
         (with ``planner.accept: exact`` the exact ``socp`` test must pass too)
@@ -581,6 +583,11 @@ def _place_finger(
             found.append((StyleContact(c.finger, c.link, d[1], d[2]), d[0]) if isinstance(d, tuple)
                          else (c, d))  # fmt: skip
         else:
+            # a finger closed into the table is this sample's failure, not the attempt's: the
+            # next dp_i is tried (the grasp's own collision test would reject the whole attempt)
+            if links_in_environment(robot, qf, robot.links[finger], scene.environment):
+                scene.count("finger_in_environment")
+                continue
             return qf, found
     return None
 
