@@ -12,7 +12,9 @@ repeats, medians. The grasps are seeded random contacts on a sphere. Four parts:
    (certified positive, certified negative, rank, solved) and its disagreements with ``socp``;
 3. ``socp`` through Clarabel's own API against the same SOCP written in cvxpy (a new problem per
    call, and a cached parametrised problem re-solved), with the ratio and the largest s* gap;
-4. ``l1_hull`` against qhull's own time (scipy ``ConvexHull``) on the same primitive wrenches.
+4. ``l1_hull`` against qhull's own time (scipy ``ConvexHull``) on the same primitive wrenches;
+
+and the speed targets at m = 4 (:data:`TARGETS`) beside this run's wall and cpu figures.
 """
 
 from __future__ import annotations
@@ -240,6 +242,9 @@ def batch_throughput(
             out[name]["x_socp_loop"] = (
                 out[name]["contact_batch"]["grasps_per_s"] / loop["grasps_per_s"]
             )
+            out[name]["x_socp_loop_cpu"] = (
+                out[name]["contact_batch"]["cpu_grasps_per_s"] / loop["cpu_grasps_per_s"]
+            )
     if "cascade" in out:
         sets = sphere_grasps(m, exact_batch_size, seed + 1)
         batch = ContactBatch(sets)
@@ -407,6 +412,81 @@ def hull_comparison(
     return out
 
 
+# ---------------------------------------------------------------------- targets
+#: the speed targets of the exact checks and the ellipsoid at m = 4: (label, where in the
+#: result, the wall and cpu keys there, "min" (at least) or "max" (at most), the bound)
+TARGETS: tuple[tuple[str, tuple[str, ...], str, str, str, float], ...] = (
+    (
+        "cascade batch [grasps/s]",
+        ("batches", "cascade", "contact_batch"),
+        "grasps_per_s",
+        "cpu_grasps_per_s",
+        "min",
+        100_000.0,
+    ),
+    (
+        "cascade batch / socp loop",
+        ("batches", "cascade"),
+        "x_socp_loop",
+        "x_socp_loop_cpu",
+        "min",
+        10.0,
+    ),
+    (
+        "ellipsoid batch [grasps/s]",
+        ("ellipsoid_batch",),
+        "grasps_per_s",
+        "cpu_grasps_per_s",
+        "min",
+        1_500_000.0,
+    ),
+    ("socp median [us]", ("methods", "socp", "4"), "median_us", "cpu_median_us", "max", 70.0),
+    ("lp median [us]", ("methods", "lp", "4"), "median_us", "cpu_median_us", "max", 150.0),
+    (
+        "cascade median / socp median",
+        ("methods",),
+        "cascade_over_socp",
+        "cascade_over_socp_cpu",
+        "max",
+        0.5,
+    ),
+)
+
+
+def targets(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """Each speed target of :data:`TARGETS` beside this run's figures (wall and cpu).
+
+    ``met`` judges the wall figure (None when the run did not measure it); the cpu figure is
+    printed beside it, since wall times on a loaded machine say little.
+    """
+    methods = result.get("methods", {})
+    ratios: dict[str, float] = {}
+    try:
+        casc, sp = methods["cascade"]["4"], methods["socp"]["4"]
+        ratios = {
+            "cascade_over_socp": casc["median_us"] / sp["median_us"],
+            "cascade_over_socp_cpu": casc["cpu_median_us"] / sp["cpu_median_us"],
+        }
+    except (KeyError, ZeroDivisionError):
+        pass
+    out = []
+    for label, path, wall_key, cpu_key, kind, bound in TARGETS:
+        node: Any = result
+        for key in path:
+            node = node.get(key, {}) if isinstance(node, dict) else {}
+        if path == ("methods",):
+            node = ratios
+        wall = node.get(wall_key) if isinstance(node, dict) else None
+        cpu = node.get(cpu_key) if isinstance(node, dict) and cpu_key else None
+        met = None
+        if wall is not None and np.isfinite(wall):
+            met = bool(wall >= bound) if kind == "min" else bool(wall <= bound)
+        out.append(
+            {"target": label, "kind": kind, "bound": bound, "wall": wall, "cpu": cpu, "met": met}
+        )
+    return out
+
+
 # ---------------------------------------------------------------------- the command
 def run_bench(
     *,
@@ -473,6 +553,9 @@ def run_bench(
         for m in sizes:
             say(f"l1_hull vs qhull m={m}")
             out["l1_hull_vs_qhull"].append(hull_comparison(sets[m], repeats, budget, min_time))
+    if hasattr(os, "getloadavg"):
+        out["machine"]["load_average_end"] = list(os.getloadavg())
+    out["targets"] = targets(out)
     return out
 
 
@@ -550,9 +633,36 @@ def print_report(result: dict[str, Any]) -> None:
                     t.add_row(str(h["m"]), label, _us(c["l1_hull"]["median_us"]),
                               _us(c["qhull"]["median_us"]), f"{c['ratio']:.2f}")  # fmt: skip
         console.print(t)
+    if "targets" in result:
+        _print_targets(console, result["targets"])
     load = result["machine"].get("load_average")
     if load:
-        console.print(f"load average at start: {load[0]:.2f} ({result['machine']['cpus']} cpus)")
+        end = result["machine"].get("load_average_end")
+        tail = f", at the end: {end[0]:.2f}" if end else ""
+        console.print(
+            f"load average at start: {load[0]:.2f}{tail} ({result['machine']['cpus']} cpus)"
+        )
+
+
+def _print_targets(console: Any, rows: list[dict[str, Any]]) -> None:
+    from rich.markup import escape
+    from rich.table import Table
+
+    console.print("[bold]speed targets[/] (m = 4; met: judged on the wall figure of this run)")
+    t = Table()
+    for col in ("target", "bound", "wall", "cpu", "met"):
+        t.add_column(col, justify="left" if col == "target" else "right")
+
+    def fmt(v: Any) -> str:
+        if v is None or not np.isfinite(v):
+            return "-"
+        return f"{v:,.2f}" if abs(v) < 100 else f"{v:,.0f}"
+
+    for r in rows:
+        bound = (">= " if r["kind"] == "min" else "<= ") + fmt(r["bound"])
+        met = "not measured" if r["met"] is None else ("yes" if r["met"] else "no")
+        t.add_row(escape(r["target"]), bound, fmt(r["wall"]), fmt(r["cpu"]), met)
+    console.print(t)
 
 
 def _per_s(rate: dict[str, float]) -> str:
@@ -667,6 +777,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 __all__ = [
+    "TARGETS",
     "batch_throughput",
     "hull_comparison",
     "run_bench",
@@ -674,6 +785,7 @@ __all__ = [
     "socp_cvxpy_cached",
     "socp_cvxpy_fresh",
     "sphere_grasps",
+    "targets",
     "time_calls",
     "wilson",
 ]
