@@ -15,10 +15,15 @@ from graspbench.planner.planner import build_world, plan
 from graspbench.planner.scenario import load_scenario, parse_set
 from graspbench.robots import collision
 
-#: the vase is not planned with the seed's envelope contact links: at the waist region the
-#: thumb's proximal and middle links reach the vase before its distal link in every closing
-#: tried (a known failure, strict: it fails the suite once the planner plans the vase)
-_VASE = pytest.param("vase", marks=pytest.mark.xfail(strict=True, reason="thumb distal not first"))
+#: the vase is our scene (the seed's Fig. 6 shows only its OCP; the seed never plans it). At
+#: 0.6 kg only the envelope styles may hold it, and the seed's envelope contact links (thumb
+#: distal, each finger's proximal and distal links at once) do not all reach its waist: the
+#: palm must stay clear of the flares above and below, and from there a finger's distal link
+#: meets the surface before its proximal link at every (mcp, pip) on a 0.05 rad grid (best
+#: 2-5 mm short). A known failure, strict: it fails the suite once the planner plans the vase.
+_VASE = pytest.param(
+    "vase", marks=pytest.mark.xfail(strict=True, reason="envelope links cannot all reach the waist")
+)
 SCENARIOS = ["can_breast", "can_waist", "can_heavy", "fridge_bottle", _VASE]
 
 
@@ -139,6 +144,20 @@ def test_exact_check_in_the_planner_gives_an_exact_grasp(name):
     assert r.success and r.method == "socp"
     assert r.force_closure and r.exact_force_closure
     assert gb.evaluate(r.contacts, method="socp").margin > 0
+
+
+def test_the_vase_splits_into_the_seeds_three_regions():
+    # the seed's Fig. 6: belly, waist and flared top, each its own box; the faces between
+    # regions and the face on the table are not offered to the palm
+    from graspbench.planner.planner import object_boxes
+
+    cfg = load_scenario(path("vase"))
+    boxes, world_boxes = object_boxes(cfg, build_world(cfg))
+    assert [b.region for b in boxes] == [0, 1, 2]
+    widths = [float(b.edges[:2].max()) for b in boxes]
+    assert widths[1] < widths[2] < widths[0]  # the waist is the narrowest, the belly the widest
+    free = [sum(f for f in b.free) for b in world_boxes]
+    assert free == [4, 4, 5]  # belly: not its top or bottom; waist: not top/bottom; top: not below
 
 
 def test_json_holds_the_required_keys(results, tmp_path):
