@@ -63,9 +63,9 @@ def _per_contact(value: ArrayLike, b: int, m: int, name: str) -> FloatArray:
             f"{name}: expected a scalar, shape ({m},), ({b}, 1) or ({b}, {m}) for {b} grasps of"
             f" {m} contacts, got shape {arr.shape}"
         ) from None
-    low = np.argwhere(out < 0)
-    if low.size:
-        k, i = (int(x) for x in low[0])
+    low = out < 0
+    if low.any():  # (argwhere only then: it costs more than the test)
+        k, i = (int(x) for x in np.argwhere(low)[0])
         raise ContactSetError(
             f"{name}: grasp {k}, contact {i} has {float(out[k, i])!r}; must be >= 0"
         )
@@ -80,9 +80,9 @@ def _per_grasp(value: ArrayLike, b: int, name: str) -> FloatArray:
         raise ContactSetError(
             f"{name}: expected a scalar or shape ({b},) for {b} grasps, got shape {arr.shape}"
         ) from None
-    bad = np.flatnonzero(out <= 0)
-    if bad.size:
-        k = int(bad[0])
+    bad = out <= 0
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
         raise ContactSetError(f"{name}: grasp {k} has {float(out[k])!r}; must be > 0")
     return np.ascontiguousarray(out)
 
@@ -129,10 +129,10 @@ class ArrayBatch(Sequence[ContactSet]):
                 f"normals: expected shape {p.shape} like positions, got shape {n.shape}"
             )
         b, m = p.shape[:2]
-        lengths = np.sqrt(np.sum(n * n, axis=2))
-        zero = np.argwhere(lengths < 1e-12)
-        if zero.size:
-            k, i = (int(x) for x in zero[0])
+        lengths = np.sqrt(np.einsum("bmk,bmk->bm", n, n))  # (a sum over length 3 is slow)
+        zero = lengths < 1e-12
+        if zero.any():
+            k, i = (int(x) for x in np.argwhere(zero)[0])
             raise ContactSetError(
                 f"normals: grasp {k}, contact {i} is {n[k, i].tolist()} (zero length); normals"
                 " must be non-zero"
@@ -162,7 +162,8 @@ class ArrayBatch(Sequence[ContactSet]):
                 )
             c = np.ascontiguousarray(np.broadcast_to(c0, (b, 3)))
         if torque_scale is None:
-            radius = np.sqrt(np.sum((p - c[:, None, :]) ** 2, axis=2)).max(axis=1)
+            arm = p - c[:, None, :]
+            radius = np.sqrt(np.einsum("bmk,bmk->bm", arm, arm)).max(axis=1)
             gamma = np.where(radius > 1e-12, 1.0 / np.where(radius > 1e-12, radius, 1.0), 1.0)
         else:
             gamma = _per_grasp(torque_scale, b, "torque_scale")
