@@ -21,8 +21,9 @@ methods:
   - {name: cascade, optional: true}    # skipped where it is not installed
 ground_truth:
   exact_epsilon: false     # socp labels only (borst's epsilon would cost ~8 ms a case)
-timing:
-  repeats: 3
+timing:                    # the point here is the rates: one timed call per row, no warm call
+  repeats: 1               # (times of first calls; fc_compare has the warm, repeated ones)
+  warm: false
   budget: 0.05
 executor:
   kind: processes          # labelling in 2 worker processes; timing stays sequential

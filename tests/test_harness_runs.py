@@ -253,3 +253,58 @@ def test_a_run_stopped_before_its_first_row_resumes(tmp_path):
     (out / "results.csv").write_text(",".join(COLUMNS) + "\n")  # what a Ctrl-C in labelling leaves
     assert len(ResultsStore(out).existing) == 0
     assert len(_run(cfg)) == 6
+
+
+# ----------------------------------------------------------------------------- timing calls
+@pytest.mark.parametrize(
+    ("repeats", "warm", "calls", "timed"),
+    [(1, True, 2, 1), (3, True, 4, 3), (1, False, 1, 1), (3, False, 3, 3)],
+)
+def test_calls_per_row_with_and_without_the_warm_call(monkeypatch, repeats, warm, calls, timed):
+    from graspbench import ContactSet
+
+    made: list[float] = []
+
+    def counted(cs, method, **options):
+        made.append(len(made) + 1.0)  # each call returns its own margin: the first must be kept
+        return Quality(True, made[-1], method=method, status="optimal")
+
+    monkeypatch.setattr(graspbench.methods, "evaluate", counted)
+    cs = ContactSet([[0.0, 0, 1], [0, 0, -1]], [[0, 0, -1], [0, 0, 1]])
+    row = time_check(cs, MethodRun("socp", {}, "{}"), repeats=repeats, budget=1.0, warm=warm)
+    assert len(made) == calls and row["timed_calls"] == timed
+    assert row["margin"] == 1.0 and row["force_closure"] is True
+
+
+def test_a_call_over_the_budget_is_not_repeated_with_or_without_warm(monkeypatch):
+    from graspbench import ContactSet
+
+    made: list[int] = []
+
+    def slow(cs, method, **options):
+        made.append(1)
+        return Quality(True, 1.0, method=method, status="optimal")
+
+    monkeypatch.setattr(graspbench.methods, "evaluate", slow)
+    cs = ContactSet([[0.0, 0, 1], [0, 0, -1]], [[0, 0, -1], [0, 0, 1]])
+    for warm in (True, False):
+        made.clear()
+        row = time_check(cs, MethodRun("socp", {}, "{}"), repeats=3, budget=0.0, warm=warm)
+        assert len(made) == 1 and row["timed_calls"] == 1 and row["time_s"] > 0
+
+
+def test_timing_warm_is_a_row_setting_and_older_folders_read_as_warm(tmp_path):
+    cfg = _config(tmp_path)
+    out = tmp_path / "out"
+    first = _run(cfg, "timing.warm=false")
+    assert set(first["timed_calls"]) == {1}
+    with pytest.raises(ConfigError, match=r"timing\.warm: False -> True"):
+        _run(cfg)
+    _run(cfg, rerun=True)  # warm, as before the key existed
+    stored = yaml.safe_load((out / "config.yaml").read_text())
+    assert stored["timing"]["warm"] is True
+    del stored["timing"]["warm"]  # a folder written before the key existed
+    (out / "config.yaml").write_text(yaml.safe_dump(stored))
+    assert len(_run(cfg)) == len(first)  # resumes: no refusal
+    with pytest.raises(ConfigError, match=r"timing\.warm: True -> False"):
+        _run(cfg, "timing.warm=false")

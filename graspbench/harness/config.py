@@ -179,6 +179,9 @@ class TimingConfig(_Strict):
     ----------
     repeats : timed calls per case after one untimed warm call; the median is kept.
     budget : [s] when the warm call alone takes longer, its time is kept and not repeated.
+    warm : ``false`` drops the untimed warm call: the first timed call gives the row its answer,
+        so ``repeats: 1`` is one call per row (for sweeps whose point is the rates, not the
+        times: their times are then first calls on each case).
     time_limit : [s] a call running longer is interrupted (status ``timeout``; an epsilon label
         is left empty); also the time charged to a failure in the shifted geometric mean.
     shift : [s] shift of the shifted geometric mean.
@@ -186,6 +189,7 @@ class TimingConfig(_Strict):
 
     repeats: int = Field(default=3, ge=1)
     budget: float = Field(default=0.25, gt=0.0)
+    warm: bool = True
     time_limit: float = Field(default=10.0, gt=0.0)
     shift: float = Field(default=1e-5, gt=0.0)
 

@@ -94,7 +94,8 @@ def add_labels(frame: pd.DataFrame) -> pd.DataFrame:
             )
             labels[(str(method), s)] = f"{method} {text}".strip()
     out = frame.copy()
-    out["label"] = [labels[(m, s)] for m, s in zip(out["method"], out["settings"], strict=True)]
+    pair = out["method"].astype(str) + "\0" + out["settings"].astype(str)
+    out["label"] = pair.map({f"{m}\0{s}": label for (m, s), label in labels.items()})
     return out
 
 
@@ -253,13 +254,13 @@ def breakdown(
     timing = timing or TimingConfig()
     frame = frame if "label" in frame.columns else add_labels(frame)
     values = sorted(frame[by].dropna().unique())
+    cells = dict(list(frame.groupby(["label", by], sort=False)))  # one pass, not one per cell
     table = {}
     for label in run_order(frame):
-        group = frame[frame["label"] == label]
         row = {}
         for v in values:
-            cell = group[group[by] == v]
-            metrics = group_metrics(cell, timing) if len(cell) else None
+            cell = cells.get((label, v))
+            metrics = group_metrics(cell, timing) if cell is not None and len(cell) else None
             row[v] = metrics if metric is None else (
                 metrics[metric] if metrics is not None else float("nan"))  # fmt: skip
         table[label] = row
@@ -412,6 +413,15 @@ def read_timing(directory: Path) -> tuple[TimingConfig, str]:
         raise ResultsError(f"{path}: not the config.yaml of a run ({error})") from None
 
 
+def _how_timed(timing: TimingConfig) -> str:
+    """How a row's time was taken, as the report's first lines say it."""
+    if timing.warm:
+        return "warm, median of repeated"
+    if timing.repeats == 1:
+        return "no warm call, one timed call (the first on each case) with"
+    return f"no warm call, median of {timing.repeats} calls (the first one cold) with"
+
+
 def build_report(frame: pd.DataFrame, timing: TimingConfig, name: str,
                  figures: Sequence[str] = ()) -> str:  # fmt: skip
     """The Markdown report of a results table."""
@@ -421,8 +431,8 @@ def build_report(frame: pd.DataFrame, timing: TimingConfig, name: str,
     methods = sorted(frame["method"].unique())
     parts.append(
         f"{frame['case'].nunique()} cases x {len(summary)} method settings"
-        f" ({', '.join(methods)}) = {len(frame)} rows. Times: sequential, warm, median of"
-        f" repeated `perf_counter_ns` around `evaluate`; sgm shift {_time(timing.shift)},"
+        f" ({', '.join(methods)}) = {len(frame)} rows. Times: sequential, {_how_timed(timing)}"
+        f" `perf_counter_ns` around `evaluate`; sgm shift {_time(timing.shift)},"
         f" no-answer rows charged {_time(timing.time_limit)}.\n"
     )
     parts.append(_dataset_section(frame))

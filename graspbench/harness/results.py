@@ -141,6 +141,21 @@ def read_results(path: str | Path, *, allow_empty: bool = False) -> pd.DataFrame
     if not p.is_file():
         where = "no results.csv in this folder" if p.name == "results.csv" else "does not exist"
         raise ResultsError(f"{p}: {where} (a results folder is written by `graspbench run CONFIG`)")
+    stat = p.stat()
+    stamp = (str(p.resolve()), stat.st_ino, stat.st_mtime_ns, stat.st_size)
+    if _LAST_READ and _LAST_READ[0] == stamp and (len(_LAST_READ[1]) or allow_empty):
+        return _LAST_READ[1].copy()  # the report and each figure script read the same file
+    frame = _read_table(p, allow_empty)
+    _LAST_READ[:] = [stamp, frame]
+    return frame.copy()
+
+
+#: ``[(path, inode, mtime [ns], size), frame]`` of the last table read (a run replaces its
+#: table, a new inode; an edit in place changes the mtime or the size)
+_LAST_READ: list[Any] = []
+
+
+def _read_table(p: Path, allow_empty: bool) -> pd.DataFrame:
     try:
         if p.suffix == ".parquet":
             frame = pd.read_parquet(p)
@@ -241,11 +256,11 @@ class ResultsStore:
 
     def frame(self) -> pd.DataFrame:
         """The whole table as it stands (old and new rows), sorted."""
-        parts = [self._old]
-        if self._new:
-            parts.append(normalise(pd.DataFrame(self._new)))
-        frame = pd.concat(parts, ignore_index=True) if len(parts) > 1 else parts[0]
-        return sort_rows(normalise(frame))
+        if not self._new:
+            return sort_rows(self._old)  # normalised when read or flushed
+        # both parts normalised, so the concatenation is too (no pass over the whole table)
+        new = normalise(pd.DataFrame(self._new))
+        return sort_rows(pd.concat([self._old, new], ignore_index=True))
 
     def flush(self) -> None:
         """Write the table now (atomically)."""

@@ -8,9 +8,11 @@
 4. Every method x settings runs on every case, sequentially in this process: one untimed warm
    call, then ``timing.repeats`` calls, each timed with ``perf_counter_ns`` around
    :func:`graspbench.methods.evaluate` alone; the median is kept. A warm call slower than
-   ``timing.budget`` is not repeated (its time is kept). A check that raises is a row with status
-   ``refused`` (``ProblemTooLarge``), ``unsupported`` (an ``OptionError`` or ``ContactSetError`` for
-   this case: the options themselves were checked when the config was read) or ``error``
+   ``timing.budget`` is not repeated (its time is kept). ``timing.warm: false`` drops the warm
+   call (the first timed call gives the answer: ``repeats: 1`` is one call per row). A check
+   that raises is a row with status ``refused`` (``ProblemTooLarge``), ``unsupported`` (an
+   ``OptionError`` or ``ContactSetError`` for this case: the options themselves were checked
+   when the config was read) or ``error``
    (anything else), not a crash. A check whose status is not a decided one (``solver_failed``)
    has no verdict and a NaN margin in the table. A check that kills the process is retried once
    on resume, then recorded as ``crashed`` with how each process ended (:class:`CrashGuard`);
@@ -396,11 +398,18 @@ def call_limit(seconds: float | None) -> Iterator[None]:
 
 
 def time_check(
-    cs: ContactSet, run: MethodRun, repeats: int, budget: float, limit: float | None = None
+    cs: ContactSet,
+    run: MethodRun,
+    repeats: int,
+    budget: float,
+    limit: float | None = None,
+    warm: bool = True,
 ) -> dict[str, Any]:
     """Run one check on one case: verdict, margin, status, median time [s], timed calls.
 
-    Each call is interrupted after ``limit`` seconds (status ``timeout``).
+    The first call gives the answer; with ``warm`` it is untimed (its time kept only when it
+    exceeds ``budget``) and ``repeats`` timed calls follow; without, it is the first of the
+    ``repeats`` timed calls. Each call is interrupted after ``limit`` seconds (``timeout``).
     """
     from graspbench.methods import evaluate
 
@@ -408,11 +417,13 @@ def time_check(
         with call_limit(limit):
             start = time.perf_counter_ns()
             q = evaluate(cs, run.method, **run.options)
-            warm = (time.perf_counter_ns() - start) * 1e-9
-        times = [warm]
-        if warm <= budget:
-            times = []
-            for _ in range(repeats):
+            first = (time.perf_counter_ns() - start) * 1e-9
+        times = [first]
+        more = repeats if warm else repeats - 1
+        if first <= budget and more > 0:
+            if warm:
+                times = []  # the warm call is not one of the timed calls
+            for _ in range(more):
                 with call_limit(limit):
                     start = time.perf_counter_ns()
                     evaluate(cs, run.method, **run.options)
@@ -495,6 +506,7 @@ def write_effective_config(effective: dict[str, Any], source: Path, directory: P
 ROW_KEYS = (
     "timing.repeats",
     "timing.budget",
+    "timing.warm",
     "timing.time_limit",
     "ground_truth.options",
     "ground_truth.exact_epsilon",
@@ -502,10 +514,14 @@ ROW_KEYS = (
 )
 
 
+#: what a row key absent from an older ``config.yaml`` meant (the key came later)
+_BEFORE_THE_KEY = {"timing.warm": True}
+
+
 def _dig(data: Any, dotted: str) -> Any:
     for part in dotted.split("."):
         if not isinstance(data, dict) or part not in data:
-            return "<missing>"
+            return _BEFORE_THE_KEY.get(dotted, "<missing>")
         data = data[part]
     return data
 
@@ -647,6 +663,7 @@ def _run_rows(
         + (f", {retried} crashed rows to retry" if retried else "")
     )
     new_rows = 0
+    columns: dict[str, dict[str, Any]] = {}  # a case's label and descriptor columns, made once
     guard = CrashGuard(directory / ".inflight.json", directory / ".fault.log")
     with _progress(console, progress) as bar, guard.watch():
         labels = label_cases(list(todo_cases.values()), config, directory, bar, not rerun)
@@ -668,14 +685,16 @@ def _run_rows(
                             config.timing.repeats,
                             config.timing.budget,
                             config.timing.time_limit,
+                            config.timing.warm,
                         )
+                    if case.id not in columns:
+                        columns[case.id] = {**labels[case.id], **_case_columns(case)}
                     row = {
                         "case": case.id,
                         "method": run.method,
                         "settings": run.settings,
                         **result,
-                        **labels[case.id],
-                        **_case_columns(case),
+                        **columns[case.id],
                     }
                     store.add(row)
                     new_rows += 1
