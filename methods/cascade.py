@@ -303,7 +303,7 @@ def _positive(
     if gr.ratio is not None:
         ft2 = ft2 + (gr.ratio * f[:, :, 3]) ** 2
     min_slack = (gr.mu1 * f[:, :, 2] - np.sqrt(ft2)).min(axis=1)
-    delta = np.sqrt(np.sum(resid * resid, axis=1)) / sigma_lb
+    delta = np.sqrt(np.einsum("bi,bi->b", resid, resid)) / sigma_lb
     safety = gr.lipschitz * delta
     total = f[:, :, 2].sum(axis=1) + math.sqrt(m) * delta
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -334,7 +334,7 @@ def _negative(
     best_u = np.zeros((b, 6))
     best_a = np.zeros((b, m))
     for cand in candidates:
-        norm = np.sqrt(np.sum(cand * cand, axis=1))
+        norm = np.sqrt(np.einsum("bi,bi->b", cand, cand))
         ok = norm > 0
         u = cand / np.where(ok, norm, 1.0)[:, None]
         h, a = support_values(gr, u)
@@ -364,7 +364,8 @@ def support_safety(
     :data:`SUPPORT_SAFETY` times a bound on |h_i(u)| for a unit u over the contacts,
     ``(1 + gamma |p_i - c|) (1 + mu_i) (+ gamma mu_t,i)``.
     """
-    arm = np.sqrt(np.sum((positions - center[:, None, :]) ** 2, axis=2)) * gamma[:, None]
+    lever = positions - center[:, None, :]
+    arm = np.sqrt(np.einsum("bmk,bmk->bm", lever, lever)) * gamma[:, None]
     scale = (1.0 + arm) * (1.0 + friction)
     if torsional is not None:
         scale = scale + torsional * gamma[:, None]
