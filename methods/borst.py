@@ -46,6 +46,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
+from graspbench.methods._borst_sdp import curved_bounds
 from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._common import check_choice, check_float, check_int, decided
 from graspbench.methods._hull import min_norm_weights
@@ -353,11 +354,14 @@ def _expand(
     tol: float,
     max_iter: int,
     deadline: float = float("inf"),
+    floor: float = float("-inf"),
 ) -> dict[str, Any]:
     """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets.
 
-    Stops unconverged, with ``timeout`` set, after the round in which ``time.perf_counter()``
-    passed ``deadline`` (the bounds reached so far stay valid).
+    ``floor`` is a lower bound of epsilon known already (the curved certificate's): the lower
+    bound is the larger of it and the nearest facet's offset. Stops unconverged, with
+    ``timeout`` set, after the round in which ``time.perf_counter()`` passed ``deadline`` (the
+    bounds reached so far stay valid).
     """
     out: dict[str, Any] = {"converged": False, "rounds": 0}
     try:
@@ -372,6 +376,9 @@ def _expand(
             offsets = -eq[:, -1]
             order = np.argsort(offsets)[:BATCH] if BATCH > 1 else np.array([np.argmin(offsets)])
             lower = float(offsets[order[0]])
+            if floor > 0.0 and upper - floor <= tol * upper + ABS_TOL:
+                out["converged"] = True  # the curved certificate closes the gap
+                break
             if lower > 0.0 and upper - lower <= tol * upper + ABS_TOL:
                 if not hull.consistent():  # certify the facets before trusting the bound
                     hull.rebuild()
@@ -391,7 +398,7 @@ def _expand(
                 if not hull.consistent():
                     hull.rebuild()
                     continue
-                out["converged"] = lower > 0.0
+                out["converged"] = max(lower, floor) > 0.0
                 break
             hull.add(np.unique(s[beyond], axis=0))
     except QhullError as error:
@@ -399,7 +406,7 @@ def _expand(
     finally:
         pts = hull.points
         hull.close()
-    out.update(lower=lower, upper=upper, points=pts, rebuilds=hull.rebuilds)
+    out.update(lower=max(lower, floor), upper=upper, points=pts, rebuilds=hull.rebuilds)
     return out
 
 
@@ -440,10 +447,22 @@ def borst_epsilon(
     rounds = 0
     res: dict[str, Any] = {}
     inside = False
-    if full_rank and upper > 0.0:
-        res = _expand(oracle, pts, upper, tol, max_iter, deadline)
+    curved = None
+    if full_rank and upper > 0.0 and norm == "l1" and edges is None:
+        curved = curved_bounds(cs, tol)
+    floor = float("-inf")
+    if curved is not None:
+        h1, s1 = oracle(curved["direction"])
+        upper = min(upper, float(h1[0]), curved["upper"])
+        pts = np.vstack([pts, s1])
+        if curved["lower"] <= upper:  # (a bound above a support value would be solver noise)
+            floor = curved["lower"]
+        if upper - floor <= tol * upper + ABS_TOL:
+            res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
+    if full_rank and upper > 0.0 and not res:
+        res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor)
         rounds += res["rounds"]
-        inside = res["lower"] > 0.0
+    inside = bool(res) and res["lower"] > 0.0
     timeout = bool(res.get("timeout", False))
     outside = upper <= 0.0
     if not inside:
@@ -485,6 +504,8 @@ def borst_epsilon(
         "queries": oracle.queries,
         "n_points": len(res["points"]),
         "hull_rebuilds": int(res.get("rebuilds", 0)),
+        "sdp_lower": float("nan") if curved is None else float(curved["lower"]),
+        "descent_steps": 0 if curved is None else int(curved["steps"]),
         **({"qhull": res["qhull"]} if "qhull" in res else {}),
     }
 

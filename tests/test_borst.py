@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import graspbench as gb
+from graspbench.methods._borst_sdp import sdp_lower_bound
 from graspbench.methods.borst import SupportOracle, contact_support_wrenches
 from graspbench.wrench import contact_support
 
@@ -18,7 +19,7 @@ def _sphere_grasp(seed: int, m: int = 4, mu: float = 0.5, tilt: float = 0.0) -> 
 
 
 def _closure_grasps(count: int, m: int = 4) -> list[gb.ContactSet]:
-    out = []
+    out: list[gb.ContactSet] = []
     seed = 0
     while len(out) < count:
         cs = _sphere_grasp(seed, m)
@@ -61,7 +62,7 @@ def test_support_wrenches_attain_the_support_function(cs: gb.ContactSet) -> None
 def test_l1_bounds_bracket_fine_discretisations() -> None:
     # inscribed cones: every discretised epsilon is below the exact one, hence below upper,
     # and it climbs towards it as k grows (k = 64 on a 3-contact grasp: 192 points for qhull)
-    cases = [(cs, (8, 16, 32)) for cs in CLOSURE[:2]]
+    cases: list[tuple[gb.ContactSet, tuple[int, ...]]] = [(cs, (8, 16, 32)) for cs in CLOSURE[:2]]
     cases.append((_closure_grasps(1, m=3)[0], (8, 16, 32, 64)))
     for cs, ks in cases:
         q = gb.evaluate(cs, "borst", tol=1e-4)
@@ -155,42 +156,107 @@ def _tripod(mu: float) -> gb.ContactSet:
     return gb.ContactSet(p, -p, friction=mu)
 
 
+def _soft_pair(scale: float | None) -> gb.ContactSet:
+    """Two antipodal soft fingers: a grasp symmetric about its axis."""
+    p = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0]])
+    return gb.ContactSet(
+        p, -p, friction=0.2, model="soft", torsional_friction=0.02, torque_scale=scale
+    )
+
+
 #: the tripod's exact L1 epsilon at mu = 0.5 and mu = 100, from a local minimisation of
 #: max_i h_i(u) over the unit sphere from 60 seeded starts (SLSQP; every start that reached the
 #: lowest value agreed to 1e-6; at mu = 100 the minimisers form a continuum)
 TRIPOD_EPSILON = {0.5: 0.287698, 100.0: 70.70888}
+#: the soft pair's at the default torque scale (SLSQP, 20 seeded starts, agreeing to 1e-8)
+SOFT_PAIR_EPSILON = 0.140028008
 
 
 def test_symmetric_tripod_bounds_bracket_its_epsilon_within_bounded_rounds() -> None:
+    # mu = 0.5: the curved certificate is conservative here (0.2456); the expansion refines it
     q = gb.evaluate(_tripod(0.5), "borst", max_iter=40)
     assert q.force_closure and q.status == "inaccurate" and q.extras["rounds"] == 40
     assert not q.extras["timeout"]
-    assert 0.2849 <= q.margin <= TRIPOD_EPSILON[0.5] <= q.extras["upper"] + 1e-6
-    assert q.extras["upper"] == pytest.approx(0.291656, abs=1e-5)
+    assert q.extras["sdp_lower"] == pytest.approx(0.245630, rel=1e-4)
+    assert 0.2835 <= q.margin <= TRIPOD_EPSILON[0.5] <= q.extras["upper"] + 1e-6
+    assert q.extras["upper"] <= 0.2890
 
 
-def test_max_time_bounds_the_large_cone_tripod() -> None:
-    # mu = 100: a continuum of minimising directions; without a budget this ran for a minute
-    q = gb.evaluate(_tripod(100.0), "borst", max_time=0.3)
+@pytest.mark.parametrize("mu", [100.0, 1e6])
+def test_large_cone_tripod_is_settled_by_the_curved_certificate(mu: float) -> None:
+    # a continuum of minimising directions: the expansion crept for a minute here; the
+    # relaxation's bound meets the descent's upper bound with no expansion round at all
+    q = gb.evaluate(_tripod(mu), "borst")
+    assert q.force_closure and q.status == "optimal" and q.extras["rounds"] == 0
+    assert q.margin == q.extras["sdp_lower"]
+    assert q.extras["upper"] - q.margin <= 1e-3 * q.extras["upper"]
+    # epsilon / mu tends to 1 / sqrt 2 as the cones widen
+    assert q.margin / mu == pytest.approx(TRIPOD_EPSILON[100.0] / 100.0, rel=2e-3)
+    if mu == 100.0:
+        assert q.margin <= TRIPOD_EPSILON[100.0] <= q.extras["upper"] + 1e-4
+
+
+def test_max_time_bounds_the_mid_cone_tripod() -> None:
+    # mu = 10: the curved bound is 0.2 % low and the expansion creeps; max_time stops it
+    q = gb.evaluate(_tripod(10.0), "borst", max_time=0.3)
     assert q.extras["timeout"] and q.status == "inaccurate" and q.extras["rounds"] < 500
     assert q.force_closure  # the lower bound's sign is certain
-    assert 0.0 < q.margin <= TRIPOD_EPSILON[100.0] <= q.extras["upper"] + 1e-4
+    assert q.extras["sdp_lower"] == pytest.approx(7.035624, rel=1e-4)
+    assert 7.0350 <= q.margin <= q.extras["upper"] <= 7.06
 
 
-@pytest.mark.parametrize("scale", [None, 1.0])
-def test_antipodal_soft_fingers_keep_their_verdict_within_bounded_rounds(
-    scale: float | None,
-) -> None:
-    p = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0]])
-    cs = gb.ContactSet(
-        p, -p, friction=0.2, model="soft", torsional_friction=0.02, torque_scale=scale
-    )
+def test_antipodal_soft_fingers_at_the_default_scale_are_settled_at_once() -> None:
+    cs = _soft_pair(None)
+    q = gb.evaluate(cs, "borst")
+    assert q.force_closure == gb.evaluate(cs, "socp").force_closure is True
+    assert q.status == "optimal" and q.extras["rounds"] == 0
+    assert q.margin == pytest.approx(SOFT_PAIR_EPSILON, rel=1e-4)
+    assert q.margin <= q.extras["upper"] == pytest.approx(SOFT_PAIR_EPSILON, abs=1e-8)
+
+
+def test_antipodal_soft_fingers_at_unit_scale_keep_their_verdict_within_bounded_rounds() -> None:
+    cs = _soft_pair(1.0)
     q = gb.evaluate(cs, "borst", max_iter=30)
     assert q.force_closure == gb.evaluate(cs, "socp").force_closure is True
     assert q.status == "inaccurate" and q.extras["rounds"] == 30
-    assert 0.0 < q.margin <= q.extras["upper"]
-    if scale == 1.0:  # the torsion limits epsilon: mu_t * gamma * 0.5 = 0.01
-        assert q.extras["upper"] == pytest.approx(0.01, abs=1e-9)
+    # the torsion and the lever arms bound epsilon near mu_t * gamma * 0.5 = 0.01; the descent
+    # finds directions a little below that
+    assert 0.0070 <= q.extras["sdp_lower"] <= q.margin <= q.extras["upper"] <= 0.009988
+
+
+def _random_grasp(rng: np.random.Generator, soft: bool) -> gb.ContactSet:
+    m = int(rng.integers(3, 7))
+    p = rng.normal(size=(m, 3))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    return gb.ContactSet(
+        0.05 * p,
+        -p + 0.3 * rng.normal(size=(m, 3)),
+        friction=float(rng.uniform(0.2, 1.0)),
+        model="soft" if soft else "point",
+        torsional_friction=0.01 if soft else None,
+    )
+
+
+def test_curved_lower_bound_is_below_every_support_value() -> None:
+    # the relaxation's bound, checked against the support function itself (not the code that
+    # found it): h(u) >= epsilon >= bound for every unit u, here the 12 axes, 2,000 seeded
+    # directions and the descent's minimiser
+    rng = np.random.default_rng(7)
+    bounded = 0
+    for k in range(24):
+        cs = _random_grasp(rng, soft=k % 3 == 2)
+        found = sdp_lower_bound(cs)
+        if found is None:
+            assert gb.evaluate(cs, "borst").margin <= 1e-9  # no bound: the origin not interior
+            continue
+        bounded += 1
+        u = np.vstack([np.eye(6), -np.eye(6), rng.normal(size=(2000, 6))])
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        assert found["lower"] <= contact_support(cs, u).max(axis=1).min()
+        q = gb.evaluate(cs, "borst", tol=1e-4)
+        assert found["lower"] <= q.extras["upper"] + 1e-12
+        assert q.force_closure == gb.evaluate(cs, "socp").force_closure
+    assert bounded >= 12
 
 
 def test_timeout_before_the_sign_is_certain_gives_no_verdict() -> None:

@@ -1,0 +1,295 @@
+"""Curved certificates of the exact-cone L1 epsilon for ``borst`` (not a check itself).
+
+For point and soft contacts the contact support functions are second-order cone functions,
+``h_i(u) = c_i . u + |B_i u|`` (:func:`polar_data`), so the polar of the L1 wrench space is
+``W° = {u : c_i . u + |B_i u| <= 1 for every i}`` and
+
+    epsilon = min_{|u| = 1} max_i h_i(u) = 1 / max_{u in W°} |u|      (origin interior to W).
+
+Maximising ``|u|^2`` over ``W°`` is a non-convex quadratic program; its Shor relaxation
+(``Y = [1 u^T; u X] >= 0``) strengthened by the products of the constraints with each other
+(RLT: ``l_i l_j >= 0`` with ``l_i = 1 - c_i . u``; SOC-RLT: ``l_j (l_i, B_i u) in SOC``; the
+lifted ``|B_i u|^2 <= l_i^2``) is a semidefinite program whose value ``tau`` is at least
+``max |u|^2``. So ``1 / sqrt(tau)`` is a LOWER bound of epsilon that needs no polytope
+(:func:`sdp_lower_bound`). It is exact when the relaxation is (measured: the README's
+3-contact grasp at mu >= 100, antipodal soft fingers at the default torque scale) and
+conservative otherwise, where ``borst`` refines it by its expansion.
+
+Upper bounds come from directions: every unit u gives ``h(u) >= epsilon``. The projective
+descent (:func:`projective_descent`) improves a direction d by the second-order cone program
+``min h(v) s.t. d . v >= 1``: its solution v gives ``h(v / |v|) = h(v) / |v| <= h(v)``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import clarabel
+import numpy as np
+from numpy.typing import NDArray
+
+from graspbench.contacts import ContactSet
+from graspbench.methods._clarabel import Csc, settings, solve
+
+FloatArray = NDArray[np.float64]
+
+#: Clarabel settings of the relaxation and of the descent steps
+_SETTINGS = settings(1e-9, 1e-9, 1e-9, presolve=False)
+#: relative safety margin added to the relaxation's value before it becomes a bound (measured:
+#: the bound exceeded a support value by 4.4e-7 of itself on a seeded grasp with 1e-9)
+SDP_SAFETY = 1e-5
+#: bounds below this fraction of the data's scale are not used (near the boundary of force
+#: closure the relaxation's value is huge and its accuracy unknown: the expansion decides)
+SDP_MIN_BOUND = 1e-6
+
+_TRI = [(a, b) for b in range(6) for a in range(b + 1)]  # X's upper triangle, column-major
+_SQRT2 = float(np.sqrt(2.0))
+
+
+def polar_data(cs: ContactSet) -> tuple[FloatArray, list[FloatArray]]:
+    """``c_i`` (m, 6) and ``B_i`` (r_i, 6) with ``h_i(u) = c_i . u + |B_i u|``.
+
+    With ``v_i = u_f + gamma (u_t x r_i)``: ``c_i . u = v_i . n_i``; B_i's rows give
+    ``mu (v_i . t1, v_i . t2)`` and, for a soft finger with torsion, ``gamma mu_t (u_t . n_i)``
+    (so ``|B_i u|`` is the square root of :func:`graspbench.wrench.contact_support`'s sum).
+    A frictionless contact has no rows.
+    """
+    g = cs.torque_scale
+    axes = np.swapaxes(cs.frames, 1, 2)  # (m, 3 axes t1 t2 n, 3)
+    # u . [a; g r x a] = v . a: the row of axis a is [a, g (r x a)]
+    rows = np.concatenate([axes, g * np.cross(cs.lever_arms[:, None, :], axes)], axis=2)
+    mu = np.asarray(cs.friction, dtype=float)
+    mut = (
+        np.asarray(cs.torsional_friction, dtype=float)
+        if cs.model == "soft" and cs.torsional_friction is not None
+        else np.zeros(cs.m)
+    )
+    bs = []
+    for i in range(cs.m):
+        b = [mu[i] * rows[i, 0], mu[i] * rows[i, 1]] if mu[i] > 0.0 else []
+        if mut[i] > 0.0:
+            b.append(np.concatenate([np.zeros(3), g * mut[i] * axes[i, 2]]))
+        bs.append(np.array(b).reshape(-1, 6))
+    return rows[:, 2].copy(), bs
+
+
+_TRI_A = np.array([a for a, _ in _TRI])
+_TRI_B = np.array([b for _, b in _TRI])
+_TRI_W = np.where(_TRI_A == _TRI_B, 1.0, 2.0)  # an off-diagonal entry counts twice
+
+
+def _lift(a: FloatArray, b: FloatArray) -> FloatArray:
+    """(..., 21) coefficients of ``a^T X b`` in X's upper-triangle entries (a, b: (..., 6))."""
+    a = np.asarray(a)
+    b = np.asarray(b)
+    sym = a[..., _TRI_A] * b[..., _TRI_B] + a[..., _TRI_B] * b[..., _TRI_A]
+    return np.where(_TRI_A == _TRI_B, 0.5 * sym, sym)
+
+
+def _dense_csc(a: FloatArray) -> Csc:
+    """A dense matrix as Clarabel's CSC attributes (explicit zeros dropped)."""
+    data: list[float] = []
+    indices: list[int] = []
+    indptr = [0]
+    for col in a.T:
+        nz = np.flatnonzero(col)
+        data.extend(col[nz].tolist())
+        indices.extend(nz.tolist())
+        indptr.append(len(data))
+    return Csc(data, indices, indptr, a.shape)
+
+
+def _psd_rows() -> tuple[FloatArray, FloatArray]:
+    """Rows (28, 27) and right-hand side (28,) of ``Y = [1 u^T; u X]`` in Clarabel's PSD cone.
+
+    The cone holds the upper triangle of Y column by column, off-diagonals times sqrt 2.
+    """
+    rows, rhs = [], []
+    for col in range(7):
+        for r in range(col + 1):
+            row = np.zeros(6 + len(_TRI))
+            if r == 0 and col > 0:
+                row[col - 1] = -_SQRT2
+            elif r > 0:
+                row[6 + _TRI.index((r - 1, col - 1))] = -(_SQRT2 if r != col else 1.0)
+            rows.append(row)
+            rhs.append(1.0 if r == col == 0 else 0.0)
+    return np.array(rows), np.array(rhs)
+
+
+_PSD_ROWS, _PSD_RHS = _psd_rows()
+_MAX_TRACE = np.concatenate([np.zeros(6), np.where(_TRI_A == _TRI_B, -1.0, 0.0)]).tolist()
+
+
+def _product_rows(c: FloatArray, i: NDArray[np.intp], j: NDArray[np.intp]) -> FloatArray:
+    """Rows of ``l_i l_j = 1 - (c_i + c_j) . u + c_i^T X c_j`` as ``b - A x`` (b = 1)."""
+    return np.hstack([c[i] + c[j], -_lift(c[i], c[j])])
+
+
+def sdp_lower_bound(cs: ContactSet) -> dict[str, Any] | None:
+    """Lower bound of the exact-cone L1 epsilon from the relaxation in the module docstring.
+
+    Returns None when Clarabel does not solve the relaxation, at least to its reduced accuracy
+    (an unbounded polar: the origin is not interior to W, or the solver stalled): then there
+    is no bound. The bound uses the larger of the primal and dual objectives, raised by their
+    gap and by ``SDP_SAFETY``. Otherwise a dict with ``lower`` (wrench units), ``tau`` (the
+    relaxation's value, in scaled units, with those margins), ``factor`` (6, 6), F with
+    ``F F^T = X`` (the relaxation's second moments: Gaussian directions ``F z`` round it to
+    candidate maximisers) and ``eigenvectors`` (6, 6), X's, by increasing eigenvalue.
+    """
+    c, bs = polar_data(cs)
+    scale = max(float(np.abs(c).max()), *(float(np.abs(b).max()) for b in bs if b.size))
+    c = c / scale  # scaled units: epsilon / scale
+    bs = [b / scale for b in bs]
+    m = cs.m
+    blocks: list[FloatArray] = []
+    rhs: list[FloatArray] = []
+    cones: list[Any] = []
+    # non-negative rows: the lifted |B_i u|^2 <= l_i^2, then l_i l_j >= 0 (i < j)
+    idx = np.arange(m, dtype=np.intp)
+    lifted = np.array([(b.T @ b)[_TRI_A, _TRI_B] * _TRI_W for b in bs])
+    quad = _product_rows(c, idx, idx)
+    quad[:, 6:] += lifted
+    iu, ju = (np.asarray(k, dtype=np.intp) for k in np.triu_indices(m, 1))
+    blocks += [quad, _product_rows(c, iu, ju)]
+    rhs.append(np.ones(m + len(iu)))
+    cones.append(clarabel.NonnegativeConeT(m + len(iu)))
+    # second-order cones: (l_i, B_i u), then l_j (l_i, B_i u) = (l_i l_j, B_i u - B_i X c_j)
+    for i in range(m):
+        soc = np.zeros((1 + len(bs[i]), 6 + len(_TRI)))
+        soc[0, :6] = c[i]
+        soc[1:, :6] = -bs[i]
+        blocks.append(soc)
+        rhs.append(np.r_[1.0, np.zeros(len(bs[i]))])
+        cones.append(clarabel.SecondOrderConeT(1 + len(bs[i])))
+    for i in range(m):
+        for j in range(m):
+            head = _product_rows(c, idx[i : i + 1], idx[j : j + 1])
+            body = np.hstack([-bs[i], _lift(bs[i], np.broadcast_to(c[j], bs[i].shape))])
+            blocks.append(np.vstack([head, body]))
+            rhs.append(np.r_[1.0, np.zeros(len(bs[i]))])
+            cones.append(clarabel.SecondOrderConeT(1 + len(bs[i])))
+    blocks.append(_PSD_ROWS)
+    rhs.append(_PSD_RHS)
+    cones.append(clarabel.PSDTriangleConeT(7))
+    a_mat = np.vstack(blocks)
+    b_vec = np.concatenate(rhs).tolist()
+    sol = solve(Csc.zeros(a_mat.shape[1]), _MAX_TRACE, _dense_csc(a_mat), b_vec, cones, _SETTINGS)
+    if str(sol.status) not in ("Solved", "AlmostSolved"):
+        return None
+    primal, dual = -float(sol.obj_val), -float(sol.obj_val_dual)
+    tau = max(primal, dual)
+    if not np.isfinite(tau) or tau <= 0.0:
+        return None
+    tau *= 1.0 + SDP_SAFETY + abs(primal - dual) / tau  # the solver's own gap, added
+    x = np.asarray(sol.x)
+    xm = np.zeros((6, 6))
+    xm[_TRI_A, _TRI_B] = x[6:]
+    xm[_TRI_B, _TRI_A] = x[6:]
+    vals, vecs = np.linalg.eigh(xm)
+    return {
+        "lower": scale / float(np.sqrt(tau)),
+        "scale": scale,
+        "tau": tau,
+        "factor": vecs * np.sqrt(np.clip(vals, 0.0, None)),
+        "eigenvectors": vecs,
+    }
+
+
+def _values(c: FloatArray, bs: list[FloatArray], d: FloatArray) -> FloatArray:
+    """(k,) ``max_i h_i`` at the (k, 6) directions d (not normalised)."""
+    h = d @ c.T  # (k, m)
+    for i, b in enumerate(bs):
+        if b.size:
+            h[:, i] += np.linalg.norm(d @ b.T, axis=1)
+    return np.asarray(h.max(axis=1))
+
+
+def _descent_step(c: FloatArray, bs: list[FloatArray], d: FloatArray) -> FloatArray | None:
+    """The solution v of ``min max_i h_i(v)  s.t.  d . v >= 1`` (None if Clarabel fails)."""
+    m = len(c)
+    rows: list[FloatArray] = []
+    rhs: list[float] = []
+    cones: list[Any] = [clarabel.NonnegativeConeT(1)]
+    rows.append(np.concatenate([-d, [0.0]]))  # d . v - 1 >= 0
+    rhs.append(-1.0)
+    for i in range(m):
+        rows.append(np.concatenate([c[i], [-1.0]]))  # t - c_i . v >= |B_i v|
+        rhs.append(0.0)
+        for k in range(len(bs[i])):
+            rows.append(np.concatenate([-bs[i][k], [0.0]]))
+            rhs.append(0.0)
+        cones.append(clarabel.SecondOrderConeT(1 + len(bs[i])))
+    q = [0.0] * 6 + [1.0]
+    sol = solve(Csc.zeros(7), q, _dense_csc(np.array(rows)), rhs, cones, _SETTINGS)
+    if str(sol.status) != "Solved":
+        return None
+    return np.asarray(sol.x)[:6]
+
+
+def projective_descent(
+    cs: ContactSet, start: FloatArray, steps: int, rtol: float, target: float = -np.inf
+) -> tuple[float, FloatArray, int]:
+    """Improve the unit direction ``start`` by projective steps (module docstring).
+
+    Returns (h, d, steps taken): the least ``max_i h_i(d)`` seen at unit d (an upper bound of
+    epsilon) and that d. Stops after ``steps`` steps, once a step improves h by less than
+    ``rtol * h``, or once h <= ``target``.
+    """
+    c, bs = polar_data(cs)
+
+    def value(d: FloatArray) -> float:
+        return float(_values(c, bs, d[None, :])[0])
+
+    d = start / np.linalg.norm(start)
+    best = value(d)
+    taken = 0
+    for taken in range(1, steps + 1):
+        if best <= target:
+            return best, d, taken - 1
+        v = _descent_step(c, bs, d)
+        if v is None or not np.all(np.isfinite(v)) or np.linalg.norm(v) == 0.0:
+            break
+        nd = v / np.linalg.norm(v)
+        h = value(nd)
+        if h >= best * (1.0 - rtol):
+            if h < best:
+                best, d = h, nd
+            break
+        best, d = h, nd
+    return best, d, taken
+
+
+#: Gaussian roundings of the relaxation drawn for upper bounds (seeded: the same every call)
+ROUNDINGS = 256
+#: most projective steps per call
+DESCENT_STEPS = 20
+
+
+def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
+    """Epsilon bounds from the relaxation (lower) and its roundings and descent (upper).
+
+    Returns None when the relaxation gives no bound (or one below ``SDP_MIN_BOUND`` of the
+    data's scale); else ``lower``, ``upper`` (wrench units),
+    ``direction`` (6,) the unit direction of ``upper``, ``steps`` (descent steps taken).
+    """
+    sdp = sdp_lower_bound(cs)
+    if sdp is None or sdp["lower"] < SDP_MIN_BOUND * sdp["scale"]:
+        return None
+    c, bs = polar_data(cs)
+    # Gaussian roundings with X's own weights, and uniform ones in the span of its leading 3
+    # and 4 eigenvectors (a maximiser can lean on a direction that X weights little)
+    z = np.random.default_rng(0).normal(size=(3, ROUNDINGS, 6))
+    vecs = sdp["eigenvectors"]
+    dirs = np.vstack(
+        [z[0] @ sdp["factor"].T, z[1, :, :3] @ vecs[:, -3:].T, z[2, :, :4] @ vecs[:, -4:].T]
+    )
+    norms = np.linalg.norm(dirs, axis=1)
+    dirs = dirs[norms > 0.0] / norms[norms > 0.0, None]
+    h = _values(c, bs, dirs)
+    best = int(np.argmin(h))
+    lower = float(sdp["lower"])
+    upper, direction, steps = projective_descent(
+        cs, dirs[best], DESCENT_STEPS, 0.1 * tol, lower / (1.0 - tol)
+    )
+    return {"lower": lower, "upper": upper, "direction": direction, "steps": steps}
