@@ -138,7 +138,7 @@ def sdp_lower_bound(cs: ContactSet) -> dict[str, Any] | None:
     candidate maximisers) and ``eigenvectors`` (6, 6), X's, by increasing eigenvalue.
     """
     c, bs = polar_data(cs)
-    scale = max(float(np.abs(c).max()), *(float(np.abs(b).max()) for b in bs if b.size))
+    scale = max([float(np.abs(c).max())] + [float(np.abs(b).max()) for b in bs if b.size])
     c = c / scale  # scaled units: epsilon / scale
     bs = [b / scale for b in bs]
     m = cs.m

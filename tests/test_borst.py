@@ -281,3 +281,19 @@ def test_timeout_before_the_sign_is_certain_gives_no_verdict() -> None:
     assert not q.force_closure and np.isnan(q.margin)
     with pytest.raises(gb.OptionError, match="max_time"):
         gb.evaluate(cs, "borst", max_time=0.0)
+
+
+def test_mixed_frictionless_grasps_keep_the_bounds_in_order() -> None:
+    # half the contacts frictionless (one column each, an empty cone term in the relaxation)
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        p = rng.normal(size=(8, 3))
+        p /= np.linalg.norm(p, axis=1, keepdims=True)
+        mu = np.where(np.arange(8) % 2 == 0, 0.0, 0.5)
+        cs = gb.ContactSet(0.05 * p, -p + 0.2 * rng.normal(size=(8, 3)), friction=mu)
+        rng.normal(size=(8, 3))  # the all-frictionless variant's draw, kept for the seeds
+        q = gb.evaluate(cs, "borst")
+        assert q.status == "optimal" and q.force_closure is True
+        assert q.force_closure == gb.evaluate(cs, "socp").force_closure
+        assert gb.evaluate(cs, "l1_hull", edges=64).margin <= q.margin <= q.extras["upper"]
+        assert q.extras["upper"] - q.margin <= 1e-3 * q.extras["upper"]
