@@ -19,7 +19,16 @@ epsilon is the exact epsilon of the Minkowski-sum hull of ``linf_hull``, without
 
 Bounds. Every support point lies in W, so the inner polytope Q = conv(support points) is inside
 W and its smallest facet distance is a LOWER bound of epsilon (while the origin is inside Q);
-every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. The expansion
+every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. For the L1
+norm with exact cones a curved certificate comes first (:mod:`graspbench.methods._borst_sdp`):
+a semidefinite relaxation of ``1 / epsilon^2 = max |u|^2`` over the polar of W gives a lower
+bound without any polytope, and its rounding followed by a projective descent an upper bound;
+when they meet within ``tol`` no expansion round is run (``extras["rounds"] == 0``,
+``extras["sdp_lower"]`` the bound), otherwise the expansion starts from both. (An inner
+polytope needs facets at angular spacing ~ sqrt(tol) along every direction family that comes
+near the minimum, O(n^3) facets for n points in 6-D: a symmetric grasp with a continuum of
+near-minimising directions makes it creep; the relaxation is exact for some of those, e.g.
+wide cones, and conservative for others.) The expansion
 stops when ``upper - lower <= tol * upper`` (option ``tol``), or after ``max_iter`` rounds or
 once ``max_time`` seconds have passed (status ``inaccurate``: the bounds reached are valid, and
 the verdict stands when their sign is certain; ``extras["timeout"]`` says the clock stopped it).
