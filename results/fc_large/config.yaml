@@ -65,8 +65,9 @@ ground_truth:
   - l1
   - linf
 timing:
-  repeats: 3
+  repeats: 1
   budget: 0.05
+  warm: false
   time_limit: 10.0
   shift: 1.0e-05
 executor:
