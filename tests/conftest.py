@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 
 import matplotlib
+import pytest
 
 matplotlib.use("Agg")
 
@@ -18,3 +19,25 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
+
+
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist, keep the tests that share a module-scoped fixture on one worker.
+
+    ``--dist loadgroup`` sends tests of one ``xdist_group`` to the same worker, so an expensive
+    module fixture (a planned scene, a dask scheduler) is built once per run, as without xdist,
+    not once per worker. Every other test is spread one by one.
+    """
+    if not config.pluginmanager.hasplugin("xdist"):
+        return
+    for item in items:
+        info = getattr(item, "_fixtureinfo", None)
+        if info is None:
+            continue
+        shared = (
+            d.scope in ("module", "package", "class")
+            for name in info.names_closure
+            for d in info.name2fixturedefs.get(name, ())
+        )
+        if any(shared):
+            item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::")[0]))

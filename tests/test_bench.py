@@ -52,6 +52,7 @@ def test_run_bench_structure():
         budget=0.05,
         min_time=0.0,
         batch_size=50,
+        exact_batch_size=40,  # the exact checks' batch part too: structure, not throughput
     )
     cell = out["methods"]["ellipsoid"]["3"]
     assert cell["calls"] >= 1 and cell["median_us"] > 0
@@ -60,6 +61,7 @@ def test_run_bench_structure():
     assert out["socp_vs_cvxpy"]["max_s_gap"] < 1e-6
     assert "l1_hull_vs_qhull" not in out
     assert set(out["batches"]) == {"m", "ellipsoid", "socp", "socp_loop"}
+    assert out["settings"]["exact_batch_size"] == 40 and out["batches"]["socp"]["batch"] == 40
 
 
 def test_batch_figures_of_the_exact_checks():

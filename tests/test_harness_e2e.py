@@ -111,11 +111,13 @@ def test_resume_and_rerun(
     finished: tuple[Path, Path, pd.DataFrame], capsys: pytest.CaptureFixture[str]
 ) -> None:  # noqa: E501
     cfg, out, frame = finished
-    assert main(["run", str(cfg), "--quiet"]) == 0
+    no_figures = ["--set", "output.figures=false"]  # drawn by the first run (tested above)
+    assert main(["run", str(cfg), "--quiet", *no_figures]) == 0
     assert f"({len(frame)} rows, 0 new)" in capsys.readouterr().out
     again = pd.read_csv(out / "results.csv")
     pd.testing.assert_frame_equal(again, frame)
-    assert main(["run", str(cfg), "--quiet", "--rerun", "--set", "methods=[{name: socp}]"]) == 0
+    rerun = ["--rerun", "--set", "methods=[{name: socp}]", *no_figures]
+    assert main(["run", str(cfg), "--quiet", *rerun]) == 0
     text = capsys.readouterr().out
     cases = frame["case"].nunique()
     assert f"({cases} rows, {cases} new)" in text

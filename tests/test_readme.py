@@ -6,8 +6,6 @@ from __future__ import annotations
 import re
 import runpy
 import shlex
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -38,7 +36,7 @@ def test_readme_has_the_two_quick_start_commands_and_ci_runs_the_test_one():
     bash = re.findall(r"```bash\n(.*?)```", quick, flags=re.S)
     assert [b.strip() for b in bash] == [
         "pip install -e . && graspbench run experiments/fc_compare.yaml",
-        'pip install -e ".[test]" && python -m pytest -q',
+        'pip install -e ".[test]" && python -m pytest -q -n auto',
     ]
     assert bash[1].strip() in (ROOT / ".ci" / "run").read_text(encoding="utf-8")
 
@@ -72,12 +70,11 @@ def test_files_named_in_the_readme_and_docs_exist():
 
 
 @pytest.mark.parametrize("script", ["examples/demo.py"])
-def test_example_scripts_run(script):
-    done = subprocess.run(
-        [sys.executable, str(ROOT / script)], capture_output=True, text=True, timeout=300
-    )
-    assert done.returncode == 0, done.stderr[-2000:]
-    assert "socp" in done.stdout
+def test_example_scripts_run(script, capsys):
+    # run as `python examples/demo.py` runs it (as __main__), in this process: a fresh
+    # interpreter would only add its start-up and the imports
+    runpy.run_path(str(ROOT / script), run_name="__main__")
+    assert "socp" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize(
