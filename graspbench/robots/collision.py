@@ -620,15 +620,32 @@ def link_geometries(robot: Any, q: Any, links: Iterable[str] | None = None) -> l
                 f"links without collision geometry on {robot.name!r}: {sorted(missing)}; "
                 f"links with geometry: {sorted(known)}"
             )
-    data = robot.fk(q)
+    q = robot.check_q(q)
+    key, qb = id(robot.geometry), q.tobytes()
+    memo = _POSES.get(key)
+    if memo is None or memo[0] != qb:  # the poses of another configuration: start anew
+        memo = _POSES[key] = (qb, {})
+    poses = memo[1]
+    data = None
     out = []
     for name, (link, joint, placement, obj) in cache.items():
         if wanted is not None and link not in wanted:
             continue
-        pose = data.oMi[joint].homogeneous @ placement
+        pose = poses.get(name)
+        if pose is None:
+            if data is None:
+                data = robot.fk(q)
+            pose = poses[name] = data.oMi[joint].homogeneous @ placement
+            pose.setflags(write=False)
         obj.set_pose(pose, check=False)  # a product of rigid transforms
         out.append(LinkGeometry(link, name, obj.mesh, pose, obj))
     return out
+
+
+#: id(geometry model) -> (the bytes of the last q, geometry name -> world pose at that q):
+#: the planner asks for the same configuration's links several times (every palm pose is
+#: screened with the hand in one posture; the clearance reads a grasp's links twice)
+_POSES: dict[int, tuple[bytes, dict[str, FloatArray]]] = {}
 
 
 def touching(
