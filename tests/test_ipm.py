@@ -197,3 +197,32 @@ def test_few_iterations_hand_on_and_decide_nothing_wrong():
     for k, r in enumerate(truth):
         if ans.decided[k] and abs(r.extras.get("s_star", 0.0)) > 1e-6:
             assert bool(ans.force_closure[k]) == r.force_closure
+
+
+def test_caller_bound_on_sigma_min_gives_certificates_that_recheck_from_scratch():
+    # the cascade's batch form hands over its own G and its rank certificate's sigma_min bound
+    # (nan where it proved none): every answer must still recheck from scratch
+    from graspbench.methods import cascade
+
+    grasps = [cs for group in GROUPS for cs in group if cs.m == 4 and cs.model == "point"]
+    arrays = grasp_arrays(ContactBatch(grasps))
+    cert = cascade.certify(*arrays, FLOOR)
+    sigma = np.array(cert.sigma_lb)
+    sigma[::7] = np.nan  # unknown here: the method finds its own bound
+    ans = _ipm.solve_certified(*arrays, floor=FLOOR, g=cert.g, sigma_lb=sigma)
+    truth = _truth(grasps)
+    checked = 0
+    for k, cs in enumerate(grasps):
+        if not ans.decided[k]:
+            continue
+        checked += 1
+        r = truth[k]
+        if r.status != "rank_deficient" and abs(r.extras.get("s_star", 0.0)) > 1e-6:
+            assert bool(ans.force_closure[k]) == r.force_closure
+        if ans.force_closure[k]:
+            f = ans.force[k]
+            assert np.abs(frame_matrix_from_scratch(cs) @ f).max() <= 1e-9
+            assert slacks_from_scratch(cs, f).min() >= ans.s_lower[k] - 1e-12
+        else:
+            assert support_from_scratch(cs, ans.direction[k]).max() < 0.0
+    assert checked >= 0.85 * len(grasps), (checked, len(grasps))
