@@ -162,3 +162,32 @@ def test_a_finger_closed_into_the_table_fails_its_sample_not_the_attempt():
     assert algorithm._place_finger(scene, q, style, "index", palm_pose) is None
     samples = scene.cfg["planner"]["finger_samples"]
     assert scene.counts["finger_in_environment"] == scene.counts["finger_samples"] == samples
+
+
+def test_the_hand_box_prefilter_never_changes_the_hand_screening(cube_world):
+    # the hand against the table at palm poses scattered round the cube: the link named is the
+    # first touching link of a link-by-link fcl test, or None where none touches
+    cfg, world, world_boxes, matches = cube_world
+    robot, env = world["robot"], world["env_objects"]
+    from graspbench.planner.algorithm import hand_links
+
+    rng = np.random.default_rng(7)
+    centre = world["object_pose"][:3, 3]
+    touching = 0
+    for style in load_styles("hdh")[::4]:
+        for _ in range(60):
+            pose = np.eye(4)
+            pose[:3, :3] = trimesh.transformations.random_rotation_matrix(rng.random(3))[:3, :3]
+            pose[:3, 3] = centre + rng.uniform(-0.15, 0.15, 3)
+            links = collision.link_geometries(robot, robot.q0, hand_links(robot))
+            geoms = {g.name: g for g in links}
+            want = None
+            for name, at_palm in palm._hand_from_palm(robot, style):
+                g = geoms[name]
+                g.obj.set_pose(pose @ at_palm, check=False)
+                if any(collision.collide(g.obj, e) for e in env):
+                    want = g.link
+                    break
+            assert palm.hand_in_environment(robot, style, pose, env) == want
+            touching += want is not None
+    assert 20 < touching < 160  # both answers are exercised

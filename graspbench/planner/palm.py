@@ -152,13 +152,50 @@ def hand_in_environment(
     from graspbench.planner.algorithm import hand_links
     from graspbench.robots import collision
 
+    # a box prefilter: only links whose world box meets an environment object's box can touch
+    lo, hi = _hand_boxes(robot, style)
+    rot, t = palm_pose[:3, :3], palm_pose[:3, 3]
+    centre = 0.5 * (lo + hi) @ rot.T + t
+    half = 0.5 * (hi - lo) @ np.abs(rot).T
+    near = np.zeros(len(lo), dtype=bool)
+    for e in environment:
+        b = e.world_bounds()
+        near |= np.all(np.abs(centre - 0.5 * (b[0] + b[1])) <= half + 0.5 * (b[1] - b[0]), axis=1)
+    if not near.any():
+        return None
     geoms = {g.name: g for g in collision.link_geometries(robot, robot.q0, hand_links(robot))}
-    for name, pose in _hand_from_palm(robot, style):
+    for k, (name, pose) in enumerate(_hand_from_palm(robot, style)):
+        if not near[k]:
+            continue
         g = geoms[name]
         g.obj.set_pose(palm_pose @ pose, check=False)
         if any(collision.collide(g.obj, e) for e in environment):
             return g.link
     return None
+
+
+_HAND_BOXES: dict[tuple[str, str], tuple[FloatArray, FloatArray]] = {}
+
+
+def _hand_boxes(robot: Any, style: GraspStyle) -> tuple[FloatArray, FloatArray]:
+    """(lo, hi), each (n, 3): every hand link's box in the palm frame, in the style's posture.
+
+    In the order of :func:`_hand_from_palm`; each box holds its link's true shape.
+    """
+    key = (robot.name, style.name)
+    if key not in _HAND_BOXES:
+        from graspbench.planner.algorithm import hand_links
+        from graspbench.robots import collision
+
+        geoms = {g.name: g for g in collision.link_geometries(robot, robot.q0, hand_links(robot))}
+        bounds = np.array(
+            [
+                geoms[name].obj.set_pose(pose, check=False).world_bounds()
+                for name, pose in _hand_from_palm(robot, style)
+            ]
+        )
+        _HAND_BOXES[key] = (bounds[:, 0], bounds[:, 1])
+    return _HAND_BOXES[key]
 
 
 def _hand_clear(
