@@ -172,32 +172,57 @@ def answered_rows(group: pd.DataFrame) -> pd.DataFrame:
     return group[keep]
 
 
+_METRIC_COLUMNS = ("status", "force_closure", "exact_force_closure", "time_s", "margin",
+                   "exact_margin", "exact_eps_l1")  # fmt: skip
+
+
+def _arrays(frame: pd.DataFrame) -> dict[str, np.ndarray]:
+    """The columns :func:`group_metrics` reads, as numpy arrays (verdicts: known, value)."""
+    out = {"status": frame["status"].to_numpy(dtype=object)}
+    for col in ("force_closure", "exact_force_closure"):
+        out[f"{col}_known"] = frame[col].notna().to_numpy()
+        out[col] = frame[col].to_numpy(dtype=bool, na_value=False)
+    for col in _METRIC_COLUMNS[3:]:
+        out[col] = frame[col].to_numpy(dtype=float)
+    return out
+
+
 def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
     """Metrics of one method x settings (or one cell of a breakdown); see the module docstring.
 
     Each rate ``r`` comes with its counts ``r_k`` of ``r_n`` for its Wilson interval.
     """
-    status = group["status"]
-    answered = answered_rows(group)
-    labelled = answered[answered["exact_force_closure"].notna()]
-    fc = labelled["force_closure"].astype(bool).to_numpy()
-    exact = labelled["exact_force_closure"].astype(bool).to_numpy()
+    return _metrics(_arrays(group), timing)
+
+
+def _metrics(a: dict[str, np.ndarray], timing: TimingConfig) -> dict[str, Any]:
+    """:func:`group_metrics` on the arrays of :func:`_arrays`.
+
+    Numpy throughout: a report has hundreds of cells, and each pandas step costs a fraction of a
+    millisecond.
+    """
+    status = a["status"]
+    no_verdict = np.isin(status, (*NO_ANSWER, "solver_failed"))
+    answered = ~no_verdict & a["force_closure_known"]  # as answered_rows
+    labelled = answered & a["exact_force_closure_known"]
+    fc, exact = a["force_closure"][labelled], a["exact_force_closure"][labelled]
     neg, pos = int((~exact).sum()), int(exact.sum())
     fp = int((fc & ~exact).sum())
     fn = int((~fc & exact).sum())
-    t = answered["time_s"].dropna().to_numpy()
-    considered = group[~status.isin((SKIPPED, CRASHED))]  # counted apart, not charged
-    charged = np.where(
-        considered["status"].isin((*NO_ANSWER, "solver_failed")) | considered["time_s"].isna(),
-        timing.time_limit,
-        considered["time_s"].fillna(timing.time_limit),
-    ).astype(float)
-    out = {
-        "n": len(group),
-        "answered": len(answered),
-        "accuracy": float(np.mean(fc == exact)) if len(labelled) else float("nan"),
+    time_s = a["time_s"]
+    t = time_s[answered]
+    t = t[~np.isnan(t)]
+    considered = ~np.isin(status, (SKIPPED, CRASHED))  # counted apart, not charged
+    kept = time_s[considered]
+    charged = np.where(no_verdict[considered] | np.isnan(kept), timing.time_limit, kept)
+    margin = a["margin"][labelled]
+    n_labelled = int(labelled.sum())
+    return {
+        "n": len(status),
+        "answered": int(answered.sum()),
+        "accuracy": float(np.mean(fc == exact)) if n_labelled else float("nan"),
         "accuracy_k": int((fc == exact).sum()),
-        "accuracy_n": len(labelled),
+        "accuracy_n": n_labelled,
         "fp_rate": fp / neg if neg else float("nan"),
         "fp_rate_k": fp,
         "fp_rate_n": neg,
@@ -206,20 +231,15 @@ def group_metrics(group: pd.DataFrame, timing: TimingConfig) -> dict[str, Any]:
         "fn_rate_n": pos,
         "fp": fp,
         "fn": fn,
-        "rho": _rank_corr(
-            labelled["margin"].to_numpy(float), labelled["exact_margin"].to_numpy(float)
-        ),
-        "rho_eps_l1": _rank_corr(
-            labelled["margin"].to_numpy(float), labelled["exact_eps_l1"].to_numpy(float)
-        ),
+        "rho": _rank_corr(margin, a["exact_margin"][labelled]),
+        "rho_eps_l1": _rank_corr(margin, a["exact_eps_l1"][labelled]),
         "median_s": float(np.median(t)) if len(t) else float("nan"),
         "p90_s": float(np.quantile(t, 0.9)) if len(t) else float("nan"),
-        "sgm_s": _sgm(charged, timing.shift) if len(charged) else float("nan"),
-        "failures": int(status.isin(FAILED).sum()),
+        "sgm_s": _sgm(charged.astype(float), timing.shift) if len(charged) else float("nan"),
+        "failures": int(np.isin(status, FAILED).sum()),
         "crashed": int((status == CRASHED).sum()),
         "skipped": int((status == SKIPPED).sum()),
     }
-    return out
 
 
 def summarize(frame: pd.DataFrame, timing: TimingConfig | None = None) -> pd.DataFrame:
@@ -254,13 +274,16 @@ def breakdown(
     timing = timing or TimingConfig()
     frame = frame if "label" in frame.columns else add_labels(frame)
     values = sorted(frame[by].dropna().unique())
-    cells = dict(list(frame.groupby(["label", by], sort=False)))  # one pass, not one per cell
+    whole = _arrays(frame)
+    cells = frame.groupby(["label", by], sort=False).indices  # one pass, not one per cell
     table = {}
     for label in run_order(frame):
         row = {}
         for v in values:
-            cell = cells.get((label, v))
-            metrics = group_metrics(cell, timing) if cell is not None and len(cell) else None
+            rows = cells.get((label, v))
+            metrics = None
+            if rows is not None and len(rows):
+                metrics = _metrics({k: col[rows] for k, col in whole.items()}, timing)
             row[v] = metrics if metric is None else (
                 metrics[metric] if metrics is not None else float("nan"))  # fmt: skip
         table[label] = row
