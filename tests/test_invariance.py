@@ -10,6 +10,7 @@ the checks that depend only on the wrenches).
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
@@ -59,6 +60,13 @@ def _clear_cases() -> list[gb.ContactSet]:
 CASES = _clear_cases()
 
 
+@functools.cache
+def _unmoved(method: str, index: int) -> gb.Quality:
+    """The check on ``CASES[index]`` as given: every invariance test compares with this one."""
+    cs = CASES[index]
+    return gb.evaluate(cs, method=method, **_options(method, cs))
+
+
 def _same(a: gb.Quality, b: gb.Quality, method: str, what: str) -> None:
     assert a.force_closure == b.force_closure, f"{method}: verdict changes under {what}"
     if np.isinf(a.margin) or np.isinf(b.margin):
@@ -83,10 +91,7 @@ def test_rigid_motion(method: str, index: int) -> None:
     moved = cs.transformed(rot, shift)
     opts = _options(method, cs)
     _same(
-        gb.evaluate(cs, method=method, **opts),
-        gb.evaluate(moved, method=method, **opts),
-        method,
-        "a rigid motion",
+        _unmoved(method, index), gb.evaluate(moved, method=method, **opts), method, "a rigid motion"
     )
 
 
@@ -97,7 +102,7 @@ def test_permutation(method: str, index: int) -> None:
     order = np.random.default_rng(index).permutation(cs.m)
     opts = _options(method, cs)
     _same(
-        gb.evaluate(cs, method=method, **opts),
+        _unmoved(method, index),
         gb.evaluate(cs.permuted(order.tolist()), method=method, **opts),
         method,
         f"the permutation {order.tolist()}",
@@ -107,7 +112,7 @@ def test_permutation(method: str, index: int) -> None:
 @pytest.mark.parametrize("method", METHODS)
 @pytest.mark.parametrize("scale", [0.01, 7.0])
 def test_uniform_scaling_keeps_verdicts(method: str, scale: float) -> None:
-    for cs in CASES:
+    for index, cs in enumerate(CASES):
         # torsional friction mu_t is a length [m]: it scales with the grasp
         mut = None if cs.torsional_friction is None else cs.torsional_friction * scale
         scaled = cs.replace(
@@ -117,9 +122,8 @@ def test_uniform_scaling_keeps_verdicts(method: str, scale: float) -> None:
             torsional_friction=mut,
         )
         assert scaled.torque_scale == pytest.approx(cs.torque_scale / scale)
-        opts = _options(method, cs)
-        a = gb.evaluate(cs, method=method, **opts)
-        b = gb.evaluate(scaled, method=method, **opts)
+        a = _unmoved(method, index)
+        b = gb.evaluate(scaled, method=method, **_options(method, cs))
         assert a.force_closure == b.force_closure, f"{method}: verdict changes with scale {scale}"
         if method in WRENCH_ONLY:
             _same(a, b, method, f"scaling by {scale}")
