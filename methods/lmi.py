@@ -42,7 +42,6 @@ from dataclasses import dataclass
 from typing import Any
 
 import clarabel
-import cvxpy as cp
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
@@ -70,9 +69,17 @@ FORMS = ("cvxpy", "direct")
 SOLVERS = ("clarabel", "scs")
 OBJECTIVES = ("normal_sum", "max_normal")
 _SQRT2 = float(np.sqrt(2.0))
-_CVXPY_SOLVER = {"clarabel": cp.CLARABEL, "scs": cp.SCS}
-_CVXPY_OK = {cp.OPTIMAL: OPTIMAL, cp.OPTIMAL_INACCURATE: INACCURATE}
-_CVXPY_INFEASIBLE = {cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE}
+
+
+def _cvxpy() -> Any:
+    """cvxpy, imported on first use.
+
+    It serves the cross-check form only, and importing it costs over a second in every process
+    that loads the checks.
+    """
+    import cvxpy
+
+    return cvxpy
 
 
 def contact_lmi(cs: ContactSet, gm: GraspMatrix, i: int) -> FloatArray:
@@ -207,6 +214,7 @@ def _clarabel_solve(
 
 def _cvxpy_lmi(gm: GraspMatrix, blocks: list[FloatArray], f: Any, shift: Any) -> list[Any]:
     """The cvxpy constraints ``P_i(f_i) - shift I >= 0``, each block one affine map of f_i."""
+    cp = _cvxpy()
     cons = []
     for i, block in enumerate(gm.blocks):
         c = blocks[i]
@@ -222,20 +230,23 @@ def _cvxpy_lmi(gm: GraspMatrix, blocks: list[FloatArray], f: Any, shift: Any) ->
 
 
 def _cvxpy_solve(problem: Any, solver: str, tol: float, max_iter: int) -> str:
+    cp = _cvxpy()
     kwargs: dict[str, Any]
     if solver == "clarabel":
         kwargs = {"tol_gap_abs": tol, "tol_gap_rel": tol, "tol_feas": tol, "max_iter": max_iter}
     else:
         kwargs = {"eps_abs": max(tol, 1e-9), "eps_rel": max(tol, 1e-9)}
     try:
-        problem.solve(solver=_CVXPY_SOLVER[solver], **kwargs)
+        problem.solve(solver={"clarabel": cp.CLARABEL, "scs": cp.SCS}[solver], **kwargs)
     except cp.error.SolverError:
         # the backend stopped without an answer (cvxpy raises for that): a failure status,
         # never a pass (e.g. Clarabel on two identical contacts, where no internal force exists)
         return SOLVER_FAILED
-    if problem.status in _CVXPY_INFEASIBLE:
+    if problem.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE):
         return INFEASIBLE
-    return _CVXPY_OK.get(problem.status, SOLVER_FAILED)
+    return {cp.OPTIMAL: OPTIMAL, cp.OPTIMAL_INACCURATE: INACCURATE}.get(
+        problem.status, SOLVER_FAILED
+    )
 
 
 def run(
@@ -266,6 +277,7 @@ def run(
         force = None if x is None else x[:n]
         t_star = float("nan") if x is None else float(x[-1])
     else:
+        cp = _cvxpy()
         f = cp.Variable(n)
         t = cp.Variable()
         cons = [gm.matrix @ f == 0, normals @ f == cs.m] + _cvxpy_lmi(gm, blocks, f, t)
@@ -399,6 +411,7 @@ def optimal_grasping_force(
         status, x = _clarabel_solve(q, a, b, cones, tol, max_iter)
         force = None if x is None else x[:n]
     else:
+        cp = _cvxpy()
         f = cp.Variable(n)
         fn = cp.hstack([f[s] for s in starts])
         cons = [gm.matrix @ f == -w] + _cvxpy_lmi(gm, blocks, f, float(margin))

@@ -145,3 +145,14 @@ def test_optimal_force_infeasible_and_capped() -> None:
         optimal_grasping_force(cs, [0, 0, 1.0])
     with pytest.raises(gb.OptionError, match="objective"):
         optimal_grasping_force(cs, np.zeros(6), objective="min_norm")
+
+
+def test_loading_the_checks_does_not_import_cvxpy():
+    # cvxpy serves form="cvxpy" only; importing it costs over a second in every process
+    import subprocess
+    import sys
+
+    code = "import sys, graspbench as gb; "
+    code += "gb.methods.available_methods(); print('cvxpy' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
