@@ -27,6 +27,7 @@ measured by forward kinematics:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cache
 from itertools import product
@@ -272,31 +273,44 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
     palm = robot.palm_frame
     q = robot.q0.copy()
 
+    frames = [palm] + [f for name in robot.fingers for f in robot.links[name] + [robot.tips[name]]]
+    memo: dict[str, Any] = {"key": None, "points": {}}
+
     def palm_point(qq: FloatArray, frame: str) -> FloatArray:
-        poses = robot.frame_poses(robot.apply_couplings(qq), [palm, frame])
-        t = np.linalg.solve(poses[palm], poses[frame])
-        return t[:3, 3]
+        """``frame``'s origin in the palm frame at ``qq`` (every frame's, computed once per q)."""
+        key = qq.tobytes()
+        if memo["key"] != key:
+            poses = robot.frame_poses(robot.apply_couplings(qq), frames)
+            inv = np.linalg.inv(poses[palm])
+            memo["key"] = key
+            memo["points"] = {f: inv[:3, :3] @ poses[f][:3, 3] + inv[:3, 3] for f in frames}
+            for point in memo["points"].values():
+                point.setflags(write=False)  # shared by every caller at this q
+        return memo["points"][frame]
 
     from graspbench.robots.hdh_urdf import PALM_EXTENTS, PALM_ORIGIN
 
     palm_half = 0.5 * np.asarray(PALM_EXTENTS)
     palm_centre = np.array([palm_half[0], 0.0, 0.0]) - np.asarray(PALM_ORIGIN)  # palm frame
 
+    along = np.linspace(0.0, 1.0, 11)[:, None]
+
     def palm_gap(qq: FloatArray, a: str, b: str) -> float:
         """Signed distance [m] from the segment a-b (link axis) to the palm box."""
         pa, pb = palm_point(qq, a), palm_point(qq, b)
-        pts = pa + np.linspace(0.0, 1.0, 11)[:, None] * (pb - pa)
+        pts = pa + along * (pb - pa)
         e = np.abs(pts - palm_centre) - palm_half
         sdf = np.linalg.norm(np.maximum(e, 0.0), axis=1) + np.minimum(e.max(axis=1), 0.0)
         return float(sdf.min())
 
     def seg(qq: FloatArray, a: str, b: str, c: FloatArray) -> float:
         """Distance from the segment a-b to the cylinder axis (the palm-y line through c)."""
-        pa, pb = palm_point(qq, a)[[0, 2]], palm_point(qq, b)[[0, 2]]
-        ab = pb - pa
-        c2 = c[[0, 2]]
-        t = np.clip(float((c2 - pa) @ ab) / max(float(ab @ ab), 1e-12), 0.0, 1.0)
-        return float(np.linalg.norm(pa + t * ab - c2))
+        pa, pb = palm_point(qq, a), palm_point(qq, b)
+        ax, az = float(pa[0]), float(pa[2])
+        abx, abz = float(pb[0]) - ax, float(pb[2]) - az
+        cx_, cz_ = float(c[0]) - ax, float(c[2]) - az
+        t = min(max((cx_ * abx + cz_ * abz) / max(abx * abx + abz * abz, 1e-12), 0.0), 1.0)
+        return math.hypot(t * abx - cx_, t * abz - cz_)
 
     contacts: list[StyleContact] = []
     thumb_sign = 1.0
