@@ -52,6 +52,13 @@ def test_experiment_table_counts_false_accepts(tmp_path):
     assert sorted(rows["method"]) == ["ellipsoid", "socp"]
     socp = rows[rows["method"] == "socp"].iloc[0]
     assert bool(socp["success"]) and bool(socp["exact_force_closure"])
+    assert 0.0 < socp["clearance_mm"] < 20.0 and pd.isna(socp["message"])  # a plan, no message
+    # the summary: the exact-verified rate beside the success rate, and the median clearance
+    line = next(x for x in text.splitlines() if x.startswith("| socp |"))
+    header = next(x for x in text.splitlines() if x.startswith("| method |"))
+    cells = dict(zip(header.strip("|").split(" | "), line.strip("|").split(" | "), strict=True))
+    assert cells["exact_verified_95ci"].strip().startswith("100.0%")
+    assert float(cells["median_clearance_mm"]) == pytest.approx(socp["clearance_mm"], rel=1e-2)
     with pytest.raises(ConfigError, match="unknown key"):
         load_experiment("experiments/planner_methods.yaml", ["bogus=1"])
 

@@ -207,7 +207,9 @@ def plan_row(task: PlanTask) -> dict[str, Any]:
         "force_closure_s": np.nan if r is None else r.timings["force_closure_s"],
         "checks": 0 if r is None else r.counts.get("checks", 0),
         "exact_force_closure": None if r is None else r.exact_force_closure,
+        "clearance_mm": np.nan if r is None or r.clearance is None else 1e3 * r.clearance,
         **_refinement_columns(r),
+        "message": "" if r is None or r.success else r.message,
         "error": err,
     }
 
@@ -216,8 +218,8 @@ def _crashed_plan(task: PlanTask, why: str) -> dict[str, Any]:
     scen, name, scenario, k = task
     return {"method": name, "scenario": scenario, "pose": k, "success": False, "style": None,
             "fallback": None, "total_s": np.nan, "force_closure_s": np.nan, "checks": 0,
-            "exact_force_closure": None, **_refinement_columns(None),
-            "error": f"crashed: {why}"}  # fmt: skip
+            "exact_force_closure": None, "clearance_mm": np.nan, **_refinement_columns(None),
+            "message": "", "error": f"crashed: {why}"}  # fmt: skip
 
 
 def _executor(cfg: Mapping[str, Any], where: str) -> Any:
@@ -272,8 +274,10 @@ def run_experiment(
     experiment's ``executor`` (``local``, ``processes`` or ``dask``, as the harness's labels do:
     :func:`graspbench.harness.executors.map_tasks`); each process plans once untimed before its
     first row, so no row pays for loading models, and the rows do not depend on where they ran.
-    The summary per check: success rate (with its 95 % Wilson interval), median planning time,
-    median time in the check, and the number of accepted grasps that ``socp`` rejects.
+    The summary per check: success rate and exact-verified rate (each with its 95 % Wilson
+    interval), median planning time, median time in the check, median clearance [mm] of the
+    grasps found, and the number of accepted grasps that ``socp`` rejects. A failed plan's row
+    keeps its message (which limit stopped it).
     """
     import pandas as pd
 
@@ -318,6 +322,14 @@ def run_experiment(
     summary.insert(3, "success_95ci", [
         rate_cell(int(counts.loc[m, "sum"]), int(counts.loc[m, "size"])) for m in summary["method"]
     ])  # fmt: skip
+    verified = df.assign(v=df["success"] & df["exact_force_closure"].eq(True))
+    exact_counts = verified.groupby("method")["v"].agg(["sum", "size"])
+    summary.insert(4, "exact_verified_95ci", [
+        rate_cell(int(exact_counts.loc[m, "sum"]), int(exact_counts.loc[m, "size"]))
+        for m in summary["method"]
+    ])  # fmt: skip
+    clearance = ok.groupby("method")["clearance_mm"].median()
+    summary["median_clearance_mm"] = summary["method"].map(clearance)
     false_accept = ok.assign(bad=ok["exact_force_closure"].eq(False)).groupby("method")["bad"].sum()
     summary["accepted_but_not_fc"] = summary["method"].map(false_accept).fillna(0).astype(int)
     refined = df[df["refine_kept"].notna()]
@@ -334,6 +346,8 @@ def run_experiment(
         f"# {cfg['name']}: force-closure checks inside the planner\n\n"
         f"{len(p['scenarios'])} scenarios x {p['poses']} seeded poses x {len(names)} checks,"
         f" seed {cfg['seed']}; executor {executor.kind}; run time {elapsed:.0f} s."
+        " `exact_verified`: plans whose grasp the exact socp test also accepts;"
+        " `median_clearance_mm`: over the plans that succeeded;"
         " `accepted_but_not_fc`: grasps the check accepted that the exact socp test rejects.\n\n"
         + _markdown(summary)
         + "\n"
