@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from grasps import FORM_CLOSURE_BOX_N, FORM_CLOSURE_BOX_P
+from grasps import FORM_CLOSURE_BOX_N, FORM_CLOSURE_BOX_P, support_from_scratch
 
 import graspbench as gb
 from graspbench.bench import sphere_grasps
@@ -60,22 +60,6 @@ def slacks_from_scratch(cs, f):
             j += 1
         out.append(lead * fn - np.linalg.norm(rest))
     assert j == f.size
-    return np.array(out)
-
-
-def support_from_scratch(cs, u):
-    """h_i(u) = v.n + sqrt(mu^2 |v_t|^2 + (gamma mu_t u_t.n)^2), v = u_f + gamma u_t x r."""
-    u = np.asarray(u, dtype=float)
-    out = []
-    for i in range(cs.m):
-        n = cs.normals[i]
-        r = cs.positions[i] - cs.center
-        v = u[:3] + cs.torque_scale * np.cross(u[3:], r)
-        vt = v - (v @ n) * n
-        quad = cs.friction[i] ** 2 * (vt @ vt)
-        if cs.torsional_friction is not None:
-            quad += (cs.torque_scale * cs.torsional_friction[i] * (u[3:] @ n)) ** 2
-        out.append(v @ n + np.sqrt(quad))
     return np.array(out)
 
 
