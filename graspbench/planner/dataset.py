@@ -318,16 +318,16 @@ def run_experiment(
         )
         .reset_index()
     )
-    counts = df.groupby("method")["success"].agg(["sum", "size"])
-    summary.insert(3, "success_95ci", [
-        rate_cell(int(counts.loc[m, "sum"]), int(counts.loc[m, "size"])) for m in summary["method"]
-    ])  # fmt: skip
-    verified = df.assign(v=df["success"] & df["exact_force_closure"].eq(True))
-    exact_counts = verified.groupby("method")["v"].agg(["sum", "size"])
-    summary.insert(4, "exact_verified_95ci", [
-        rate_cell(int(exact_counts.loc[m, "sum"]), int(exact_counts.loc[m, "size"]))
-        for m in summary["method"]
-    ])  # fmt: skip
+
+    def rate_column(flags: Any) -> list[str]:
+        """Per check, the rate of a boolean row column with its 95 % Wilson interval."""
+        counts = flags.groupby(df["method"]).agg(["sum", "size"])
+        return [rate_cell(int(counts.loc[m, "sum"]), int(counts.loc[m, "size"]))
+                for m in summary["method"]]  # fmt: skip
+
+    summary.insert(3, "success_95ci", rate_column(df["success"]))
+    verified = df["success"] & df["exact_force_closure"].eq(True)
+    summary.insert(4, "exact_verified_95ci", rate_column(verified))
     clearance = ok.groupby("method")["clearance_mm"].median()
     summary["median_clearance_mm"] = summary["method"].map(clearance)
     false_accept = ok.assign(bad=ok["exact_force_closure"].eq(False)).groupby("method")["bad"].sum()
