@@ -1,0 +1,6 @@
+# Held out (third set): written before any result of it was seen; judged on, never tuned on.
+name: wedge_shelf045
+robot: talos_hdh
+object: {name: experiments/scenarios/heldout3/meshes/wedge.obj, mass: 0.07, xy: [0.5, -0.1], yaw: -0.6, max_regions: 1}
+environment: {kind: fridge, distance: 0.35, depth: 0.45, width: 0.6, shelf_height: 0.45, clearance: 0.3}
+method: ellipsoid
