@@ -146,7 +146,6 @@ _CERTIFY = 1e3 * RANK_TOL
 #: variant two evaluates all 2^m combinations of the two ellipsoids: at most this many per grasp
 MAX_COMBINATIONS = 2**20
 _BATCH_SYSTEMS = 2**18  # 6 x 6 systems held at once by the batch form of variant two
-_CHUNK = 4096  # grasps per pass of the frame-free batch form of variant one (arrays in cache)
 _TANGENTIAL = 1.0 / math.sqrt(2.0)
 _ALPHA = 1.0 / math.sqrt(2.0)
 #: the plugin's E1 and E2 per contact: (tangential over mu fmax, normal over fmax, centre over
@@ -154,6 +153,8 @@ _ALPHA = 1.0 / math.sqrt(2.0)
 _PLUGIN = ((_TANGENTIAL, _TANGENTIAL, 1.0, _TANGENTIAL), (1.0, 0.5, 0.5, 1.0))
 RULES = ("all", "any")
 _DEFAULTS = (_ALPHA, _TANGENTIAL, 0.0)  # alpha, tangential, threshold
+_NO_TORSION = np.zeros((0, 0))
+_NO_WRENCH = np.zeros(6)
 
 
 def _frame_wrenches(
@@ -494,63 +495,8 @@ def _two(
     return fc, margin, statuses, [combos[i] for i in pick.tolist()], outside
 
 
-def _cholesky_values(
-    mat: list[list[FloatArray]], d: list[FloatArray]
-) -> tuple[FloatArray, FloatArray]:
-    """``d^T M^-1 d`` and ``trace(M^-1)`` of b stacked 6 x 6 systems, unrolled over the entries.
-
-    ``mat[i][j]`` (i <= j) and ``d[i]`` are (b,) arrays; every operation works on all b grasps
-    at once (the Python loops run once per batch, not per grasp). Cholesky ``M = R^T R``,
-    ``R^-1`` by back substitution, ``f = |R^-T d|^2`` and ``trace(M^-1) = |R^-1|_F^2``. A pivot
-    that is not positive gives nan in both (the caller then decides the rank exactly).
-    """
-    r: list[list[Any]] = [[None] * 6 for _ in range(6)]
-    for j in range(6):
-        acc = mat[j][j].copy()
-        for k in range(j):
-            acc -= r[k][j] * r[k][j]
-        np.sqrt(np.where(acc > 0.0, acc, np.nan), out=acc)
-        r[j][j] = acc
-        inv = 1.0 / acc
-        for col in range(j + 1, 6):
-            e = mat[j][col].copy()
-            for k in range(j):
-                e -= r[k][j] * r[k][col]
-            e *= inv
-            r[j][col] = e
-    rinv: list[list[Any]] = [[None] * 6 for _ in range(6)]
-    for i in range(6):
-        rinv[i][i] = 1.0 / r[i][i]
-    for j in range(1, 6):
-        for i in range(j - 1, -1, -1):
-            e = rinv[i][i] * r[i][j]
-            for k in range(i + 1, j):
-                e += rinv[i][k] * r[k][j]
-            rinv[i][j] = -e * rinv[j][j]
-    value = np.zeros_like(d[0])
-    tr_inv = np.zeros_like(d[0])
-    for j in range(6):
-        y = rinv[0][j] * d[0]
-        tr_inv += rinv[0][j] * rinv[0][j]
-        for k in range(1, j + 1):
-            y += rinv[k][j] * d[k]
-            tr_inv += rinv[k][j] * rinv[k][j]
-        value += y * y
-    return value, tr_inv
-
-
-def _contact_sum(x: FloatArray, y: FloatArray) -> FloatArray:
-    """(b,) ``sum_i x_i y_i`` over the contacts of (m, b) arrays, in one pass (no temporary)."""
-    return np.asarray(np.einsum("mb,mb->b", x, y))
-
-
 def _frame_free_one(
-    positions: FloatArray,
-    normals: FloatArray,
-    center: FloatArray,
-    gamma: FloatArray,
-    friction: FloatArray,
-    torsion: FloatArray | None,
+    batch: Any,
     fm: FloatArray,
     alpha: float,
     tangential: float,
@@ -563,67 +509,39 @@ def _frame_free_one(
 
         M = sum_i a_t,i^2 W_i W_i^T + (a_n^2 - a_t,i^2) u_i u_i^T
 
-    (soft fingers add ``a_tau,i^2 t_i t_i^T`` with ``t_i = [0; gamma n_i]``)
-
-    with ``W_i W_i^T = [[I, -S_i], [S_i, |r_i|^2 I - r_i r_i^T]]``. Arrays are laid out
-    (component, contact, grasp), so each of the 21 entries of M is a few contiguous vector
-    operations over the grasps; :func:`_cholesky_values` then solves all systems together. The
-    same numbers as the single form up to rounding (``tests/test_ellipsoid.py``: 1e-10). Rank
-    certificate: ``1 / (trace(M) trace(M^-1))`` bounds lam_min / lam_max from below, and
-    sigma_min / sigma_max of G_unit >= sqrt(lam_min / lam_max) times the ratio of the extreme
-    positive semi-axes (an inaccurate inverse of a nearly singular M is large, so it never
-    certifies); the caller decides the rest with the SVD of G.
+    (soft fingers add ``a_tau,i^2 t_i t_i^T`` with ``t_i = [0; gamma n_i]``), with ``W_i W_i^T =
+    [[I, -S_i], [S_i, |r_i|^2 I - r_i r_i^T]]``, solved by Cholesky per grasp in one compiled
+    pass (:func:`graspbench.methods._jit_ellipsoid.ellipsoid_one`). The same numbers as the
+    single form up to rounding (``tests/test_ellipsoid.py``: 1e-10). Rank certificate:
+    ``1 / (trace(M) trace(M^-1))`` bounds lam_min / lam_max from below, and sigma_min /
+    sigma_max of G_unit >= sqrt(lam_min / lam_max) times the ratio of the extreme positive
+    semi-axes (an inaccurate inverse of a nearly singular M is large, so it never certifies);
+    the caller decides the rest with the SVD of G.
     """
-    n = np.ascontiguousarray(normals.transpose(2, 1, 0))  # (3, m, b)
-    r = (positions - center[:, None, :]).transpose(2, 1, 0) * gamma
-    v = [r[1] * n[2] - r[2] * n[1], r[2] * n[0] - r[0] * n[2], r[0] * n[1] - r[1] * n[0]]
-    u = [n[0], n[1], n[2], *v]
-    a_t = tangential * friction.T * fm  # (m, b)
-    at2 = a_t * a_t
-    a_n = alpha * fm
-    c = a_n * a_n - at2
-    cu = [c * x for x in u]
-    ar = [at2 * x for x in r]  # a_t^2 r_i, per component
-    q = [x.sum(axis=0) for x in ar]
-    s_at2 = at2.sum(axis=0)
-    r2 = sum(_contact_sum(ar[k], r[k]) for k in range(3))
-    axes = [a_t, a_n[None, :]]
-    tors: list[FloatArray] | None = None
-    if torsion is not None:
-        a_tau = tangential * torsion.T * fm
-        axes.append(a_tau)
-        ta = a_tau * a_tau * (gamma * gamma)
-        tors = [ta * x for x in n]
-    mat: list[list[Any]] = [[None] * 6 for _ in range(6)]
-    for i in range(6):
-        for j in range(i, 6):
-            e = _contact_sum(cu[i], u[j])
-            if i == j and i < 3:
-                e += s_at2
-            elif i < 3 <= j:  # top right: sum a_t^2 S_i^T = -[q]x, entry (i, k) = eps_ikl q_l
-                k = j - 3
-                if i != k:
-                    e += q[3 - i - k] if (k - i) % 3 == 1 else -q[3 - i - k]
-            elif i >= 3:
-                e -= _contact_sum(ar[i - 3], r[j - 3])
-                if i == j:
-                    e += r2
-                if tors is not None:
-                    e += _contact_sum(tors[i - 3], n[j - 3])
-            mat[i][j] = e
-    d = [x.sum(axis=0) * -fm for x in u]  # w - fmax G N with w = -wrench (torques scaled)
-    if wrench is not None:
-        for k in range(6):
-            d[k] -= wrench[k] * (1.0 if k < 3 else gamma)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        values, tr_inv = _cholesky_values(mat, d)
-        tr = mat[0][0] + mat[1][1] + mat[2][2] + mat[3][3] + mat[4][4] + mat[5][5]
-        pos = [np.where(a > 0, a, np.inf).min(axis=0) for a in axes]
-        top = [a.max(axis=0) for a in axes]
-        scale = np.minimum.reduce(pos) / np.maximum.reduce(top)
-        ratio = 1.0 / np.sqrt(tr * tr_inv)
-        rank6 = np.isfinite(tr_inv) & (tr_inv > 0) & (tr > 0) & (ratio * scale > _CERTIFY)
-    return rank6, np.where(rank6, values, np.nan)
+    from graspbench.methods._jit_ellipsoid import ellipsoid_one
+
+    b = len(batch)
+    tors = batch.torsional_friction
+    rank6 = np.empty(b, dtype=bool)
+    values = np.empty(b)
+    ellipsoid_one(
+        batch.positions,
+        batch.normals,
+        batch.center,
+        batch.torque_scale,
+        batch.friction,
+        _NO_TORSION if tors is None else tors,
+        tors is not None,
+        np.ascontiguousarray(fm, dtype=float),
+        float(alpha),
+        float(tangential),
+        _NO_WRENCH if wrench is None else np.ascontiguousarray(wrench, dtype=float),
+        wrench is not None,
+        _CERTIFY,
+        rank6,
+        values,
+    )
+    return rank6, values
 
 
 def _batch(
@@ -650,24 +568,8 @@ def _batch(
         )
         return fc, margin, statuses
     fm = batch.fmax if fmax is None else np.full(len(batch), float(fmax))
-    tors = batch.torsional_friction
     w = _as_wrench(wrench)
-    rank6 = np.empty(len(batch), dtype=bool)
-    values = np.empty(len(batch))
-    for i in range(0, len(batch), _CHUNK):  # chunks that stay in cache
-        sl = slice(i, i + _CHUNK)
-        rank6[sl], values[sl] = _frame_free_one(
-            batch.positions[sl],
-            batch.normals[sl],
-            batch.center[sl],
-            batch.torque_scale[sl],
-            batch.friction[sl],
-            None if tors is None else tors[sl],
-            fm[sl],
-            alpha,
-            tangential,
-            w,
-        )
+    rank6, values = _frame_free_one(batch, fm, alpha, tangential, w)
     rest = np.flatnonzero(~rank6)
     if rest.size:  # not certified (ill-conditioned or rank deficient): decide the rank exactly
         prob = _problem_batch(batch, fmax, _as_wrench(wrench), rest)

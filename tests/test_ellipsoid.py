@@ -275,13 +275,10 @@ def test_batch_equals_single(m, soft):
 
 
 @pytest.mark.parametrize("soft", [False, True])
-def test_frame_free_batch_equals_single_across_chunks(monkeypatch, soft):
-    """The batch form builds M without contact frames, in chunks: the same margins (1e-10)
-    and statuses as the single form, rank-deficient and frictionless grasps mixed in, at
-    non-default alpha, c_t, fmax and wrench, across chunk boundaries."""
-    from graspbench.methods import ellipsoid
-
-    monkeypatch.setattr(ellipsoid, "_CHUNK", 7)
+def test_frame_free_batch_equals_single(soft):
+    """The batch form builds M without contact frames in a compiled kernel: the same margins
+    (1e-10) and statuses as the single form, rank-deficient and frictionless grasps mixed in,
+    at non-default alpha, c_t, fmax and wrench."""
     rng = np.random.default_rng(77)
     sets = [random_grasp(rng, 4, soft=soft, mu=rng.choice([0.0, 0.6], size=4)) for _ in range(40)]
     p = np.array([[0.05, 0, 0], [-0.05, 0, 0], [0.05, 0, 0], [-0.05, 0, 0]])
