@@ -56,19 +56,29 @@ def _bvh(mesh: trimesh.Trimesh) -> Any:
     return model
 
 
-#: id(mesh) -> (the mesh, is it convex, its BVH): a mesh's convexity test and BVH cost ~5 ms,
-#: and the planner builds the same object and environment anew for every plan. The mesh is kept
-#: with its entry (its id stays unique); meshes are read, never changed, by this module.
-_SHAPES: dict[int, tuple[trimesh.Trimesh, bool, Any]] = {}
+#: id(mesh) -> (the mesh, its BVH) and id(mesh) -> (the mesh, is it convex): a mesh's BVH and
+#: its convexity test cost milliseconds each, and the planner builds the same object and
+#: environment anew for every plan; both are made on first need (a robot link that no query
+#: reaches past the box test never builds either). The mesh is kept with its entry (its id
+#: stays unique); meshes are read, never changed, by this module.
+_BVHS: dict[int, tuple[trimesh.Trimesh, Any]] = {}
+_CONVEX: dict[int, tuple[trimesh.Trimesh, bool]] = {}
 
 
-def _shape(mesh: trimesh.Trimesh) -> tuple[bool, Any]:
-    """(convex, BVH model) of ``mesh``, computed once per mesh object."""
-    entry = _SHAPES.get(id(mesh))
+def _bvh_of(mesh: trimesh.Trimesh) -> Any:
+    """The fcl BVH model of ``mesh``, built once per mesh object."""
+    entry = _BVHS.get(id(mesh))
     if entry is None or entry[0] is not mesh:
-        entry = (mesh, bool(mesh.is_convex), _bvh(mesh))
-        _SHAPES[id(mesh)] = entry
-    return entry[1], entry[2]
+        entry = _BVHS[id(mesh)] = (mesh, _bvh(mesh))
+    return entry[1]
+
+
+def _is_convex(mesh: trimesh.Trimesh) -> bool:
+    """Whether ``mesh`` is convex (trimesh's test), computed once per mesh object."""
+    entry = _CONVEX.get(id(mesh))
+    if entry is None or entry[0] is not mesh:
+        entry = _CONVEX[id(mesh)] = (mesh, bool(mesh.is_convex))
+    return entry[1]
 
 
 def _tf(pose: FloatArray) -> Any:
@@ -115,6 +125,7 @@ class CollisionObject:
     _neighbours: dict[int, NDArray[np.int64]] = field(default_factory=dict)
     _moved: bool = False  # the pose changed since fcl's transform was set
     _bounds: FloatArray | None = None  # world_bounds at the current pose
+    _box: tuple[float, ...] | None = None  # the same six numbers as Python floats
 
     def __post_init__(self) -> None:
         self.pose = check_pose(self.pose)
@@ -133,13 +144,13 @@ class CollisionObject:
             half_z += r if self.kind == "capsule" else 0.0
             lo, hi = np.array([-r, -r, -half_z]), np.array([r, r, half_z])
         self._center, self._half = 0.5 * (lo + hi), 0.5 * (hi - lo)
-        #: convex surface: penetration depths use its face planes (exact and fast)
-        self.convex, bvh = _shape(self.mesh)
-        if self.kind == "mesh":
-            self._fcl_mesh = fcl.CollisionObject(bvh, _tf(self.pose))
-            self._fcl = self._fcl_mesh
-        else:
+        if self.kind != "mesh":  # a mesh's fcl object (its BVH) is built on first need
             self._fcl = fcl.CollisionObject(self.geometry, _tf(self.pose))
+
+    @property
+    def convex(self) -> bool:
+        """Whether the surface is convex (then penetration depths use its face planes)."""
+        return _is_convex(self.mesh)
 
     @property
     def is_primitive(self) -> bool:
@@ -149,16 +160,21 @@ class CollisionObject:
     @property
     def fcl_object(self) -> Any:
         """The ``fcl.CollisionObject`` (primitive or BVH) at the current pose."""
+        if self.kind == "mesh":
+            return self.mesh_object()
         if self._moved:
             self._sync()
         return self._fcl
 
     def mesh_object(self) -> Any:
         """An ``fcl.CollisionObject`` of the surface mesh (built on first use) at the pose."""
+        if self._fcl_mesh is None:
+            self._fcl_mesh = fcl.CollisionObject(_bvh_of(self.mesh), _tf(self.pose))
+            if self.kind == "mesh":  # one fcl object, now at the current pose
+                self._fcl, self._moved = self._fcl_mesh, False
+            return self._fcl_mesh
         if self._moved:
             self._sync()
-        if self._fcl_mesh is None:
-            self._fcl_mesh = fcl.CollisionObject(_shape(self.mesh)[1], _tf(self.pose))
         return self._fcl_mesh
 
     def set_pose(self, pose: Any, check: bool = True) -> CollisionObject:
@@ -169,12 +185,13 @@ class CollisionObject:
         """
         self.pose = check_pose(pose) if check else pose
         self._moved = True
-        self._bounds = None
+        self._bounds = self._box = None
         return self
 
     def _sync(self) -> None:
         tf = _tf(self.pose)
-        self._fcl.setTransform(tf)
+        if self._fcl is not None:
+            self._fcl.setTransform(tf)
         if self._fcl_mesh is not None and self._fcl_mesh is not self._fcl:
             self._fcl_mesh.setTransform(tf)
         self._moved = False
@@ -200,6 +217,16 @@ class CollisionObject:
             half = np.abs(rot) @ self._half
             self._bounds = np.array([center - half, center + half])
         return self._bounds
+
+    def box(self) -> tuple[float, ...]:
+        """:meth:`world_bounds` as six floats ``(xmin, ymin, zmin, xmax, ymax, zmax)`` [m].
+
+        For tests of a few numbers: Python's comparisons of floats cost far less than numpy's
+        calls on arrays of three.
+        """
+        if self._box is None:
+            self._box = tuple(self.world_bounds().ravel().tolist())
+        return self._box
 
     def world_mesh(self) -> trimesh.Trimesh:
         """The surface mesh moved to the world frame."""
@@ -513,14 +540,21 @@ def _mesh_penetration(a: CollisionObject, b: CollisionObject) -> DistanceResult:
 _CREQ = fcl.CollisionRequest(num_max_contacts=1, enable_contact=False)
 
 
+def _apart(ba: tuple[float, ...], bb: tuple[float, ...]) -> bool:
+    """Whether two boxes of :meth:`CollisionObject.box` are apart along some axis."""
+    return (
+        ba[0] > bb[3] or ba[1] > bb[4] or ba[2] > bb[5]
+        or bb[0] > ba[3] or bb[1] > ba[4] or bb[2] > ba[5]
+    )  # fmt: skip
+
+
 def collide(a: CollisionObject, b: CollisionObject) -> bool:
     """True if ``a`` and ``b`` touch or overlap (fcl collision test, no distance).
 
     Objects whose world boxes (:meth:`CollisionObject.world_bounds`) are apart do not touch,
     and fcl is not asked.
     """
-    ba, bb = a.world_bounds(), b.world_bounds()
-    if (ba[0] > bb[1]).any() or (bb[0] > ba[1]).any():
+    if _apart(a.box(), b.box()):
         return False
     req = _CREQ
     oa, ob = (
@@ -609,43 +643,86 @@ def _robot_cache(robot: Any) -> dict[str, Any]:
 
 
 def link_geometries(robot: Any, q: Any, links: Iterable[str] | None = None) -> list[LinkGeometry]:
-    """Collision geometries of ``robot`` at ``q`` (all links, or those in ``links``)."""
+    """Collision geometries of ``robot`` at ``q`` (all links, or those in ``links``).
+
+    In the order of the robot's geometry model, whatever the order of ``links``.
+    """
     cache = _robot_cache(robot)
-    wanted = None if links is None else set(links)
-    if wanted is not None:
-        known = {v[0] for v in cache.values()}
-        missing = wanted - known
-        if missing:
-            raise ModelError(
-                f"links without collision geometry on {robot.name!r}: {sorted(missing)}; "
-                f"links with geometry: {sorted(known)}"
-            )
+    key = id(robot.geometry)
+    entries = _ENTRIES.get(key)
+    if entries is None or entries[0] is not cache:
+        entries = _ENTRIES[key] = (cache, [(n, *v) for n, v in cache.items()], {})
+    table, chosen = entries[1], entries[2]
+    wanted = None if links is None else tuple(links)
+    rows = chosen.get(wanted)
+    if rows is None:
+        if wanted is None:
+            rows = table
+        else:
+            known = {row[1] for row in table}
+            missing = set(wanted) - known
+            if missing:
+                raise ModelError(
+                    f"links without collision geometry on {robot.name!r}: {sorted(missing)}; "
+                    f"links with geometry: {sorted(known)}"
+                )
+            rows = [row for row in table if row[1] in set(wanted)]
+        if len(chosen) < 512:  # the link lists a program asks for are few
+            chosen[wanted] = rows
     q = robot.check_q(q)
-    key, qb = id(robot.geometry), q.tobytes()
+    qb = q.tobytes()
     memo = _POSES.get(key)
     if memo is None or memo[0] != qb:  # the poses of another configuration: start anew
         memo = _POSES[key] = (qb, {})
     poses = memo[1]
-    data = None
+    todo = [row for row in rows if row[0] not in poses]
+    if todo:
+        _place(robot, q, todo, poses)
     out = []
-    for name, (link, joint, placement, obj) in cache.items():
-        if wanted is not None and link not in wanted:
-            continue
-        pose = poses.get(name)
-        if pose is None:
-            if data is None:
-                data = robot.fk(q)
-            pose = poses[name] = data.oMi[joint].homogeneous @ placement
-            pose.setflags(write=False)
-        obj.set_pose(pose, check=False)  # a product of rigid transforms
+    for name, link, _, _, obj in rows:
+        pose, bounds, box = poses[name]
+        if obj.pose is not pose:  # a product of rigid transforms, its box computed with it
+            obj.set_pose(pose, check=False)
+            obj._bounds, obj._box = bounds, box
         out.append(LinkGeometry(link, name, obj.mesh, pose, obj))
     return out
 
 
-#: id(geometry model) -> (the bytes of the last q, geometry name -> world pose at that q):
+def _place(robot: Any, q: FloatArray, rows: list[tuple[Any, ...]], poses: dict[str, Any]) -> None:
+    """World pose and box of each geometry of ``rows`` at ``q``, into ``poses`` (batched).
+
+    One forward-kinematics pass, one product of the stacked joint and placement transforms,
+    and every box at once (small numpy calls cost far more than their arithmetic).
+    """
+    data = robot.fk(q)
+    joints: dict[int, Any] = {}
+    for row in rows:
+        if row[2] not in joints:
+            joints[row[2]] = data.oMi[row[2]].homogeneous
+    world = np.matmul(
+        np.array([joints[row[2]] for row in rows]), np.array([row[3] for row in rows])
+    )
+    world.setflags(write=False)
+    rot, t = world[:, :3, :3], world[:, :3, 3]
+    # as world_bounds computes them, to the last bit
+    centre = np.matmul(rot, np.array([row[4]._center for row in rows])[:, :, None])[..., 0] + t
+    half = np.matmul(np.abs(rot), np.array([row[4]._half for row in rows])[:, :, None])[..., 0]
+    bounds = np.stack([centre - half, centre + half], axis=1)  # (n, 2, 3)
+    boxes = bounds.reshape(len(rows), 6).tolist()
+    for k, row in enumerate(rows):
+        poses[row[0]] = (world[k], bounds[k], tuple(boxes[k]))
+
+
+#: id(geometry model) -> (its geometry cache, [(name, link, joint, placement, object)] in the
+#: model's order, the rows chosen for each tuple of links asked for)
+_ENTRIES: dict[int, tuple[dict[str, Any], list[tuple[Any, ...]], dict[Any, list[Any]]]] = {}
+
+
+#: id(geometry model) -> (the bytes of the last q, geometry name -> (world pose, world_bounds,
+#: box) at that q):
 #: the planner asks for the same configuration's links several times (every palm pose is
 #: screened with the hand in one posture; the clearance reads a grasp's links twice)
-_POSES: dict[int, tuple[bytes, dict[str, FloatArray]]] = {}
+_POSES: dict[int, tuple[bytes, dict[str, Any]]] = {}
 
 
 def touching(

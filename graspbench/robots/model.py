@@ -17,6 +17,7 @@ its couplings applied.
 from __future__ import annotations
 
 import functools
+import math
 import sys
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -213,7 +214,8 @@ class Robot:
         arr = np.asarray(q, dtype=float)
         if arr.shape != (self.nq,):
             raise ModelError(f"q has shape {arr.shape}; robot {self.name!r} needs ({self.nq},)")
-        if not np.all(np.isfinite(arr)):
+        total = float(arr.sum())  # finite entries sum to a finite number (or overflow: look)
+        if not math.isfinite(total) and not np.all(np.isfinite(arr)):
             raise ModelError(f"q has non-finite entries at {np.flatnonzero(~np.isfinite(arr))}")
         return arr
 
