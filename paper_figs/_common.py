@@ -21,10 +21,24 @@ from graspbench.harness.results import read_results  # noqa: E402
 
 
 def load(results_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame, str]:
-    """The labelled results table, its summary and the experiment name."""
-    frame = add_labels(read_results(results_dir))
-    timing, name = read_timing(Path(results_dir))
-    return frame, summarize(frame, timing), name
+    """The labelled results table, its summary and the experiment name.
+
+    A run draws every figure script on one folder: the table is read and summarised once, and
+    read again whenever a file of the folder changes (its size or modification time).
+    """
+    folder = Path(results_dir).resolve()
+    files = sorted(folder.iterdir()) if folder.is_dir() else []
+    key = (folder, tuple((f.name, f.stat().st_mtime_ns, f.stat().st_size) for f in files))
+    if key not in _LOADED:
+        frame = add_labels(read_results(results_dir))
+        timing, name = read_timing(Path(results_dir))
+        _LOADED.clear()
+        _LOADED[key] = (frame, summarize(frame, timing), name)
+    frame, summary, name = _LOADED[key]
+    return frame.copy(), summary.copy(), name
+
+
+_LOADED: dict[object, tuple[pd.DataFrame, pd.DataFrame, str]] = {}
 
 
 def save(fig: plt.Figure, out_dir: Path, stem: str) -> Path:

@@ -75,15 +75,19 @@ class Case:
     def outside_distance(self, w: np.ndarray) -> float:
         """Distance [N] from w to the sum of the cones (0 inside or on it); w = f_1 + f_2 with
         each f_i strictly inside its cone iff w is strictly inside that wedge."""
+        return float(self.outside_distances(np.asarray(w, dtype=float)[None, :])[0])
+
+    def outside_distances(self, w: np.ndarray) -> np.ndarray:
+        """:meth:`outside_distance` of each row of ``w`` (n, 2), in one pass."""
         wedge = self.wedge()
         if wedge is None:
-            return 0.0
+            return np.zeros(len(w))
         start, span = wedge
-        a = np.mod(np.arctan2(w[1], w[0]) - start, 2 * np.pi)
-        if a <= span:
-            return 0.0
-        rays = [np.array([np.cos(t), np.sin(t)]) for t in (start, start + span)]
-        return min(float(np.linalg.norm(w - max(0.0, float(w @ r)) * r)) for r in rays)
+        a = np.mod(np.arctan2(w[:, 1], w[:, 0]) - start, 2 * np.pi)
+        rays = np.array([[np.cos(t), np.sin(t)] for t in (start, start + span)])  # (2, 2)
+        along = np.maximum(0.0, w @ rays.T)  # (n, 2): each ray's nearest point, as a length
+        gaps = w[:, None, :] - along[:, :, None] * rays[None, :, :]
+        return np.where(a <= span, 0.0, np.linalg.norm(gaps, axis=2).min(axis=1))
 
     def in_cone_sum(self, w: np.ndarray) -> bool:
         """w strictly inside the sum of the two cones."""
@@ -107,7 +111,7 @@ def cases() -> tuple[Case, Case]:
     chol = np.linalg.cholesky(sum(too_much.shapes()))
     th = np.linspace(0.0, 2 * np.pi, 4001)
     rim = c[:, None] + np.sqrt(2.0) * chol @ np.vstack([np.cos(th), np.sin(th)])
-    far = max(rim.T, key=too_much.outside_distance)
+    far = rim.T[int(np.argmax(too_much.outside_distances(rim.T)))]
     too_much = Case(too_much.title, too_much.normals, too_much.mu, c + 0.98 * (far - c))
     too_little = Case(
         "(b) claims too little",

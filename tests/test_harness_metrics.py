@@ -149,3 +149,14 @@ def test_small_rates_and_bounds_keep_their_digits() -> None:
     assert rate_cell(2, 10_000) == "0.02% [0.0055, 0.073]"
     assert rate_cell(0, 300) == "0.0% [0.0, 1.3]"
     assert rate_cell(0, 0) == "-"
+
+
+def test_average_ranks_are_scipys_with_ties_and_infinities():
+    from scipy.stats import rankdata
+
+    from graspbench.harness.report import _average_ranks
+
+    rng = np.random.default_rng(4)
+    x = np.r_[rng.integers(0, 5, 30).astype(float), -np.inf, -np.inf, np.inf, 0.5]
+    assert _average_ranks(x).tolist() == rankdata(x).tolist()
+    assert _average_ranks(np.array([3.0, 1.0, 3.0])).tolist() == [2.5, 1.0, 2.5]

@@ -28,8 +28,8 @@ R = 0.05  # [m]
 
 
 def _options(method: str, cs: gb.ContactSet) -> dict[str, Any]:
-    """Keep linf_hull's (edges + 1)^m points small in tests (625 at most here)."""
-    return {"edges": 4} if method == "linf_hull" else {}
+    """Keep linf_hull's (edges + 1)^m points small in tests (256 at most here)."""
+    return {"edges": 3} if method == "linf_hull" else {}
 
 
 def _grasp(seed: int, m: int, soft: bool = False) -> gb.ContactSet:

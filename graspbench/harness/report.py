@@ -133,14 +133,28 @@ def run_order(frame: pd.DataFrame) -> list[str]:
 
 
 # ----------------------------------------------------------------------------- metrics
-def _rank_corr(x: np.ndarray, y: np.ndarray) -> float:
-    from scipy.stats import rankdata
+def _average_ranks(x: np.ndarray) -> np.ndarray:
+    """Ranks 1..n of ``x``, ties sharing their average rank.
 
+    ``scipy.stats.rankdata``'s default, without importing scipy.stats (a second per report).
+    """
+    order = np.argsort(x, kind="mergesort")
+    xs = x[order]
+    starts = np.r_[True, xs[1:] != xs[:-1]]  # first position of each run of equal values
+    group = np.cumsum(starts) - 1
+    first = np.flatnonzero(starts)
+    last = np.r_[first[1:], len(x)] - 1
+    ranks = np.empty(len(x))
+    ranks[order] = (first + last)[group] / 2.0 + 1.0
+    return ranks
+
+
+def _rank_corr(x: np.ndarray, y: np.ndarray) -> float:
     keep = ~(np.isnan(x) | np.isnan(y))
     x, y = x[keep], y[keep]
     if len(x) < 3:
         return float("nan")
-    rx, ry = rankdata(x), rankdata(y)
+    rx, ry = _average_ranks(x), _average_ranks(y)
     if np.std(rx) == 0 or np.std(ry) == 0:
         return float("nan")
     return float(np.corrcoef(rx, ry)[0, 1])
