@@ -688,6 +688,11 @@ def link_geometries(robot: Any, q: Any, links: Iterable[str] | None = None) -> l
     return out
 
 
+#: up to this many geometries are placed one by one (measured: a batch costs about as much as
+#: three to four single placements with their boxes)
+_FEW = 3
+
+
 def _place(robot: Any, q: FloatArray, rows: list[tuple[Any, ...]], poses: dict[str, Any]) -> None:
     """World pose and box of each geometry of ``rows`` at ``q``, into ``poses`` (batched).
 
@@ -695,6 +700,12 @@ def _place(robot: Any, q: FloatArray, rows: list[tuple[Any, ...]], poses: dict[s
     and every box at once (small numpy calls cost far more than their arithmetic).
     """
     data = robot.fk(q)
+    if len(rows) <= _FEW:  # a batch costs more than it saves: boxes on demand
+        for name, _, joint, placement, _ in rows:
+            pose = data.oMi[joint].homogeneous @ placement
+            pose.setflags(write=False)
+            poses[name] = (pose, None, None)
+        return
     joints: dict[int, Any] = {}
     for row in rows:
         if row[2] not in joints:
