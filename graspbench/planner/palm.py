@@ -157,10 +157,10 @@ def hand_in_environment(
     rot, t = palm_pose[:3, :3], palm_pose[:3, 3]
     centre = 0.5 * (lo + hi) @ rot.T + t
     half = 0.5 * (hi - lo) @ np.abs(rot).T
-    near = np.zeros(len(lo), dtype=bool)
-    for e in environment:
-        b = e.world_bounds()
-        near |= np.all(np.abs(centre - 0.5 * (b[0] + b[1])) <= half + 0.5 * (b[1] - b[0]), axis=1)
+    env = np.array([e.world_bounds() for e in environment])  # (m, 2, 3), every box at once
+    env_centre, env_half = 0.5 * (env[:, 0] + env[:, 1]), 0.5 * (env[:, 1] - env[:, 0])
+    gap = np.abs(centre[:, None] - env_centre[None]) <= half[:, None] + env_half[None]
+    near = gap.all(axis=2).any(axis=1)
     if not near.any():
         return None
     geoms = {g.name: g for g in collision.link_geometries(robot, robot.q0, hand_links(robot))}
