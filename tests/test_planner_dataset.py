@@ -40,15 +40,22 @@ def test_planner_cases_are_seeded_contact_sets():
         planner_cases({"poses": 0}, seed=0)
 
 
-def test_experiment_table_counts_false_accepts(tmp_path):
-    out = tmp_path / "pm"
+@pytest.fixture(scope="module")
+def local_table(tmp_path_factory):
+    """can_waist, one pose, socp and ellipsoid, on the local executor: (summary, rows)."""
+    out = tmp_path_factory.mktemp("planner_local") / "pm"
     text = run_experiment(
         "experiments/planner_methods.yaml",
         {"methods": ["socp", "ellipsoid"], "dataset": {"scenarios": [CAN], "poses": 1}},
         out=out,
     )
+    assert "executor local;" in text
+    return text, pd.read_csv(out.with_suffix(".csv"))
+
+
+def test_experiment_table_counts_false_accepts(local_table):
+    text, rows = local_table
     assert "accepted_but_not_fc" in text
-    rows = pd.read_csv(out.with_suffix(".csv"))
     assert sorted(rows["method"]) == ["ellipsoid", "socp"]
     socp = rows[rows["method"] == "socp"].iloc[0]
     assert bool(socp["success"]) and bool(socp["exact_force_closure"])
@@ -110,7 +117,8 @@ VERDICT_COLUMNS = ["method", "scenario", "pose", "success", "style", "fallback",
 
 @pytest.fixture(scope="module")
 def dask_scheduler(tmp_path_factory):
-    """A ``dask scheduler`` and one ``dask worker`` process on loopback; yields the address."""
+    """A ``dask scheduler`` and one ``dask worker`` process (no nanny) on loopback; yields the
+    address."""
     import subprocess
     import sys
     import time
@@ -133,7 +141,7 @@ def dask_scheduler(tmp_path_factory):
         assert info.exists(), "the dask scheduler did not start"
         worker = subprocess.Popen(
             [sys.executable, "-m", "dask", "worker", "--nworkers", "1", "--nthreads", "1",
-             "--name", "w1", *common],
+             "--no-nanny", "--name", "w1", *common],
             stdout=log, stderr=log,
         )  # fmt: skip
         procs.append(worker)
@@ -143,29 +151,29 @@ def dask_scheduler(tmp_path_factory):
             client.wait_for_workers(1, timeout=60)
         yield address
     finally:
+        # the worker has no nanny: a kill ends it at once (a graceful close waits for timeouts)
         for proc in reversed(procs):
-            proc.terminate()
+            proc.kill()
         for proc in procs:
             proc.wait(timeout=30)
         log.close()
 
 
-def test_planner_experiment_runs_on_a_real_dask_scheduler(tmp_path, dask_scheduler):
+def test_planner_experiment_runs_on_a_real_dask_scheduler(tmp_path, dask_scheduler, local_table):
     """The same plan here and on a dask worker process: the same row (the processes executor is
     the harness's, tested with its labels)."""
     small = {"methods": ["socp"], "dataset": {"scenarios": [CAN], "poses": 1}}
-    tables = {}
-    for kind, executor in [("local", {"kind": "local"}),
-                           ("dask", {"kind": "dask", "address": dask_scheduler})]:  # fmt: skip
-        out = tmp_path / kind
-        text = run_experiment(
-            "experiments/planner_methods.yaml", {**small, "executor": executor}, out=out
-        )
-        assert f"executor {kind};" in text and "success_95ci" in text
-        tables[kind] = pd.read_csv(out.with_suffix(".csv"))
-    local = tables["local"]
-    assert list(local["method"]) == ["socp"] and (local["total_s"] > 0).all()
-    pd.testing.assert_frame_equal(local[VERDICT_COLUMNS], tables["dask"][VERDICT_COLUMNS])
+    out = tmp_path / "dask"
+    executor = {"kind": "dask", "address": dask_scheduler}
+    text = run_experiment(
+        "experiments/planner_methods.yaml", {**small, "executor": executor}, out=out
+    )
+    assert "executor dask;" in text and "success_95ci" in text
+    remote = pd.read_csv(out.with_suffix(".csv"))
+    local = local_table[1]
+    local = local[local["method"] == "socp"].reset_index(drop=True)
+    assert list(remote["method"]) == ["socp"] and (remote["total_s"] > 0).all()
+    pd.testing.assert_frame_equal(local[VERDICT_COLUMNS], remote[VERDICT_COLUMNS])
     with pytest.raises(ConfigError, match=r"executor.kind: 'cloud' is invalid"):
         run_experiment("experiments/planner_methods.yaml", {**small, "executor": {"kind": "cloud"}})
 
