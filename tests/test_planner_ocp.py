@@ -10,7 +10,7 @@ import graspbench.objects as objects
 from graspbench.exceptions import ConfigError, ModelError
 from graspbench.planner.ocp import OCP, mark_touching, ocp_from_mesh, ocp_from_points, split_regions
 from graspbench.planner.selection import match, select_styles, sort_desc
-from graspbench.planner.styles import GRC, KINDS, SIZES, load_styles
+from graspbench.planner.styles import GRC, KINDS, SEED_KINDS, SIZES, load_styles
 
 
 def test_ocp_of_a_rotated_box_recovers_its_axes_and_edges():
@@ -29,6 +29,27 @@ def test_ocp_of_a_can_has_its_dimensions_and_contains_every_vertex():
     np.testing.assert_allclose(box.edges, [0.094, 0.053, 0.053], atol=1e-3)
     assert box.contains(can.mesh.vertices, tol=1e-9).all()
     assert all(box.free)
+
+
+def test_a_handle_does_not_tilt_the_box_of_an_upright_mug():
+    from graspbench.planner.ocp import surface_moments
+
+    mug = objects.load("mug")  # body r 40 mm, 95 mm tall, its handle out along +x
+    mean, cov = surface_moments(mug.mesh)
+    principal = np.linalg.eigh(cov)[1]
+    tilt = np.degrees(np.arccos(np.max(np.abs(principal.T @ [0.0, 0.0, 1.0]))))
+    assert tilt > 5.0  # the handle tilts the principal axes (9.4 degrees)
+    box = ocp_from_mesh(mug.mesh)
+    # the smaller box keeps the vertical: its bottom on the table, its top level
+    assert np.max(np.abs(box.rotation.T @ [0.0, 0.0, 1.0])) == pytest.approx(1.0, abs=1e-12)
+    np.testing.assert_allclose(sorted(box.edges), sorted(np.ptp(mug.mesh.vertices, axis=0)),
+                               atol=1e-9)  # fmt: skip
+    assert np.prod(box.edges) < 0.85 * 0.1206 * 0.1068 * 0.08  # the tilted box: 1031 cm^3
+    assert box.contains(mug.mesh.vertices, tol=1e-9).all()
+    # a tilted box stays the principal one where that is smaller (the rotated box above), and
+    # a body of revolution keeps its axis
+    can = ocp_from_mesh(objects.load("can_350ml").mesh)
+    assert can.axis_of_revolution is not None
 
 
 def test_vase_splits_into_three_regions_with_the_shared_faces_blocked():
@@ -72,13 +93,17 @@ def test_bad_inputs_raise_model_error():
         split_regions(objects.load("can_200ml").mesh, max_regions=0)
 
 
-def test_nine_styles_with_ordered_grcs():
+def test_twelve_styles_with_ordered_grcs():
     styles = load_styles("hdh")
+    assert len(styles) == 12
     assert sorted(s.name for s in styles) == sorted(f"{k}-{s}" for k in KINDS for s in SIZES)
     for s in styles:
         assert np.all(s.grc_min.edges < s.grc_des.edges + 1e-9), s.name
         assert np.all(s.grc_des.edges < s.grc_max.edges), s.name
-        assert len(s.contacts) == (7 if s.kind == "envelope4" else int(s.kind[-1]))
+        fingers = int(s.kind[-1])
+        # envelope: the thumb's distal link and each finger's proximal and distal links
+        assert len(s.contacts) == (2 * fingers - 1 if s.kind.startswith("envelope") else fingers)
+        assert len(s.fingers) == fingers
         assert s.fingers[0] == "thumb"
         np.testing.assert_allclose(s.approach, [0, 0, 1])
     with pytest.raises(ConfigError, match="unknown grasp style"):
@@ -102,6 +127,30 @@ def test_style_selection_follows_eq_1_to_5():
     # eq. (1): an object larger than every GRCmax is rejected
     huge = OCP(np.zeros(3), np.eye(3), np.array([0.5, 0.4, 0.3]))
     assert select_styles(styles, [huge], 0.15) == []
+
+
+def test_three_finger_envelope_only_where_no_seed_style_fits():
+    styles = load_styles("hdh")
+    three = load_styles("hdh", ["envelope3-mid"])[0]
+    # the fingers' spread: GRCmin's spread edge is the index-middle span plus one link radius
+    assert three.grc_min.edges[1] == pytest.approx(0.042)
+    assert three.mass_min == 0.2 and three.mass_max == pytest.approx(1.07)
+    # 0.3 kg, 70 mm wide: narrower than the four fingers' spread (0.074 m), too heavy for the
+    # fingertip styles (eq. 4), so no style of the seed fits; the three-finger envelope does
+    pebble = OCP(np.zeros(3), np.eye(3), np.array([0.070, 0.064, 0.047]))
+    assert all(match(s, pebble, 0.3) is None for s in styles if s.kind in SEED_KINDS)
+    got = select_styles(styles, [pebble], 0.3)
+    assert got and {m.style.kind for m in got} == {"envelope3"}
+    assert [m.cost for m in got] == sorted(m.cost for m in got)
+    # where a seed style fits, the extra kind is not offered: a 0.35 kg can (seed Fig. 14)
+    can = OCP(np.zeros(3), np.eye(3), np.array([0.094, 0.053, 0.053]))
+    assert match(three, can, 0.35) is not None
+    assert {m.style.kind for m in select_styles(styles, [can], 0.35)} == {"envelope4"}
+    # nor on another region of an object that a seed style fits (a bottle's narrow neck)
+    assert {m.style.kind for m in select_styles(styles, [pebble], 0.35)} == {"envelope3"}
+    assert {m.style.kind for m in select_styles(styles, [can, pebble], 0.35)} == {"envelope4"}
+    # eq. (4) for the new kind: 1.07 kg is too heavy for it (strict), as 1.5 kg for envelope4
+    assert match(three, pebble, 1.07) is None and match(three, pebble, 1.0) is not None
 
 
 def test_match_rejects_boundary_cases_strictly():

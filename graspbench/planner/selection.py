@@ -3,6 +3,10 @@
 A style i may grasp box j if the sorted edges of GRCmax exceed those of the OCP and the OCP's
 exceed those of GRCmin (eq. 1-2, elementwise, strictly) and the object mass lies in the style's
 range (eq. 4-5). Candidates are ranked by ``l_ij = |sort(e_des,i) - sort(e_o,j)|`` (eq. 3).
+
+The seed's three kinds (:data:`~graspbench.planner.styles.SEED_KINDS`) come first: a style of
+another kind (``envelope3``) is offered only for an object that no style of the seed's kinds
+fits on any of its boxes, so it never takes a scene that the seed's styles could take.
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP
-from graspbench.planner.styles import GraspStyle
+from graspbench.planner.styles import SEED_KINDS, GraspStyle
 
 FloatArray = NDArray[np.float64]
 
@@ -69,7 +73,8 @@ def select_styles(
 
     Returns
     -------
-    list of StyleMatch, smallest ``cost`` first (ties: style order, then region).
+    list of StyleMatch, smallest ``cost`` first (ties: style order, then region). When some
+    style of the seed's kinds fits some box, only the seed's kinds are returned.
     """
     found = []
     for j, box in enumerate(boxes):
@@ -77,5 +82,7 @@ def select_styles(
             m = match(style, box, mass)
             if m is not None:
                 found.append((m.cost, j, i, m))
+    seed = [t for t in found if t[3].style.kind in SEED_KINDS]
+    found = seed or found
     found.sort(key=lambda t: (t[0], t[1], t[2]))
     return [t[3] for t in found]

@@ -1,7 +1,7 @@
 """Grasp styles: reference postures with their grasping rectangular convexes (seed sec. 3.1).
 
-A style (``fingertip3``, ``fingertip4`` or ``envelope4``, each ``-small``, ``-mid`` or
-``-large``) is a reference posture of the hand with
+A style (``fingertip3``, ``fingertip4``, ``envelope4`` or ``envelope3``, each ``-small``,
+``-mid`` or ``-large``) is a reference posture of the hand with
 
 - the finger links that touch the object, each with the joint assigned to it (closed by small
   steps until the link touches, sec. 3.5) and the sign of the closing motion;
@@ -43,7 +43,9 @@ from graspbench.exceptions import ConfigError
 FloatArray = NDArray[np.float64]
 
 DATA = Path(__file__).parent / "data"
-KINDS = ("fingertip3", "fingertip4", "envelope4")
+KINDS = ("fingertip3", "fingertip4", "envelope4", "envelope3")
+#: the seed's three kinds (sec. 3.1); the others are offered only where none of these fits
+SEED_KINDS = ("fingertip3", "fingertip4", "envelope4")
 SIZES = ("small", "mid", "large")
 #: opening [rad] of the assigned joints that measures GRCmax
 OPEN = 0.4
@@ -253,18 +255,44 @@ _SPECS: dict[tuple[str, str], tuple[float, float, float, float, tuple[float, flo
     ("envelope4", "small"): (0.050, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "mid"): (0.065, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "large"): (0.080, 0.07, 0.006, -0.03, (0.20, 1.5)),
+    # the seed's envelope without the third finger (a three-finger wrap: thumb, index, middle;
+    # the same posture, thumb and links, so the same derivation): for objects narrower than the
+    # four fingers' spread (GRCmin's spread edge 0.074 m). Mass: from 0.2 kg as the seed's
+    # envelope (lighter objects go to the fingertip styles), up to the envelope4's 1.5 kg
+    # scaled by its contact links at the same fmax, 5 of 7: 1.07 kg.
+    ("envelope3", "small"): (0.050, 0.07, 0.006, -0.03, (0.20, 1.07)),
+    ("envelope3", "mid"): (0.065, 0.07, 0.006, -0.03, (0.20, 1.07)),
+    ("envelope3", "large"): (0.080, 0.07, 0.006, -0.03, (0.20, 1.07)),
 }
 _FINGER_Y = {"index": -0.032, "middle": 0.0, "third": 0.032}
+#: why each kind's mass range [kg] is what it is (written into the styles file)
+MASS_BASIS = {
+    "fingertip3": "0-0.25 kg: the seed's setting (its 0.15 kg can plans fingertip3/4)",
+    "fingertip4": "0-0.30 kg: the seed's setting (its 0.35 kg can plans envelope4)",
+    "envelope4": "0.20-1.5 kg: the seed's setting (its 0.35 kg can and 0.5 kg bottle plan it)",
+    "envelope3": "0.20-1.07 kg: from 0.2 kg as envelope4 (lighter objects take the fingertip"
+    " styles); up to envelope4's 1.5 kg scaled by the contact links that carry the load at the"
+    " same fmax each, 5 of 7",
+}
 
 
-def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no cover - offline
+def _derive_one(
+    robot: Any, kind: str, size: str, solved: dict[bytes, FloatArray] | None = None
+) -> GraspStyle:  # pragma: no cover - offline
+    """One style; ``solved`` memoises each finger's least-squares solution by its problem.
+
+    A finger's problem (its joints, target, cylinder and kind) is the same in ``envelope4`` and
+    ``envelope3`` of one size, so the memo solves it once.
+    """
     from scipy.optimize import least_squares
 
     from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
 
     d_ref, x_far, z_axis, thumb_y, mass = _SPECS[(kind, size)]
-    envelope = kind == "envelope4"
-    fingers = ("thumb", "index", "middle") if kind == "fingertip3" else tuple(robot.fingers)
+    envelope = kind.startswith("envelope")
+    three = kind in ("fingertip3", "envelope3")
+    fingers = ("thumb", "index", "middle") if three else tuple(robot.fingers)
+    solved = {} if solved is None else solved
     radius = d_ref / 2
     # fingertip: the far-side finger tips touch at x_far, the thumb tip at x_far - D, in the plane
     # z = 0.045; envelope: links around a cylinder resting PALM_CLEARANCE + r off the palm
@@ -387,14 +415,16 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
         if envelope and finger == "thumb":  # several starts: the wrap has local minima
             starts += [np.array(x) for x in product([0.0, 0.8, 1.6], [-0.3, 0.3, 0.8],
                                                      [0.0, 0.6], [0.2, 1.0])]  # fmt: skip
-        sol = min(
-            (
-                least_squares(res, np.clip(x0, lo[idx], hi[idx]), bounds=(lo[idx], hi[idx]))
-                for x0 in starts
-            ),
-            key=lambda o: float(o.cost),
-        )
-        q[idx] = sol.x
+        key = repr((finger, envelope, base.tobytes(), target.tobytes(), center.tobytes())).encode()
+        if key not in solved:
+            solved[key] = min(
+                (
+                    least_squares(res, np.clip(x0, lo[idx], hi[idx]), bounds=(lo[idx], hi[idx]))
+                    for x0 in starts
+                ),
+                key=lambda o: float(o.cost),
+            ).x
+        q[idx] = solved[key]
         q = robot.apply_couplings(q)
         # contact links and their assigned joints; the sign closes the link onto the object
         if envelope and finger != "thumb":
@@ -535,11 +565,12 @@ def _derive_one(robot: Any, kind: str, size: str) -> GraspStyle:  # pragma: no c
 
 
 def derive_styles(hand: str = "hdh") -> list[GraspStyle]:  # pragma: no cover - offline
-    """The nine reference styles of a hand, solved from its geometry (see module docstring)."""
+    """The reference styles of a hand (every kind x size), solved from its geometry."""
     from graspbench.robots import load
 
     robot = load(hand)
-    return [_derive_one(robot, k, s) for k in KINDS for s in SIZES]
+    solved: dict[bytes, FloatArray] = {}
+    return [_derive_one(robot, k, s, solved) for k in KINDS for s in SIZES]
 
 
 def write_styles(hand: str = "hdh") -> Path:  # pragma: no cover - offline
@@ -548,6 +579,7 @@ def write_styles(hand: str = "hdh") -> Path:  # pragma: no cover - offline
     doc = {
         "hand": hand,
         "note": "derived by `python -m graspbench.planner.styles`; palm frame, SI units",
+        "mass_basis": MASS_BASIS,
         "styles": {s.name: s.to_dict() for s in styles},
     }
     path = DATA / f"{hand}_styles.yaml"

@@ -1,5 +1,11 @@
 hand: hdh
 note: derived by `python -m graspbench.planner.styles`; palm frame, SI units
+mass_basis:
+  fingertip3: '0-0.25 kg: the seed''s setting (its 0.15 kg can plans fingertip3/4)'
+  fingertip4: '0-0.30 kg: the seed''s setting (its 0.35 kg can plans envelope4)'
+  envelope4: '0.20-1.5 kg: the seed''s setting (its 0.35 kg can and 0.5 kg bottle plan it)'
+  envelope3: '0.20-1.07 kg: from 0.2 kg as envelope4 (lighter objects take the fingertip styles); up to
+    envelope4''s 1.5 kg scaled by the contact links that carry the load at the same fmax each, 5 of 7'
 styles:
   fingertip3-small:
     kind: fingertip3
@@ -733,3 +739,249 @@ styles:
     mass:
     - 0.2
     - 1.5
+  envelope3-small:
+    kind: envelope3
+    size: small
+    fingers:
+    - thumb
+    - index
+    - middle
+    diameter: 0.05
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_proximal
+      joint: index_mcp
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_proximal
+      joint: middle_mcp
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.65883
+      thumb_abd: -0.11311
+      thumb_mcp: -0.2
+      thumb_ip: 1.0753
+      thumb_dip: 1.0753
+      index_abd: 0.00036
+      index_mcp: 0.29259
+      index_pip: 0.83622
+      index_dip: 0.83622
+      middle_abd: 0.00015
+      middle_mcp: 0.3614
+      middle_pip: 0.96618
+      middle_dip: 0.96618
+      third_abd: 0.0
+      third_mcp: 0.0
+      third_pip: 0.0
+      third_dip: 0.0
+    grc:
+      max:
+        center:
+        - 0.07
+        - 0.0
+        - 0.155
+        edges:
+        - 0.10262
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.07
+        - -0.016
+        - 0.031
+        edges:
+        - 0.01895
+        - 0.042
+        - 0.01
+      des:
+        center:
+        - 0.07
+        - -0.016
+        - 0.031
+        edges:
+        - 0.05
+        - 0.052
+        - 0.05
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.2
+    - 1.07
+  envelope3-mid:
+    kind: envelope3
+    size: mid
+    fingers:
+    - thumb
+    - index
+    - middle
+    diameter: 0.065
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_proximal
+      joint: index_mcp
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_proximal
+      joint: middle_mcp
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.63216
+      thumb_abd: -0.24179
+      thumb_mcp: -0.2
+      thumb_ip: 1.06685
+      thumb_dip: 1.06685
+      index_abd: 0.00023
+      index_mcp: 0.26588
+      index_pip: 0.70222
+      index_dip: 0.70222
+      middle_abd: -0.00018
+      middle_mcp: 0.32047
+      middle_pip: 0.81441
+      middle_dip: 0.81441
+      third_abd: 0.0
+      third_mcp: 0.0
+      third_pip: 0.0
+      third_dip: 0.0
+    grc:
+      max:
+        center:
+        - 0.07
+        - 0.0
+        - 0.155
+        edges:
+        - 0.11661
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.07
+        - -0.016
+        - 0.0385
+        edges:
+        - 0.02694
+        - 0.042
+        - 0.01
+      des:
+        center:
+        - 0.07
+        - -0.016
+        - 0.0385
+        edges:
+        - 0.065
+        - 0.052
+        - 0.065
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.2
+    - 1.07
+  envelope3-large:
+    kind: envelope3
+    size: large
+    fingers:
+    - thumb
+    - index
+    - middle
+    diameter: 0.08
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_ip
+      direction: 1.0
+    - finger: index
+      link: index_proximal
+      joint: index_mcp
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_proximal
+      joint: middle_mcp
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.59139
+      thumb_abd: -0.36081
+      thumb_mcp: -0.2
+      thumb_ip: 1.06302
+      thumb_dip: 1.06302
+      index_abd: 3.0e-05
+      index_mcp: 0.2468
+      index_pip: 0.60283
+      index_dip: 0.60283
+      middle_abd: -7.0e-05
+      middle_mcp: 0.29164
+      middle_pip: 0.70182
+      middle_dip: 0.70182
+      third_abd: 0.0
+      third_mcp: 0.0
+      third_pip: 0.0
+      third_dip: 0.0
+    grc:
+      max:
+        center:
+        - 0.07
+        - 0.0
+        - 0.155
+        edges:
+        - 0.12722
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.07
+        - -0.016
+        - 0.046
+        edges:
+        - 0.0488
+        - 0.042
+        - 0.01
+      des:
+        center:
+        - 0.07
+        - -0.016
+        - 0.046
+        edges:
+        - 0.08
+        - 0.052
+        - 0.08
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.2
+    - 1.07
