@@ -249,12 +249,32 @@ def _revolution_axis(values: FloatArray, vectors: FloatArray) -> FloatArray | No
     return np.asarray(vectors[:, order[apart]], dtype=float)
 
 
+def _upright_axes(cov: FloatArray) -> FloatArray:
+    """Box axes with the frame's z kept: the eigenvectors of the covariance's x-y block, and z."""
+    values, vectors = np.linalg.eigh(cov[:2, :2])
+    flat = np.zeros((3, 3))
+    flat[:2, :2] = vectors
+    flat[2, 2] = 1.0
+    return _canonical_axes(np.r_[values, -1.0], flat)
+
+
 def ocp_from_mesh(mesh: trimesh.Trimesh, region: int = 0) -> OCP:
-    """The OCP of a mesh: eigenvectors of its exact surface covariance, extents of its vertices."""
+    """The OCP of a mesh: eigenvectors of its exact surface covariance, extents of its vertices.
+
+    The seed's OCP is the smallest box holding the object, found from the covariance's
+    eigenvectors. An attachment (a mug's handle) tilts those axes away from the frame's z,
+    the vertical of an object standing on a support (:meth:`GraspObject.pose_on`); the box
+    whose axes are z and the eigenvectors of the covariance across z is then smaller, its
+    bottom face lies on the support and its top face is level. The smaller of the two boxes is
+    the OCP (the principal one on a tie, up to ``1e-6`` of its volume: rounding).
+    """
     mean, cov = surface_moments(mesh)
     values, vectors = np.linalg.eigh(cov)
     vertices = np.asarray(mesh.vertices, dtype=float)
     box = _axes_box(_canonical_axes(values, vectors), mean, vertices, region)
+    upright = _axes_box(_upright_axes(cov), mean, vertices, region)
+    if float(np.prod(upright.edges)) < (1.0 - 1e-6) * float(np.prod(box.edges)):
+        box = upright  # the principal axes were tilted
     axis = _revolution_axis(values, vectors)
     if axis is not None and not _round_about(box, axis, vertices):
         axis = None  # equal moments but not round (a square prism): its faces fix the box
