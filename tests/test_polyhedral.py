@@ -32,8 +32,9 @@ POLYHEDRAL = [
 ]
 #: exact margins closer to 0 than this are within solver tolerance: no verdict is asserted
 EXACT_TOL = 1e-6
-#: linf_hull is run only when its (edges + 1)^m Minkowski points stay below this (time)
-LINF_POINTS = 800
+#: linf_hull is run only when its (edges + 1)^m Minkowski points stay below this (time: qhull in
+#: 6-D grows fast with the points; m = 3 up to 6 edges, m = 4 up to 3 edges)
+LINF_POINTS = 350
 R = 0.05  # [m]
 
 
@@ -132,7 +133,7 @@ def test_random_cases_cover_both_verdicts() -> None:
 @given(st.integers(0, 2**31 - 1), st.integers(3, 4), st.floats(0.3, 1.2))
 @settings(max_examples=15)
 def test_margin_relations(seed: int, m: int, mu: float) -> None:
-    edges = 4
+    edges = 3  # linf_hull's Minkowski sum: 4^m points
     cs = random_grasp(seed, m, mu, frictionless=0.0)
     e1 = gb.evaluate(cs, method="l1_hull", edges=edges)
     einf = gb.evaluate(cs, method="linf_hull", edges=edges)
