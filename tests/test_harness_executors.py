@@ -25,7 +25,8 @@ def _run(tmp_path: Path, kind: str) -> pd.DataFrame:
         "methods": [{"name": "socp"}],
         "timing": {"repeats": 1, "time_limit": 60.0},
         "ground_truth": {"epsilon_norms": ["l1"]},
-        "executor": {"kind": kind, "workers": 2, "chunk": 5},
+        # one LocalCluster worker process: each costs a start-up and the imports
+        "executor": {"kind": kind, "workers": 1 if kind == "dask" else 2, "chunk": 5},
         "output": {"dir": str(tmp_path / kind), "figures": False},
     }  # fmt: skip
     cfg = tmp_path / f"{kind}.yaml"
