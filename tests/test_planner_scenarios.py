@@ -225,6 +225,17 @@ def test_another_seed_gives_another_grasp():
     )
 
 
+def test_a_seed_gives_the_same_plan_whatever_the_time_limit(results):
+    # attempts are the budget and the wall-clock limit only a safety stop: with a limit 5x
+    # smaller (300 -> 60 s, still far above the plan's time) the squatting whole-body plan is
+    # the same, to the bit (no cache left by the earlier plans of this process changes it)
+    ref = results["can_heavy"]
+    r = plan(path("can_heavy"), ["planner.max_time=60"])
+    assert ref.success and ref.fallback == "squat" and r.attempts == ref.attempts
+    np.testing.assert_array_equal(r.q, ref.q)
+    np.testing.assert_array_equal(r.contacts.positions, ref.contacts.positions)
+
+
 def test_floating_hand_is_reproducible():
     over = ["robot=floating_hdh", "environment.height=0.72"]
     a, b = plan(path("can_waist"), over), plan(path("can_waist"), over)

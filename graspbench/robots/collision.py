@@ -376,7 +376,7 @@ def _best_face(obj: CollisionObject, tri: int, point: FloatArray, towards: Float
 
 
 def _unit(v: FloatArray) -> FloatArray | None:
-    norm = float(np.linalg.norm(v))
+    norm = math.sqrt(float(v @ v))  # numpy's norm of a vector, to the bit, without its overhead
     return v / norm if norm > 1e-12 else None
 
 
