@@ -153,8 +153,12 @@ _ALPHA = 1.0 / math.sqrt(2.0)
 _PLUGIN = ((_TANGENTIAL, _TANGENTIAL, 1.0, _TANGENTIAL), (1.0, 0.5, 0.5, 1.0))
 RULES = ("all", "any")
 _DEFAULTS = (_ALPHA, _TANGENTIAL, 0.0)  # alpha, tangential, threshold
+# stand-ins of absent inputs for the compiled kernel, read-only like a batch's own arrays (one
+# compiled signature for every call)
 _NO_TORSION = np.zeros((0, 0))
 _NO_WRENCH = np.zeros(6)
+_NO_TORSION.setflags(write=False)
+_NO_WRENCH.setflags(write=False)
 
 
 def _frame_wrenches(
@@ -495,6 +499,12 @@ def _two(
     return fc, margin, statuses, [combos[i] for i in pick.tolist()], outside
 
 
+def _readonly(values: FloatArray) -> FloatArray:
+    out = np.array(values, dtype=float)
+    out.setflags(write=False)
+    return out
+
+
 def _frame_free_one(
     batch: Any,
     fm: FloatArray,
@@ -532,10 +542,10 @@ def _frame_free_one(
         batch.friction,
         _NO_TORSION if tors is None else tors,
         tors is not None,
-        np.ascontiguousarray(fm, dtype=float),
+        np.array(fm, dtype=float),
         float(alpha),
         float(tangential),
-        _NO_WRENCH if wrench is None else np.ascontiguousarray(wrench, dtype=float),
+        _NO_WRENCH if wrench is None else _readonly(wrench),
         wrench is not None,
         _CERTIFY,
         rank6,
