@@ -691,7 +691,7 @@ def _solve_qp_ik(
     blower[nv : nv + n_balance] = -1e30
     sense = np.zeros(nv + n_rows, dtype=np.intc)
     sense[nv + n_balance :] = 5  # equality rows
-    eye = np.eye(nv)
+    diagonal = np.diag_indices(nv)
     q = qr.copy()
 
     def evaluate(q: FloatArray) -> tuple[_Attempt, list[tuple[FloatArray, FloatArray]]]:
@@ -721,15 +721,18 @@ def _solve_qp_ik(
         palm_jac, palm_err = rows[0]
         weighted = w2[:, None] * palm_jac
         lam = 1e-6 + 1e-4 * float(palm_err @ (w2 * palm_err))
-        hess = palm_jac.T @ weighted + posture_hess + lam * eye
+        hess = palm_jac.T @ weighted  # + the posture's Hessian + lam on the diagonal, in place
+        hess += posture_hess
+        hess[diagonal] += lam
         grad = -(weighted.T @ palm_err)
-        grad[v_idx] -= _W_POSTURE**2 * (posture[q_idx] - q[q_idx])
+        q_one = q[q_idx]
+        grad[v_idx] -= _W_POSTURE**2 * (posture[q_idx] - q_one)
         upper, lower = bupper[:nv], blower[:nv]
         upper.fill(_MAX_STEP)
         lower.fill(-_MAX_STEP)
         if joint_limits:
-            upper[v_idx] = np.minimum(_MAX_STEP, hi - q[q_idx])
-            lower[v_idx] = np.maximum(-_MAX_STEP, lo - q[q_idx])
+            upper[v_idx] = np.minimum(_MAX_STEP, hi - q_one)
+            lower[v_idx] = np.maximum(-_MAX_STEP, lo - q_one)
         k = 0
         if balance_limit is not None:
             g, h = balance_limit.inequality(model, data, q)
