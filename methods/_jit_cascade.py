@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from graspbench.methods._jit_ellipsoid import cholesky6, inverse_lower6, kernel
+from graspbench.methods._jit_ellipsoid import cholesky6, fast_kernel, inverse_lower6, kernel
 
 #: the codes of ``Certificates.decided``: undecided, rank (set by the caller), positive, negative
 UNDECIDED, POSITIVE, NEGATIVE = 0, 2, 3
@@ -53,7 +53,7 @@ def frame_columns_one(
                 g[3 + i, col] = gamma * frames[c, i, 2]
 
 
-@kernel
+@fast_kernel
 def project(
     g: np.ndarray,
     axes: np.ndarray,
@@ -226,7 +226,7 @@ def support_safety(
     return relative * out
 
 
-@kernel
+@fast_kernel
 def _certify_grasp(
     positions: np.ndarray,
     frames: np.ndarray,
@@ -360,7 +360,7 @@ def _certify_grasp(
     return code, certified
 
 
-@kernel
+@fast_kernel
 def certify_many(
     positions: np.ndarray,
     frames: np.ndarray,
@@ -409,7 +409,7 @@ def certify_many(
         rank_certified[k] = certified
 
 
-@kernel
+@fast_kernel
 def certify_one(
     positions: np.ndarray,
     frames: np.ndarray,

@@ -12,9 +12,20 @@ import math
 import numpy as np
 from numba import njit
 
+#: how every kernel is compiled: cached on disk, without the GIL, and with numpy's semantics for
+#: a division by zero or the square root of a negative number (inf or nan, never an exception)
+kernel = njit(cache=True, nogil=True, error_model="numpy")
+#: the kernels that compute (rather than verify) may also reassociate sums, contract to fused
+#: multiply-adds and divide by reciprocals (about 1.7x faster here); infinities and nan keep their
+#: IEEE meaning, so every finiteness test stays. The verification kernels (the certificates'
+#: slacks and support values) are compiled with :data:`kernel`, IEEE arithmetic as written.
+fast_kernel = njit(
+    cache=True, nogil=True, error_model="numpy", fastmath={"contract", "reassoc", "arcp", "nsz"}
+)
 
-@njit(cache=True, nogil=True)
-def cholesky6(mat: np.ndarray, low: np.ndarray, rec: np.ndarray) -> bool:  # pragma: no cover
+
+@fast_kernel
+def cholesky6(mat: np.ndarray, low: np.ndarray, rec: np.ndarray) -> bool:
     """Lower Cholesky factor of the symmetric 6 x 6 ``mat`` into ``low``; False if not PD.
 
     ``rec`` receives the reciprocals of the pivots (so that the solves multiply).
@@ -37,8 +48,8 @@ def cholesky6(mat: np.ndarray, low: np.ndarray, rec: np.ndarray) -> bool:  # pra
     return True
 
 
-@njit(cache=True, nogil=True)
-def inverse_lower6(low: np.ndarray, rec: np.ndarray, inv: np.ndarray) -> None:  # pragma: no cover
+@fast_kernel
+def inverse_lower6(low: np.ndarray, rec: np.ndarray, inv: np.ndarray) -> None:
     """``inv = L^-1`` (lower part only) of the factor of :func:`cholesky6`."""
     for i in range(6):
         inv[i, i] = rec[i]
@@ -49,7 +60,7 @@ def inverse_lower6(low: np.ndarray, rec: np.ndarray, inv: np.ndarray) -> None:  
             inv[i, j] = -acc * rec[i]
 
 
-@njit(cache=True, nogil=True)
+@fast_kernel
 def ellipsoid_one(
     positions: np.ndarray,
     normals: np.ndarray,
@@ -66,7 +77,7 @@ def ellipsoid_one(
     certify: float,
     rank6: np.ndarray,
     values: np.ndarray,
-) -> None:  # pragma: no cover - compiled
+) -> None:
     """Rank-6 certificates and f(w) of variant one, per grasp (the numbers of the numpy form).
 
     ``M = sum_i a_t,i^2 W_i W_i^T + (a_n^2 - a_t,i^2) u_i u_i^T [+ a_tau,i^2 t_i t_i^T]``

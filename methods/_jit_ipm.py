@@ -15,13 +15,13 @@ import math
 import numpy as np
 
 from graspbench.methods._jit_cascade import positive, support, support_safety
-from graspbench.methods._jit_ellipsoid import cholesky6, kernel
+from graspbench.methods._jit_ellipsoid import cholesky6, fast_kernel, kernel
 
 #: the cone's axis coordinate within a contact's block (the frame coordinates t1, t2, n[, tau])
 AXIS = 2
 
 
-@kernel
+@fast_kernel
 def _cone_dot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     acc = 0.0
     for k in range(w):
@@ -29,7 +29,7 @@ def _cone_dot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     return acc
 
 
-@kernel
+@fast_kernel
 def _cone_jdot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     """``x^T J y`` of one cone (J: +1 on the axis, -1 elsewhere)."""
     acc = x[o + AXIS] * y[o + AXIS]
@@ -39,7 +39,7 @@ def _cone_jdot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     return acc
 
 
-@kernel
+@fast_kernel
 def _scale(
     v: np.ndarray, beta: np.ndarray, x: np.ndarray, out: np.ndarray, m: int, w: int, inverse: bool
 ) -> None:
@@ -60,7 +60,7 @@ def _scale(
                 out[o + k] = (vx2 * vk + x[o + k]) * f
 
 
-@kernel
+@fast_kernel
 def _times(a: np.ndarray, z: np.ndarray, out: np.ndarray) -> None:
     """``out = A z`` (6,)."""
     for i in range(6):
@@ -70,7 +70,7 @@ def _times(a: np.ndarray, z: np.ndarray, out: np.ndarray) -> None:
         out[i] = acc
 
 
-@kernel
+@fast_kernel
 def _transposed(a: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
     """``out = A^T y`` (w m,)."""
     for j in range(a.shape[1]):
@@ -80,7 +80,7 @@ def _transposed(a: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
         out[j] = acc
 
 
-@kernel
+@fast_kernel
 def _solve6(low: np.ndarray, rec: np.ndarray, rhs: np.ndarray, out: np.ndarray) -> None:
     """``out`` with ``L L^T out = rhs`` (the factor of :func:`cholesky6`)."""
     for i in range(6):
@@ -95,7 +95,7 @@ def _solve6(low: np.ndarray, rec: np.ndarray, rhs: np.ndarray, out: np.ndarray) 
         out[i] = acc * rec[i]
 
 
-@kernel
+@fast_kernel
 def _max_step(z: np.ndarray, dz: np.ndarray, m: int, w: int) -> float:
     """The largest alpha with ``z + alpha dz`` in every cone (inf if unbounded)."""
     out = math.inf
@@ -111,7 +111,7 @@ def _max_step(z: np.ndarray, dz: np.ndarray, m: int, w: int) -> float:
     return out
 
 
-@kernel
+@fast_kernel
 def _circ(x: np.ndarray, y: np.ndarray, out: np.ndarray, m: int, w: int) -> None:
     """``out -= x o y``, the Jordan product per cone (axis coordinate ``x^T y``)."""
     for c in range(m):
@@ -123,7 +123,7 @@ def _circ(x: np.ndarray, y: np.ndarray, out: np.ndarray, m: int, w: int) -> None
         out[o + AXIS] -= _cone_dot(x, y, o, w)
 
 
-@kernel
+@fast_kernel
 def _uncirc(lam: np.ndarray, r: np.ndarray, out: np.ndarray, m: int, w: int) -> None:
     """``out``: the solution x of ``lam o x = r`` per cone (lam in the cone's interior)."""
     for c in range(m):
@@ -138,7 +138,7 @@ def _uncirc(lam: np.ndarray, r: np.ndarray, out: np.ndarray, m: int, w: int) -> 
         out[o + AXIS] = x0
 
 
-@kernel
+@fast_kernel
 def _directions(
     a: np.ndarray,
     v: np.ndarray,
@@ -246,7 +246,7 @@ def _certify(
     return pos or neg, pos, s, s_lower, s_upper
 
 
-@kernel
+@fast_kernel
 def solve_many(
     positions: np.ndarray,
     friction: np.ndarray,
