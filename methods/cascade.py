@@ -343,14 +343,14 @@ def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
             direction=out[9:15].tolist(),
         )
         return Quality(False, s_upper, status=OPTIMAL, extras=extras)
-    st, g = _socp.single_data(cs)
+    st, g, values, certified = _socp.single_problem(cs)
     if out[1] == 0.0:
-        rank = _socp.rank(g)
+        rank = 6 if certified else _socp.svd_rank(g)
         extras["rank"] = rank
         if rank < 6:
             extras["decided_by"] = RANK
             return Quality(False, 0.0, status=RANK_DEFICIENT, extras=extras)
-    q = _socp.answer_data(cs, st, g, tol=tol, max_iter=max_iter, rank=extras["rank"])
+    q = _socp.answer_values(st, values, extras["rank"], tol=tol, max_iter=max_iter)
     extras.update(q.extras)
     extras["decided_by"] = SOCP
     return Quality(q.force_closure, q.margin, status=q.status, extras=extras, force=q.force)

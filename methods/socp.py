@@ -12,10 +12,12 @@ solver for conic programs with quadratic objectives*, 2024). Force closure iff r
 s* > 10 tol (a smaller s* is the boundary within the solver's tolerance, reported as
 0); the margin is s* [N of normal force per contact, with the mean normal force 1 N].
 
-Hot path (about 0.14 ms for m = 4 on a 2-core machine, against 0.35 ms before): the constraint
-matrix is written directly in CSC form from a structure cached per pattern of contact kinds (only
-G, mu and mu_t change between grasps), handed to Clarabel without scipy, with cached settings,
-the rank from LAPACK's gesdd, and iterative refinement off (see :func:`_settings`).
+Hot path: the constraint matrix's sparsity pattern is cached per pattern of contact kinds (only
+G, mu and mu_t change between grasps); G, A's values in that CSC order and a rank-6 certificate
+(the SVD when it does not hold) come from one compiled kernel call
+(:mod:`graspbench.methods._jit_socp`), and the values go to a reused Clarabel solver through its
+data update, with cached settings and iterative refinement off (see :func:`_settings`).
+Measured figures, and Clarabel's own floor, are in ``docs/benchmarks.md``.
 """
 
 from __future__ import annotations
@@ -34,7 +36,13 @@ from graspbench.methods._clarabel import Csc as _Csc
 from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._clarabel import solve as _solve_fresh
 from graspbench.methods._clarabel import solve_reusing as _solve_reusing
-from graspbench.methods._common import check_float, check_int, decided, rank6_certified
+from graspbench.methods._common import (
+    RANK_CERTIFY,
+    check_float,
+    check_int,
+    decided,
+    rank6_certified,
+)
 from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import (
     INACCURATE,
@@ -53,6 +61,9 @@ _INFEASIBLE = {
     clarabel.SolverStatus.AlmostPrimalInfeasible,
 }
 _ANSWERED = _SOLVED | _ALMOST | _INFEASIBLE
+#: the compiled kernel's torsional friction of point contacts (read-only like a ContactSet's)
+_NO_TORSION = np.zeros(1)
+_NO_TORSION.setflags(write=False)
 
 
 def _kinds(cs: ContactSet) -> tuple[bool, tuple[tuple[bool, bool], ...]]:
@@ -160,6 +171,14 @@ class _Structure:
         ).astype(np.intp)
         self.fric_idx = np.array(self.fric_cols, dtype=np.intp)
         self.fric_contact_idx = np.array(self.fric_contacts, dtype=np.intp)
+        # the same coefficients as a recipe for the compiled kernel (see _jit_socp.socp_data)
+        self.coef_code = np.zeros(n, dtype=np.intp)
+        self.coef_contact = np.zeros(n, dtype=np.intp)
+        self.coef_code[self.fric_idx] = 1
+        self.coef_contact[self.fric_idx] = self.fric_contact_idx
+        self.coef_code[self.tors_cols] = np.where(self.tors_scale, 2, 3)
+        self.coef_contact[self.tors_cols] = self.tors_contacts
+        self.width = width
         indptr = [0, *np.cumsum(7 + is_fn.astype(np.int64)).tolist()]
         indptr.append(indptr[-1] + self.n_s)
         self.indptr = indptr
@@ -231,25 +250,6 @@ def _problem(st: _Structure, values: np.ndarray) -> tuple[Any, ...]:
     return st.p, st.q, a, st.b, st.cones
 
 
-def _values_one(
-    g: np.ndarray, friction: np.ndarray, torsional: np.ndarray | None, st: _Structure
-) -> np.ndarray:
-    """:func:`_values` of one grasp, G (6, n) (fewer numpy calls than a batch of one)."""
-    coef = st.coef_base.copy()
-    if st.fric_idx.size:
-        coef[st.fric_idx] = -friction[st.fric_contact_idx]
-    if st.tors_cols.size:
-        assert torsional is not None
-        i = st.tors_contacts
-        coef[st.tors_cols] = -np.where(st.tors_scale, friction[i], 1.0) / torsional[i]
-    return np.concatenate((g.ravel(), coef))[st.source_one]
-
-
-def _single(cs: ContactSet) -> tuple[_Structure, np.ndarray, np.ndarray]:
-    st, g = single_data(cs)
-    return st, g, _values_one(g, cs.friction, cs.torsional_friction, st)
-
-
 def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]:
     """Clarabel data ``(P, q, A, b, cones, n)`` of the SOCP above; variables ``x = [f, s]``.
 
@@ -258,7 +258,7 @@ def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]
     columns are those of :func:`graspbench.wrench.grasp_matrix`.
     """
     del gm
-    st, _, values = _single(cs)
+    st, _, values, _ = single_problem(cs)
     p, q, a, b, cones = _problem(st, values)
     return p.scipy(), np.array(q), a.scipy(), np.array(b), list(cones), st.n
 
@@ -284,6 +284,11 @@ def _rank(g: np.ndarray) -> int:
     """
     if rank6_certified(g):
         return 6
+    return svd_rank(g)
+
+
+def svd_rank(g: np.ndarray) -> int:
+    """Numerical rank of G from its singular values (gesdd), as ``matrix_rank`` counts it."""
     s = lapack.dgesdd(g.T, compute_uv=0)[1]
     if s.size == 0 or s[0] <= 0:
         return 0
@@ -325,49 +330,49 @@ def _answer(sol: Any, rank: int, n: int, tol: float) -> Quality:
 
 def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
     """Solve the force-closure SOCP of ``cs``; see the module docstring."""
-    st, g, values = _single(cs)
-    tol, max_iter = float(tol), int(max_iter)
-    sol = _solve(st, values, tol, max_iter)
-    return _answer(sol, _rank(g), st.n, tol)
+    st, g, values, certified = single_problem(cs)
+    return answer_values(st, values, 6 if certified else svd_rank(g), tol=tol, max_iter=max_iter)
 
 
-def single_data(cs: ContactSet) -> tuple[Any, np.ndarray]:
-    """``(structure, G (6, n))`` of one grasp, G over the wrench basis in this SOCP's order.
+def single_problem(cs: ContactSet) -> tuple[Any, np.ndarray, np.ndarray, bool]:
+    """``(structure, G (6, n), A's values, rank 6 certified)`` of one grasp, in one kernel call.
 
-    For checks that work with G first and may then need :func:`answer_data` (``cascade``).
+    G is over the wrench basis in this SOCP's column order; a rank not certified is the SVD's
+    (:func:`svd_rank`). For checks that work with G first and may then need
+    :func:`answer_values` (``cascade``).
     """
+    from graspbench.methods._jit_socp import socp_data
+
     st = _structure(*_kinds(cs))
-    frames = cs.frames
-    arms = (cs.positions - cs.center) * cs.torque_scale
-    bottom = (arms @ _SKEW).reshape(cs.m, 3, 3) @ frames
-    if st.soft:
-        cand = np.zeros((cs.m, 6, 4))
-        cand[:, :3, :3] = frames
-        cand[:, 3:, :3] = bottom
-        cand[:, 3:, 3] = frames[:, :, 2] * cs.torque_scale
-    else:
-        cand = np.concatenate((frames, bottom), axis=1)
-    # the columns of :func:`_columns` for this one grasp
-    return st, np.ascontiguousarray(cand.transpose(1, 0, 2).reshape(6, -1)[:, st.order])
+    tors = cs.torsional_friction
+    g = np.empty((6, st.n))
+    values = np.empty(st.nnz)
+    certified = socp_data(
+        cs.positions,
+        cs.frames,
+        cs.center,
+        cs.torque_scale,
+        cs.friction,
+        _NO_TORSION if tors is None else tors,
+        st.width,
+        st.order,
+        st.source_one,
+        st.coef_base,
+        st.coef_code,
+        st.coef_contact,
+        RANK_CERTIFY,
+        g,
+        values,
+    )
+    return st, g, values, bool(certified)
 
 
-def answer_data(
-    cs: ContactSet,
-    st: Any,
-    g: np.ndarray,
-    *,
-    tol: float = 1e-8,
-    max_iter: int = 100,
-    rank: int | None = None,
+def answer_values(
+    st: Any, values: np.ndarray, rank: int, *, tol: float = 1e-8, max_iter: int = 100
 ) -> Quality:
-    """:func:`run` on the data of :func:`single_data` (the same answer, G not recomputed).
-
-    ``rank``: the rank of G if the caller has already proved it (else computed here).
-    """
+    """:func:`run` on the data of :func:`single_problem`, with the rank of G already known."""
     tol, max_iter = float(tol), int(max_iter)
-    values = _values_one(g, cs.friction, cs.torsional_friction, st)
-    sol = _solve(st, values, tol, max_iter)
-    return _answer(sol, _rank(g) if rank is None else rank, st.n, tol)
+    return _answer(_solve(st, values, tol, max_iter), rank, st.n, tol)
 
 
 def rank(g: np.ndarray) -> int:

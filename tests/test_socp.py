@@ -269,3 +269,25 @@ def test_rank_certificate_agrees_with_the_svd_and_never_certifies_a_deficient_ma
     assert 150 <= certified <= 250, certified
     assert not rank6_certified(np.zeros((6, 12)))
     assert not rank6_certified(rng.normal(size=(6, 5)))  # at most rank 5
+
+
+def test_compiled_rank_certificate_agrees_with_grasp_rank_near_degenerate_grasps():
+    # three contacts pulled onto one line by eps: rank 6 well away from it, rank 5 on it; the
+    # kernel's bound certifies only what the SVD would count as rank 6, the rest goes to the SVD
+    from graspbench.wrench import grasp_rank
+
+    base = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0], [0.0, 0.05, 0.0]])
+    certified = 0
+    for eps in (1.0, 1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 0.0):
+        p = base.copy()
+        p[2, 1] *= eps
+        for model in ("point", "soft"):
+            kw = {"model": "soft", "torsional_friction": 0.01} if model == "soft" else {}
+            cs = gb.ContactSet(p, -p + [0.0, 0.0, 0.01], 0.5, **kw)
+            st, g, _, ok = socp.single_problem(cs)
+            np.testing.assert_allclose(g, grasp_matrix(cs).matrix, atol=1e-15)
+            rank = grasp_rank(cs)
+            certified += ok
+            assert not ok or rank == 6, (eps, model)
+            assert gb.evaluate(cs, "socp").extras["rank"] == rank, (eps, model)
+    assert 2 <= certified < 16, certified
