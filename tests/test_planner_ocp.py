@@ -50,6 +50,19 @@ def test_a_handle_does_not_tilt_the_box_of_an_upright_mug():
     # a body of revolution keeps its axis
     can = ocp_from_mesh(objects.load("can_350ml").mesh)
     assert can.axis_of_revolution is not None
+    # on a table, the face on the table top is the one blocked, level (it leaned 9.4 degrees)
+    import fcl
+
+    table = objects.table(0.95)
+    world = box.transformed(mug.pose_on(table.surface_height, (0.6, -0.1), 0.7))
+    env = [
+        fcl.CollisionObject(fcl.Box(*b.extents), fcl.Transform(b.pose[:3, :3], b.pose[:3, 3]))
+        for b in table.parts.values()
+    ]
+    (marked,) = mark_touching([world], env)
+    blocked = [f for f in marked.faces() if not marked.free[f.index]]
+    assert len(blocked) == 1
+    np.testing.assert_allclose(blocked[0].normal, [0.0, 0.0, -1.0], atol=1e-12)
 
 
 def test_vase_splits_into_three_regions_with_the_shared_faces_blocked():
