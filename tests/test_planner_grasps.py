@@ -95,9 +95,10 @@ def test_reference_postures_are_free_of_self_collision(name):
     links = [c.link for c in style.contacts]
     if style.kind.startswith("fingertip"):
         assert all(lk.endswith("_distal") for lk in links)
-    else:
-        assert links == ["thumb_distal", "index_proximal", "index_distal", "middle_proximal",
-                         "middle_distal", "third_proximal", "third_distal"]  # fmt: skip
+    else:  # the thumb's distal link, each other finger's proximal and distal links
+        seed = ["thumb_distal", "index_proximal", "index_distal", "middle_proximal",
+                "middle_distal", "third_proximal", "third_distal"]  # fmt: skip
+        assert links == (seed if style.kind == "envelope4" else seed[:5])
 
 
 class _Scene:
