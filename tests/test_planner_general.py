@@ -16,6 +16,7 @@ EXPERIMENTS = [
     "experiments/planner_general.yaml",
     "experiments/scenarios/heldout/planner_heldout.yaml",
     "experiments/scenarios/heldout2/planner_heldout2.yaml",
+    "experiments/scenarios/heldout3/planner_heldout3.yaml",
 ]
 
 
