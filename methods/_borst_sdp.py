@@ -11,9 +11,13 @@ Maximising ``|u|^2`` over ``W°`` is a non-convex quadratic program; its Shor re
 (RLT: ``l_i l_j >= 0`` with ``l_i = 1 - c_i . u``; SOC-RLT: ``l_j (l_i, B_i u) in SOC``; the
 lifted ``|B_i u|^2 <= l_i^2``) is a semidefinite program whose value ``tau`` is at least
 ``max |u|^2``. So ``1 / sqrt(tau)`` is a LOWER bound of epsilon that needs no polytope
-(:func:`sdp_lower_bound`). It is exact when the relaxation is (measured: the README's
-3-contact grasp at mu >= 100, antipodal soft fingers at the default torque scale) and
-conservative otherwise, where ``borst`` refines it by its expansion.
+(:func:`sdp_lower_bound`). Optionally the products of two contacts' cone vectors
+``x_i = (l_i, B_i u)`` are constrained in full: a second-order cone of dimension <= 4 is a set of
+2 x 2 Hermitian PSD matrices (Pauli form), and the Kronecker product of two of them is PSD,
+which is linear in the lifted ``x_i x_j^T`` (:func:`cone_product_rows`). Measured: with the
+products the bound is within 5e-5 of epsilon on the README's 3-contact grasp at mu = 1 and
+mu >= 100, on antipodal soft fingers at both torque scales and on most seeded random grasps;
+2-3 % low on the tripod at mu <= 0.5 and 0.2-0.5 % low at mu 2 to 10, where ``borst`` refines it.
 
 Upper bounds come from directions: every unit u gives ``h(u) >= epsilon``. The projective
 descent (:func:`projective_descent`) improves a direction d by the second-order cone program
@@ -35,9 +39,11 @@ FloatArray = NDArray[np.float64]
 
 #: Clarabel settings of the relaxation and of the descent steps
 _SETTINGS = settings(1e-9, 1e-9, 1e-9, presolve=False)
-#: relative safety margin added to the relaxation's value before it becomes a bound (measured:
-#: the bound exceeded a support value by 4.4e-7 of itself on a seeded grasp with 1e-9)
-SDP_SAFETY = 1e-5
+#: relative safety margin added to the relaxation's value before it becomes a bound (Clarabel
+#: mostly stops at its reduced accuracy here, "AlmostSolved"; measured: where the relaxation is
+#: exact, its epsilon exceeded a support value by up to 1.2e-5 of itself on 24 seeded grasps,
+#: i.e. 2.4e-5 on the squared value)
+SDP_SAFETY = 1e-4
 #: bounds below this fraction of the data's scale are not used (near the boundary of force
 #: closure the relaxation's value is huge and its accuracy unknown: the expansion decides)
 SDP_MIN_BOUND = 1e-6
@@ -86,7 +92,7 @@ def _lift(a: FloatArray, b: FloatArray) -> FloatArray:
     return np.where(_TRI_A == _TRI_B, 0.5 * sym, sym)
 
 
-def _dense_csc(a: FloatArray) -> Csc:
+def dense_csc(a: FloatArray) -> Csc:
     """A dense matrix as Clarabel's CSC attributes (explicit zeros dropped)."""
     data: list[float] = []
     indices: list[int] = []
@@ -120,14 +126,83 @@ def _psd_rows() -> tuple[FloatArray, FloatArray]:
 _PSD_ROWS, _PSD_RHS = _psd_rows()
 _MAX_TRACE = np.concatenate([np.zeros(6), np.where(_TRI_A == _TRI_B, -1.0, 0.0)]).tolist()
 
+#: Pauli matrices I, s_z, s_x, s_y: ``t I + x_1 s_z + x_2 s_x + x_3 s_y`` is positive
+#: semidefinite iff ``t >= |x|``, so the second-order cone of R^(1+r), r <= 3, is a set of 2 x 2
+#: Hermitian PSD matrices
+SPIN = np.array(
+    [np.eye(2), np.diag([1.0, -1.0]), [[0.0, 1.0], [1.0, 0.0]], [[0.0, -1.0j], [1.0j, 0.0]]],
+    dtype=complex,
+)
+
+
+def _lifted_columns() -> tuple[FloatArray, FloatArray]:
+    """(7, 7) constant part and (7, 7, 27) variable coefficients of ``Y = [1 u^T; u X]``."""
+    const = np.zeros((7, 7))
+    const[0, 0] = 1.0
+    coef = np.zeros((7, 7, 6 + len(_TRI)))
+    for k in range(6):
+        coef[0, k + 1, k] = coef[k + 1, 0, k] = 1.0
+    for t, (a, b) in enumerate(_TRI):
+        coef[a + 1, b + 1, 6 + t] = coef[b + 1, a + 1, 6 + t] = 1.0
+    return const, coef
+
+
+_Y_CONST, _Y_COEF = _lifted_columns()
+
+
+def psd_triangle(n: int) -> tuple[NDArray[np.intp], NDArray[np.intp], FloatArray]:
+    """Rows, columns and scales of Clarabel's PSD triangle (column-major, off-diagonal x sqrt 2)."""
+    pairs = [(r, col) for col in range(n) for r in range(col + 1)]
+    rows = np.array([r for r, _ in pairs], dtype=np.intp)
+    cols = np.array([c for _, c in pairs], dtype=np.intp)
+    return rows, cols, np.where(rows == cols, 1.0, _SQRT2)
+
+
+def cone_product_rows(
+    ei: FloatArray, ej: FloatArray, y_const: FloatArray, y_coef: FloatArray
+) -> tuple[FloatArray, FloatArray, int]:
+    """Clarabel rows of ``sum_ab Z_ab s_a (x) s_b >= 0`` for ``Z = E_i Y E_j^T``.
+
+    ``x_i = E_i (1, u) = (l_i, B_i u)`` lies in a second-order cone of dimension 1 + r_i
+    (r_i <= 3), i.e. ``sum_a (x_i)_a s_a`` is a 2 x 2 Hermitian PSD matrix; the Kronecker product
+    of two such matrices is PSD, so the lifted product ``Z = x_i x_j^T`` gives a valid 4 x 4
+    Hermitian PSD constraint (a real 4 x 4 one when neither cone uses s_y, else its 8 x 8 real
+    form ``[[Re, -Im], [Im, Re]]``). ``Y`` (7, 7), the moments of (1, u), is
+    ``y_const + y_coef . x`` with ``y_coef`` (7, 7, n) over the n variables x.
+
+    Returns (rows ``-svec`` (k, n), right-hand side (k,), the PSD cone's order).
+    """
+    spin = np.einsum("aij,bkl->abikjl", SPIN[: len(ei)], SPIN[: len(ej)]).reshape(
+        len(ei), len(ej), 4, 4
+    )
+    k = np.einsum("ap,bq,abrs->pqrs", ei, ej, spin)  # (7, 7, 4, 4)
+    const = np.einsum("pq,pqrs->rs", y_const, k)
+    coef = np.einsum("pqv,pqrs->rsv", y_coef, k)
+    if np.abs(k.imag).max() > 0.0:
+        const = np.block([[const.real, -const.imag], [const.imag, const.real]])
+        coef = np.concatenate(
+            [
+                np.concatenate([coef.real, -coef.imag], axis=1),
+                np.concatenate([coef.imag, coef.real], axis=1),
+            ],
+            axis=0,
+        )
+    else:
+        const, coef = const.real, coef.real
+    r, c, scale = psd_triangle(len(const))
+    return -coef[r, c] * scale[:, None], const[r, c] * scale, len(const)
+
 
 def _product_rows(c: FloatArray, i: NDArray[np.intp], j: NDArray[np.intp]) -> FloatArray:
     """Rows of ``l_i l_j = 1 - (c_i + c_j) . u + c_i^T X c_j`` as ``b - A x`` (b = 1)."""
     return np.hstack([c[i] + c[j], -_lift(c[i], c[j])])
 
 
-def sdp_lower_bound(cs: ContactSet) -> dict[str, Any] | None:
+def sdp_lower_bound(cs: ContactSet, products: bool = True) -> dict[str, Any] | None:
     """Lower bound of the exact-cone L1 epsilon from the relaxation in the module docstring.
+
+    ``products``: with the cone products (tighter, 2-3x the solve time), else with the
+    second-order-cone products ``l_j (l_i, B_i u)`` alone.
 
     Returns None when Clarabel does not solve the relaxation, at least to its reduced accuracy
     (an unbounded polar: the origin is not interior to W, or the solver stalled): then there
@@ -164,36 +239,69 @@ def sdp_lower_bound(cs: ContactSet) -> dict[str, Any] | None:
         cones.append(clarabel.SecondOrderConeT(1 + len(bs[i])))
     for i in range(m):
         for j in range(m):
+            if products and len(bs[i]) and len(bs[j]):
+                continue  # implied by the cone product below
             head = _product_rows(c, idx[i : i + 1], idx[j : j + 1])
             body = np.hstack([-bs[i], _lift(bs[i], np.broadcast_to(c[j], bs[i].shape))])
             blocks.append(np.vstack([head, body]))
             rhs.append(np.r_[1.0, np.zeros(len(bs[i]))])
             cones.append(clarabel.SecondOrderConeT(1 + len(bs[i])))
+    # products of two contacts' cones (Hermitian PSD 4 x 4), i <= j, frictionless ones aside
+    lifts = [
+        np.vstack([np.r_[1.0, -c[i]], np.hstack([np.zeros((len(bs[i]), 1)), bs[i]])])
+        for i in range(m)
+    ]
+    coned = [i for i in range(m) if len(bs[i])] if products else []
+    for a, i in enumerate(coned):
+        for j in coned[a:]:
+            rows, rhs_k, order = cone_product_rows(lifts[i], lifts[j], _Y_CONST, _Y_COEF)
+            blocks.append(rows)
+            rhs.append(rhs_k)
+            cones.append(clarabel.PSDTriangleConeT(order))
     blocks.append(_PSD_ROWS)
     rhs.append(_PSD_RHS)
     cones.append(clarabel.PSDTriangleConeT(7))
     a_mat = np.vstack(blocks)
     b_vec = np.concatenate(rhs).tolist()
-    sol = solve(Csc.zeros(a_mat.shape[1]), _MAX_TRACE, _dense_csc(a_mat), b_vec, cones, _SETTINGS)
+    sol = solve(Csc.zeros(a_mat.shape[1]), _MAX_TRACE, dense_csc(a_mat), b_vec, cones, _SETTINGS)
+    tau = certified_value(sol)
+    if tau is None:
+        return None
+    x = np.asarray(sol.x)
+    xm = np.zeros((6, 6))
+    xm[_TRI_A, _TRI_B] = x[6:]
+    xm[_TRI_B, _TRI_A] = x[6:]
+    return {
+        "lower": scale / float(np.sqrt(tau)),
+        "scale": scale,
+        "tau": tau,
+        **second_moment_factors(xm),
+    }
+
+
+def certified_value(sol: Any) -> float | None:
+    """A maximising relaxation's value as a bound (None if there is none).
+
+    The larger of the primal and dual objectives (Clarabel minimises their negatives), raised
+    by their gap and by ``SDP_SAFETY``; None unless Clarabel solved it, at least to its reduced
+    accuracy, to a finite positive value.
+    """
     if str(sol.status) not in ("Solved", "AlmostSolved"):
         return None
     primal, dual = -float(sol.obj_val), -float(sol.obj_val_dual)
     tau = max(primal, dual)
     if not np.isfinite(tau) or tau <= 0.0:
         return None
-    tau *= 1.0 + SDP_SAFETY + abs(primal - dual) / tau  # the solver's own gap, added
-    x = np.asarray(sol.x)
-    xm = np.zeros((6, 6))
-    xm[_TRI_A, _TRI_B] = x[6:]
-    xm[_TRI_B, _TRI_A] = x[6:]
-    vals, vecs = np.linalg.eigh(xm)
-    return {
-        "lower": scale / float(np.sqrt(tau)),
-        "scale": scale,
-        "tau": tau,
-        "factor": vecs * np.sqrt(np.clip(vals, 0.0, None)),
-        "eigenvectors": vecs,
-    }
+    return tau * (1.0 + SDP_SAFETY + abs(primal - dual) / tau)
+
+
+def second_moment_factors(second: FloatArray) -> dict[str, FloatArray]:
+    """The roundings' data of :func:`rounded_upper` from (6, 6) second moments of u.
+
+    ``factor`` F with ``F F^T`` the moments, and their ``eigenvectors`` by increasing value.
+    """
+    vals, vecs = np.linalg.eigh(0.5 * (second + second.T))
+    return {"factor": vecs * np.sqrt(np.clip(vals, 0.0, None)), "eigenvectors": vecs}
 
 
 def _values(c: FloatArray, bs: list[FloatArray], d: FloatArray) -> FloatArray:
@@ -221,7 +329,7 @@ def _descent_step(c: FloatArray, bs: list[FloatArray], d: FloatArray) -> FloatAr
             rhs.append(0.0)
         cones.append(clarabel.SecondOrderConeT(1 + len(bs[i])))
     q = [0.0] * 6 + [1.0]
-    sol = solve(Csc.zeros(7), q, _dense_csc(np.array(rows)), rhs, cones, _SETTINGS)
+    sol = solve(Csc.zeros(7), q, dense_csc(np.array(rows)), rhs, cones, _SETTINGS)
     if str(sol.status) != "Solved":
         return None
     return np.asarray(sol.x)[:6]
@@ -266,30 +374,50 @@ ROUNDINGS = 256
 DESCENT_STEPS = 20
 
 
-def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
-    """Epsilon bounds from the relaxation (lower) and its roundings and descent (upper).
+def rounded_upper(
+    cs: ContactSet, relaxation: dict[str, Any], tol: float
+) -> tuple[float, FloatArray, int]:
+    """Upper bound of epsilon from a relaxation's second moments: roundings, then descent.
 
-    Returns None when the relaxation gives no bound (or one below ``SDP_MIN_BOUND`` of the
-    data's scale); else ``lower``, ``upper`` (wrench units),
-    ``direction`` (6,) the unit direction of ``upper``, ``steps`` (descent steps taken).
+    ``relaxation`` holds ``lower``, ``factor`` and ``eigenvectors`` (as
+    :func:`sdp_lower_bound` returns them). Returns (upper, its unit direction, descent steps).
     """
-    sdp = sdp_lower_bound(cs)
-    if sdp is None or sdp["lower"] < SDP_MIN_BOUND * sdp["scale"]:
-        return None
     c, bs = polar_data(cs)
     # Gaussian roundings with X's own weights, and uniform ones in the span of its leading 3
     # and 4 eigenvectors (a maximiser can lean on a direction that X weights little)
     z = np.random.default_rng(0).normal(size=(3, ROUNDINGS, 6))
-    vecs = sdp["eigenvectors"]
+    vecs = relaxation["eigenvectors"]
     dirs = np.vstack(
-        [z[0] @ sdp["factor"].T, z[1, :, :3] @ vecs[:, -3:].T, z[2, :, :4] @ vecs[:, -4:].T]
+        [z[0] @ relaxation["factor"].T, z[1, :, :3] @ vecs[:, -3:].T, z[2, :, :4] @ vecs[:, -4:].T]
     )
     norms = np.linalg.norm(dirs, axis=1)
     dirs = dirs[norms > 0.0] / norms[norms > 0.0, None]
     h = _values(c, bs, dirs)
     best = int(np.argmin(h))
-    lower = float(sdp["lower"])
-    upper, direction, steps = projective_descent(
-        cs, dirs[best], DESCENT_STEPS, 0.1 * tol, lower / (1.0 - tol)
-    )
-    return {"lower": lower, "upper": upper, "direction": direction, "steps": steps}
+    lower = float(relaxation["lower"])
+    return projective_descent(cs, dirs[best], DESCENT_STEPS, 0.1 * tol, lower / (1.0 - tol))
+
+
+def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
+    """Epsilon bounds from the relaxation (lower) and its roundings and descent (upper).
+
+    The relaxation without the cone products is solved first; when its bounds do not meet
+    within ``tol``, the one with them. Returns None when no relaxation gives a bound (or one
+    below ``SDP_MIN_BOUND`` of the data's scale); else ``lower``, ``upper`` (wrench units),
+    ``direction`` (6,) the unit direction of ``upper``, ``steps`` (descent steps taken).
+    """
+    best: dict[str, Any] | None = None
+    for products in (False, True):
+        sdp = sdp_lower_bound(cs, products)
+        if sdp is None or sdp["lower"] < SDP_MIN_BOUND * sdp["scale"]:
+            continue
+        upper, direction, steps = rounded_upper(cs, sdp, tol)
+        if best is not None:
+            steps += best["steps"]
+            if best["upper"] < upper:
+                upper, direction = best["upper"], best["direction"]
+        lower = max(float(sdp["lower"]), -np.inf if best is None else best["lower"])
+        best = {"lower": lower, "upper": upper, "direction": direction, "steps": steps}
+        if upper - lower <= tol * upper:
+            break
+    return best

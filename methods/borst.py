@@ -19,19 +19,23 @@ epsilon is the exact epsilon of the Minkowski-sum hull of ``linf_hull``, without
 
 Bounds. Every support point lies in W, so the inner polytope Q = conv(support points) is inside
 W and its smallest facet distance is a LOWER bound of epsilon (while the origin is inside Q);
-every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. For the L1
-norm with exact cones a curved certificate comes first (:mod:`graspbench.methods._borst_sdp`):
-a semidefinite relaxation of ``1 / epsilon^2 = max |u|^2`` over the polar of W gives a lower
-bound without any polytope, and its rounding followed by a projective descent an upper bound;
-when they meet within ``tol`` no expansion round is run (``extras["rounds"] == 0``,
-``extras["sdp_lower"]`` the bound), otherwise the expansion starts from both. (An inner
-polytope needs facets at angular spacing ~ sqrt(tol) along every direction family that comes
-near the minimum, O(n^3) facets for n points in 6-D: a symmetric grasp with a continuum of
-near-minimising directions makes it creep; the relaxation is exact for some of those, e.g.
-wide cones, and conservative for others.) The expansion
-stops when ``upper - lower <= tol * upper`` (option ``tol``), or after ``max_iter`` rounds or
-once ``max_time`` seconds have passed (status ``inaccurate``: the bounds reached are valid, and
-the verdict stands when their sign is certain; ``extras["timeout"]`` says the clock stopped it).
+every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. For the L1 norm
+with exact cones curved certificates come first (:mod:`graspbench.methods._borst_sdp`): a
+semidefinite relaxation of ``1 / epsilon^2 = max |u|^2`` over the polar of W gives a lower bound
+without any polytope (first without, then with the products of the contacts' cones), and its
+rounding followed by a projective descent an upper bound; when they meet within ``tol`` no
+expansion round is run (``extras["rounds"] == 0``, ``extras["sdp_lower"]`` the bound),
+otherwise the expansion starts from both. An inner polytope needs facets at angular spacing
+~ sqrt(tol) along every direction family that comes near the minimum, so a grasp whose support
+function is nearly flat along a curve of directions makes it creep (the README's tripod: its
+disk terms are invariant under a one-parameter rotation of the directions, which only the
+normal-force terms break); when the polytope is still more than ``STALL_GAP * tol`` below the
+upper bound after ``STALL_ROUNDS`` rounds, the degree-4 moment relaxation
+(:mod:`graspbench.methods._borst_moment`, ``extras["moment_lower"]``) is asked once for both
+bounds before the expansion goes on. The expansion stops when ``upper - lower <= tol * upper``
+(option ``tol``), or after ``max_iter`` rounds or once ``max_time`` seconds have passed (status
+``inaccurate``: the bounds reached are valid, and the verdict stands when their sign is certain;
+``extras["timeout"]`` says the clock stopped it; a relaxation already started is not cut short).
 Out of time before the sign is certain (the origin neither inside the inner polytope nor cut
 off by a negative support value) there is no verdict: status ``timeout``, margin nan.
 The margin is the lower bound, in wrench units (N; torques scaled by gamma).
@@ -55,6 +59,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
+from graspbench.methods._borst_moment import moment_bounds
 from graspbench.methods._borst_sdp import curved_bounds
 from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._common import check_choice, check_float, check_int, decided
@@ -82,6 +87,13 @@ QHULL_FALLBACK = "QJ"
 CONTAINS_TOL = 1e-9
 #: absolute gap [wrench units] at which both phases stop (the nearest-point SOCP's accuracy)
 ABS_TOL = 1e-8
+#: expansion rounds after which an L1 exact-cone expansion whose inner polytope is still more
+#: than ``STALL_GAP * tol`` (relative) below the upper bound counts as creeping and asks the
+#: degree-4 moment relaxation for its bounds, once (measured on the README's tripod after 30
+#: rounds: gaps 1.3e-3 and 3.9e-3 at mu 0.05 and 0.2, which converge in under 50 rounds;
+#: 2e-2 to 7e-2 at mu 2 to 10, which creep for hundreds; random grasps converge in < 15)
+STALL_ROUNDS = 30
+STALL_GAP = 10.0
 
 
 def contact_support_wrenches(
@@ -415,8 +427,59 @@ def _expand(
     finally:
         pts = hull.points
         hull.close()
-    out.update(lower=max(lower, floor), upper=upper, points=pts, rebuilds=hull.rebuilds)
+    out.update(
+        lower=max(lower, floor), hull_lower=lower, upper=upper, points=pts, rebuilds=hull.rebuilds
+    )
     return out
+
+
+def _unfinished(res: dict[str, Any], first: int, max_iter: int, deadline: float) -> bool:
+    """The first expansion ran out of its rounds, with rounds and time left and the sign sure."""
+    return (
+        not res["converged"]
+        and time.perf_counter() < deadline
+        and res["rounds"] == first < max_iter
+        and not res.get("timeout", False)
+        and "qhull" not in res
+        and res["upper"] > 0.0
+        and res["lower"] > 0.0
+    )
+
+
+def _creeping(res: dict[str, Any], tol: float) -> bool:
+    """The inner polytope is still more than ``STALL_GAP * tol`` below the upper bound."""
+    return bool(res["upper"] - res["hull_lower"] > STALL_GAP * tol * res["upper"])
+
+
+def _resume(
+    oracle: SupportOracle,
+    res: dict[str, Any],
+    moment: dict[str, Any] | None,
+    tol: float,
+    max_iter: int,
+    deadline: float,
+    floor: float,
+) -> tuple[dict[str, Any], int]:
+    """The expansion continued, after the moment relaxation's bounds if there are any.
+
+    Returns the new result (closed at once when the bounds meet) and the rounds it ran.
+    """
+    upper = float(res["upper"])
+    lower = max(float(res["lower"]), floor)
+    pts = res["points"]
+    if moment is not None:
+        h, s = oracle(moment["direction"])
+        upper = min(upper, float(h[0]), float(moment["upper"]))
+        if moment["lower"] <= upper:  # (a bound above a support value would be solver noise)
+            lower = max(lower, float(moment["lower"]))
+        pts = np.vstack([pts, s])
+    rebuilds = int(res.get("rebuilds", 0))
+    if upper - lower <= tol * upper + ABS_TOL:
+        closed = {"lower": lower, "upper": upper, "converged": True, "points": pts}
+        return {**closed, "rebuilds": rebuilds}, 0
+    more = _expand(oracle, pts, upper, tol, max_iter, deadline, lower)
+    more["rebuilds"] = rebuilds + int(more.get("rebuilds", 0))
+    return more, int(more["rounds"])
 
 
 def borst_epsilon(
@@ -468,9 +531,16 @@ def borst_epsilon(
             floor = curved["lower"]
         if upper - floor <= tol * upper + ABS_TOL:
             res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
+    moment = None
     if full_rank and upper > 0.0 and not res:
-        res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor)
+        first = max_iter if curved is None else min(max_iter, STALL_ROUNDS)
+        res = _expand(oracle, pts, upper, tol, first, deadline, floor)
         rounds += res["rounds"]
+        if _unfinished(res, first, max_iter, deadline):
+            if _creeping(res, tol):
+                moment = moment_bounds(cs, tol)
+            res, more = _resume(oracle, res, moment, tol, max_iter - first, deadline, floor)
+            rounds += more
     inside = bool(res) and res["lower"] > 0.0
     timeout = bool(res.get("timeout", False))
     outside = upper <= 0.0
@@ -515,6 +585,7 @@ def borst_epsilon(
         "hull_rebuilds": int(res.get("rebuilds", 0)),
         "sdp_lower": float("nan") if curved is None else float(curved["lower"]),
         "descent_steps": 0 if curved is None else int(curved["steps"]),
+        "moment_lower": float("nan") if moment is None else float(moment["lower"]),
         **({"qhull": res["qhull"]} if "qhull" in res else {}),
     }
 

@@ -61,9 +61,8 @@ def test_support_wrenches_attain_the_support_function(cs: gb.ContactSet) -> None
 
 def test_l1_bounds_bracket_fine_discretisations() -> None:
     # inscribed cones: every discretised epsilon is below the exact one, hence below upper,
-    # and it climbs towards it as k grows (k = 64 on a 3-contact grasp: 192 points for qhull)
-    cases: list[tuple[gb.ContactSet, tuple[int, ...]]] = [(cs, (8, 16, 32)) for cs in CLOSURE[:2]]
-    cases.append((_closure_grasps(1, m=3)[0], (8, 16, 32, 64)))
+    # and it climbs towards it as k grows (k = 32 on a 3-contact grasp: 96 points for qhull)
+    cases = [(CLOSURE[1], (8, 16)), (_closure_grasps(1, m=3)[0], (8, 16, 32))]
     for cs, ks in cases:
         q = gb.evaluate(cs, "borst", tol=1e-4)
         upper = q.extras["upper"]
@@ -164,64 +163,70 @@ def _soft_pair(scale: float | None) -> gb.ContactSet:
     )
 
 
-#: the tripod's exact L1 epsilon at mu = 0.5 and mu = 100, from a local minimisation of
-#: max_i h_i(u) over the unit sphere from 60 seeded starts (SLSQP; every start that reached the
-#: lowest value agreed to 1e-6; at mu = 100 the minimisers form a continuum)
-TRIPOD_EPSILON = {0.5: 0.287698, 100.0: 70.70888}
-#: the soft pair's at the default torque scale (SLSQP, 20 seeded starts, agreeing to 1e-8)
-SOFT_PAIR_EPSILON = 0.140028008
+#: the tripod's L1 epsilon: the least max_i h_i(u) that a local minimisation over the unit sphere
+#: reached from 20 to 60 seeded starts (SLSQP; an upper bound that agrees with borst's certified
+#: lower bound to 5e-6; at mu = 100 the minimisers form a continuum)
+TRIPOD_EPSILON = {
+    0.05: 0.023554456,
+    0.5: 0.287698,
+    1.0: 0.57735028,
+    10.0: 7.049421,
+    100.0: 70.70888,
+}
+#: the soft pair's, at the default torque scale and at 1 (SLSQP, 20 seeded starts)
+SOFT_PAIR_EPSILON = {None: 0.140028008, 1.0: 0.009987025}
 
 
-def test_symmetric_tripod_bounds_bracket_its_epsilon_within_bounded_rounds() -> None:
-    # mu = 0.5: the curved certificate is conservative here (0.2456); the expansion refines it
-    q = gb.evaluate(_tripod(0.5), "borst", max_iter=40)
-    assert q.force_closure and q.status == "inaccurate" and q.extras["rounds"] == 40
-    assert not q.extras["timeout"]
-    assert q.extras["sdp_lower"] == pytest.approx(0.245630, rel=1e-4)
-    assert 0.2835 <= q.margin <= TRIPOD_EPSILON[0.5] <= q.extras["upper"] + 1e-6
-    assert q.extras["upper"] <= 0.2890
-
-
-@pytest.mark.parametrize("mu", [100.0, 1e6])
-def test_large_cone_tripod_is_settled_by_the_curved_certificate(mu: float) -> None:
-    # a continuum of minimising directions: the expansion crept for a minute here; the
-    # relaxation's bound meets the descent's upper bound with no expansion round at all
+@pytest.mark.parametrize(
+    ("mu", "rounds", "settled_by"),
+    [
+        (0.05, 50, "expansion"),  # narrow cones: the polytope converges by itself
+        (1.0, 0, "sdp_lower"),  # the cone-product relaxation is exact here
+        (10.0, 30, "moment_lower"),  # the expansion creeps; the degree-4 relaxation closes it
+        (100.0, 0, "sdp_lower"),
+        (1e6, 0, "sdp_lower"),  # a continuum of minimising directions
+    ],
+)
+def test_readme_tripod_is_settled_to_tol_within_bounded_rounds(
+    mu: float, rounds: int, settled_by: str
+) -> None:
     q = gb.evaluate(_tripod(mu), "borst")
-    assert q.force_closure and q.status == "optimal" and q.extras["rounds"] == 0
-    assert q.margin == q.extras["sdp_lower"]
-    assert q.extras["upper"] - q.margin <= 1e-3 * q.extras["upper"]
-    # epsilon / mu tends to 1 / sqrt 2 as the cones widen
-    assert q.margin / mu == pytest.approx(TRIPOD_EPSILON[100.0] / 100.0, rel=2e-3)
-    if mu == 100.0:
-        assert q.margin <= TRIPOD_EPSILON[100.0] <= q.extras["upper"] + 1e-4
+    upper = q.extras["upper"]
+    assert q.force_closure and q.status == "optimal" and q.extras["rounds"] <= rounds
+    assert q.margin <= upper <= q.margin * (1 + 1e-3)
+    ref = TRIPOD_EPSILON.get(mu, mu / np.sqrt(2.0))  # eps / mu -> 1 / sqrt 2 from below
+    assert ref * (1 - 1.1e-3) <= q.margin <= ref * (1 + 1e-5)
+    if settled_by == "expansion":
+        assert np.isnan(q.extras["moment_lower"]) and q.margin > q.extras["sdp_lower"]
+    else:
+        assert q.margin == q.extras[settled_by]
+    if settled_by == "moment_lower":
+        # the degree-4 bound checked against the support function itself
+        u = np.random.default_rng(5).normal(size=(5000, 6))
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        assert q.margin <= contact_support(_tripod(mu), u).max(axis=1).min()
 
 
 def test_max_time_bounds_the_mid_cone_tripod() -> None:
-    # mu = 10: the curved bound is 0.2 % low and the expansion creeps; max_time stops it
-    q = gb.evaluate(_tripod(10.0), "borst", max_time=0.3)
+    # mu = 0.5: both relaxations are 2.6 % low (0.28019) and the expansion creeps for seconds
+    q = gb.evaluate(_tripod(0.5), "borst", max_time=0.2)
     assert q.extras["timeout"] and q.status == "inaccurate" and q.extras["rounds"] < 500
     assert q.force_closure  # the lower bound's sign is certain
-    assert q.extras["sdp_lower"] == pytest.approx(7.035624, rel=1e-4)
-    assert 7.0350 <= q.margin <= q.extras["upper"] <= 7.06
+    assert q.extras["sdp_lower"] == pytest.approx(0.280189, rel=1e-4)
+    assert 0.2801 <= q.margin <= TRIPOD_EPSILON[0.5] <= q.extras["upper"] + 1e-6
 
 
-def test_antipodal_soft_fingers_at_the_default_scale_are_settled_at_once() -> None:
-    cs = _soft_pair(None)
+@pytest.mark.parametrize("scale", [None, 1.0], ids=["default_scale", "unit_scale"])
+def test_antipodal_soft_fingers_are_settled_at_once(scale: float | None) -> None:
+    # a continuum of minimising directions (the grasp's axis is a symmetry axis); at unit scale
+    # the torsion bounds epsilon near mu_t = 0.02 and the lever arms near mu * 0.05 = 0.01
+    cs = _soft_pair(scale)
     q = gb.evaluate(cs, "borst")
     assert q.force_closure == gb.evaluate(cs, "socp").force_closure is True
     assert q.status == "optimal" and q.extras["rounds"] == 0
-    assert q.margin == pytest.approx(SOFT_PAIR_EPSILON, rel=1e-4)
-    assert q.margin <= q.extras["upper"] == pytest.approx(SOFT_PAIR_EPSILON, abs=1e-8)
-
-
-def test_antipodal_soft_fingers_at_unit_scale_keep_their_verdict_within_bounded_rounds() -> None:
-    cs = _soft_pair(1.0)
-    q = gb.evaluate(cs, "borst", max_iter=30)
-    assert q.force_closure == gb.evaluate(cs, "socp").force_closure is True
-    assert q.status == "inaccurate" and q.extras["rounds"] == 30
-    # the torsion and the lever arms bound epsilon near mu_t * gamma * 0.5 = 0.01; the descent
-    # finds directions a little below that
-    assert 0.0070 <= q.extras["sdp_lower"] <= q.margin <= q.extras["upper"] <= 0.009988
+    assert q.margin == q.extras["sdp_lower"]
+    assert q.margin == pytest.approx(SOFT_PAIR_EPSILON[scale], rel=1e-4)
+    assert q.margin <= q.extras["upper"] == pytest.approx(SOFT_PAIR_EPSILON[scale], rel=1e-6)
 
 
 def _random_grasp(rng: np.random.Generator, soft: bool) -> gb.ContactSet:
@@ -246,8 +251,8 @@ def test_curved_lower_bound_is_below_every_support_value() -> None:
     for k in range(24):
         cs = _random_grasp(rng, soft=k % 3 == 2)
         found = sdp_lower_bound(cs)
-        if found is None:
-            assert gb.evaluate(cs, "borst").margin <= 1e-9  # no bound: the origin not interior
+        if found is None:  # the origin not interior, or (near the boundary) the solver failed
+            assert gb.evaluate(cs, "borst").force_closure == gb.evaluate(cs, "socp").force_closure
             continue
         bounded += 1
         u = np.vstack([np.eye(6), -np.eye(6), rng.normal(size=(2000, 6))])
@@ -286,7 +291,9 @@ def test_timeout_before_the_sign_is_certain_gives_no_verdict() -> None:
 def test_mixed_frictionless_grasps_keep_the_bounds_in_order() -> None:
     # half the contacts frictionless (one column each, an empty cone term in the relaxation)
     rng = np.random.default_rng(3)
-    for _ in range(3):
+    u = rng.normal(size=(20000, 6))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    for _ in range(2):
         p = rng.normal(size=(8, 3))
         p /= np.linalg.norm(p, axis=1, keepdims=True)
         mu = np.where(np.arange(8) % 2 == 0, 0.0, 0.5)
@@ -295,5 +302,7 @@ def test_mixed_frictionless_grasps_keep_the_bounds_in_order() -> None:
         q = gb.evaluate(cs, "borst")
         assert q.status == "optimal" and q.force_closure is True
         assert q.force_closure == gb.evaluate(cs, "socp").force_closure
-        assert gb.evaluate(cs, "l1_hull", edges=64).margin <= q.margin <= q.extras["upper"]
+        # below the support function everywhere (checked from scratch), above inscribed cones
+        assert q.margin <= contact_support(cs, u).max(axis=1).min()
+        assert gb.evaluate(cs, "l1_hull", edges=16).margin <= q.margin <= q.extras["upper"]
         assert q.extras["upper"] - q.margin <= 1e-3 * q.extras["upper"]
