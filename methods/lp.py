@@ -11,9 +11,13 @@ is solved with the substitution ``lam_j = t + mu_j``, ``mu_j >= 0`` (7 rows, N +
 
     maximise t  s.t.  t sum_j w_j + sum_j mu_j w_j = 0,  N t + sum_j mu_j = 1,  mu >= 0, t free
 
-through highspy's own API (Huangfu & Hall, *Parallelizing the dual revised simplex method*,
-2018), one thread, presolve and scaling off (they cost more than they save on 7 well-scaled
-rows).
+by a compiled dense two-phase simplex method (:mod:`graspbench.methods._jit_lp`), whose final
+basis is accepted only once its primal and dual feasibility are recomputed from the data and
+checked; where it has no such answer (an infeasible LP, an iteration limit, a failed check)
+highspy's own API decides (Huangfu & Hall, *Parallelizing the dual revised simplex method*,
+2018; one thread, presolve and scaling off: they cost more than they save on 7 well-scaled
+rows), and ``extras["solver"]`` says ``"highs"``. Option ``solver="highs"`` asks HiGHS alone
+(the cross-check: the same t* to 1e-12 in ``tests/test_highs_shared.py``).
 ``t* <= 1 / N`` always.
 
 Margin: ``t*`` (dimensionless weight), force closure iff rank G = 6 and ``t* > 1e-10``. Values in
@@ -26,13 +30,14 @@ with ``t* < 0`` some weights are negative, no force inside the cones exists, and
 When HiGHS stops without an answer the status is ``solver_failed`` with margin nan.
 
 Hot path: for point contacts with friction the primitive wrenches and the rank of G come from one
-product of the frame axes with the contacts' cross-product matrices, and the HiGHS model and its
-matrix buffer are kept per thread (only the coefficients change between calls).
+product of the frame axes with the contacts' cross-product matrices; the HiGHS model and its
+matrix buffer (when HiGHS is asked) are kept per thread (only the coefficients change).
 """
 
 from __future__ import annotations
 
 import functools
+import math
 import threading
 from typing import Any
 
@@ -41,7 +46,7 @@ import numpy as np
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
-from graspbench.methods._common import decided, rank6_certified
+from graspbench.methods._common import check_choice, decided, rank6_certified
 from graspbench.methods._highs import run as run_highs
 from graspbench.methods._highs import thread_highs
 from graspbench.methods._hull import check_edges, primitive_points, unit_ring, wrench_rank
@@ -57,6 +62,12 @@ from graspbench.wrench import RANK_TOL, local_cone_points, matrix_rank
 
 #: ``t*`` at or below this is read as "not strictly positive" (simplex noise is ~1e-16)
 T_TOL = 1e-10
+
+#: the answer of :func:`graspbench.methods._jit_lp.solve_lp` for a checked optimal basis
+OPTIMAL_LP = 0
+#: ``solver``: the compiled dense simplex (HiGHS where it has no checked answer), or HiGHS alone
+SOLVERS = ("dense", "highs")
+_NOT_ASKED = (-1, math.nan, np.zeros(0))
 
 _local = threading.local()
 _INFEASIBLE = {
@@ -191,8 +202,17 @@ def internal_force(cs: ContactSet, edges: int, weights: np.ndarray) -> np.ndarra
     return np.concatenate(parts)
 
 
-def run(cs: ContactSet, *, edges: int = 8) -> Quality:
-    """Solve the LP of the module docstring for ``cs``."""
+def _dense(points: np.ndarray) -> tuple[int, float, np.ndarray]:
+    """``(answer, t*, mu)`` of the compiled dense simplex (:mod:`graspbench.methods._jit_lp`)."""
+    from graspbench.methods._jit_lp import solve_lp
+
+    x = np.empty(points.shape[0])
+    answer, t_star = solve_lp(np.ascontiguousarray(points, dtype=float), x)
+    return int(answer), float(t_star), x
+
+
+def run(cs: ContactSet, *, edges: int = 8, solver: str = "dense") -> Quality:
+    """Solve the LP of the module docstring for ``cs`` (``solver="highs"``: HiGHS alone)."""
     uniform = cs.model == "point" and bool(np.all(cs.friction > 0.0))
     if uniform:
         points, rank = _point_contact_data(cs, edges)
@@ -201,27 +221,30 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
         rank = wrench_rank(cs)
     n_pts = points.shape[0]
     extras: dict[str, Any] = {"rank": rank, "points": n_pts}
-    h = _highs()
-    h.passModel(_lp(points))
-    status = run_highs(h)
-    if status in _INFEASIBLE:
-        extras["t_star"] = float("-inf")
-        return Quality(
-            False,
-            float("-inf"),
-            status=RANK_DEFICIENT if rank < 6 else INFEASIBLE,
-            extras=extras,
-        )
-    if status != highspy.HighsModelStatus.kOptimal:
-        extras["solver_status"] = h.modelStatusToString(status)
-        return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
-    x = np.asarray(h.getSolution().col_value, dtype=float)
-    t_star = float(x[-1])
+    answer, t_star, x = _dense(points) if solver == "dense" else _NOT_ASKED
+    if answer != OPTIMAL_LP:  # no checked optimal basis (or infeasible, rare): HiGHS decides
+        extras["solver"] = "highs"
+        h = _highs()
+        h.passModel(_lp(points))
+        status = run_highs(h)
+        if status in _INFEASIBLE:
+            extras["t_star"] = float("-inf")
+            return Quality(
+                False,
+                float("-inf"),
+                status=RANK_DEFICIENT if rank < 6 else INFEASIBLE,
+                extras=extras,
+            )
+        if status != highspy.HighsModelStatus.kOptimal:
+            extras["solver_status"] = h.modelStatusToString(status)
+            return Quality(False, float("nan"), status=SOLVER_FAILED, extras=extras)
+        sol = np.asarray(h.getSolution().col_value, dtype=float)
+        t_star, x = float(sol[-1]), sol[:n_pts]
     extras["t_star"] = t_star
     # lam = mu + t* is a force inside the cones only when t* >= 0
     force = None
     if t_star >= 0.0:
-        lam = x[:n_pts] + t_star
+        lam = x + t_star
         if uniform:  # internal_force's point-contact branch, inline
             per = lam.reshape(cs.m, edges) @ _ring(edges)
             per[:, 1:] *= cs.friction[:, None]
@@ -234,6 +257,11 @@ def run(cs: ContactSet, *, edges: int = 8) -> Quality:
     return Quality(fc, margin, status=OPTIMAL, extras=extras, force=force)
 
 
+def _check(options: dict[str, Any]) -> None:
+    check_edges(options)
+    check_choice(options, "solver", SOLVERS)
+
+
 SPEC = MethodSpec(
     name="lp",
     family="polyhedral",
@@ -241,6 +269,6 @@ SPEC = MethodSpec(
     margin="t*: largest minimum weight of a convex combination of primitive wrenches equal to 0",
     reference="LP of Murray, Li & Sastry 1994 Prop. 5.2 / Trinkle 1992; HiGHS (Huangfu & Hall)",
     run=run,
-    options={"edges": 8},
-    check_options=check_edges,
+    options={"edges": 8, "solver": "dense"},
+    check_options=_check,
 )
