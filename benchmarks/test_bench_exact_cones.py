@@ -1,6 +1,9 @@
 """pytest-benchmark timings of the exact-cone and polyhedral distance checks (not tests).
 
-Borst's expansion, ray shooting, the LMI test (both forms) and the QP distance. Run with
+Borst's expansion, ray shooting, the LMI test (both forms) and the QP distance; and ``borst``
+on the symmetric grasps where an inner polytope creeps (the README's 3-contact tripod over
+mu = 0.05 to 1e6, two antipodal soft fingers at two torque scales; each round one call, under
+``max_time`` 5 s, with its rounds, status and bounds in ``extra_info``). Run with
 ``python -m pytest benchmarks/test_bench_exact_cones.py`` (``--benchmark-only`` etc. as
 needed). Grasps: the seeded random sphere grasps of ``graspbench bench`` (m = 4, mu = 0.5), the
 first ``N_GRASPS`` force-closure ones, so that every check does its full work. Each benchmark
@@ -9,6 +12,9 @@ round evaluates all of them; ``extra_info["per_grasp_s"]`` is the median round o
 
 from __future__ import annotations
 
+import os
+
+import numpy as np
 import pytest
 
 import graspbench as gb
@@ -61,3 +67,33 @@ def test_linf_hull_k8_m4(benchmark):
     benchmark.extra_info["per_grasp_s"] = benchmark.stats.stats.median / len(sets)
     exact = [gb.evaluate(cs, "borst", norm="linf", edges=8, tol=1e-9).margin for cs in sets]
     assert [q.margin for q in results] == pytest.approx(exact, abs=1e-6)
+
+
+def _tripod(mu: float) -> gb.ContactSet:
+    th = 2 * np.pi * np.arange(3) / 3
+    p = np.c_[np.cos(th), np.sin(th), np.zeros(3)] * 0.05
+    return gb.ContactSet(p, -p, friction=mu)
+
+
+def _soft_pair(scale: float | None) -> gb.ContactSet:
+    p = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0]])
+    return gb.ContactSet(
+        p, -p, friction=0.2, model="soft", torsional_friction=0.02, torque_scale=scale
+    )
+
+
+SYMMETRIC = {f"tripod_mu{mu:g}": _tripod(mu) for mu in (0.05, 0.2, 0.5, 1, 2, 5, 10, 100, 1e6)}
+SYMMETRIC |= {"soft_pair_default_scale": _soft_pair(None), "soft_pair_unit_scale": _soft_pair(1.0)}
+
+
+@pytest.mark.parametrize("case", list(SYMMETRIC))
+def test_borst_symmetric_grasps(benchmark, case):
+    cs = SYMMETRIC[case]
+    q = benchmark.pedantic(
+        gb.evaluate, args=(cs, "borst"), kwargs={"max_time": 5.0}, rounds=3, iterations=1
+    )
+    e = q.extras
+    benchmark.extra_info.update(
+        rounds=e["rounds"], status=q.status, lower=q.margin, upper=e["upper"], load=os.getloadavg()
+    )
+    assert q.force_closure

@@ -51,6 +51,7 @@ grasp (flat W) goes straight to the distance iteration, so its margin is <= 0.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -117,29 +118,42 @@ def contact_support_wrenches(
     h : (d, m) support values ``h_i(u)`` (as :func:`graspbench.wrench.contact_support`).
     w : (d, m, 6) the maximising wrenches ``[f; gamma (r x f + tau n)]``.
     """
-    u = np.atleast_2d(np.asarray(directions, dtype=float))
-    uf, ut = u[:, :3], u[:, 3:]
-    g = cs.torque_scale
-    r = cs.lever_arms
-    t1, t2, n = cs.frames[:, :, 0], cs.frames[:, :, 1], cs.frames[:, :, 2]
-    v = uf[:, None, :] + g * np.cross(ut[:, None, :], r[None, :, :])
-    vn = np.einsum("dij,ij->di", v, n)
-    # tangential part in frame coordinates, so that the force stays exactly in the tangent
-    # plane even when v_t is rounding noise (v parallel to n: every force is optimal then)
-    a1 = np.einsum("dij,ij->di", v, t1)
-    a2 = np.einsum("dij,ij->di", v, t2)
-    mu = cs.friction[None, :]
-    un = ut @ n.T
-    mut = np.zeros_like(mu) if cs.torsional_friction is None else cs.torsional_friction[None, :]
-    q = np.sqrt(mu**2 * (a1**2 + a2**2) + (g * mut * un) ** 2)
+    return _support_wrenches(_SupportRows(cs), np.atleast_2d(np.asarray(directions, dtype=float)))
+
+
+class _SupportRows:
+    """A contact set's wrench rows, so that each support query is two small matrix products.
+
+    ``rows`` (m, 3, 6): the wrenches ``[a; gamma (r_i x a)]`` of the unit forces along
+    ``t1, t2, n`` of contact i, so ``rows_i u = (v . t1, v . t2, v . n)`` and the wrench of a
+    local force f is ``rows_i^T f``; ``torsion`` (m, 6): ``[0; gamma n_i]``, the wrench of a unit
+    torsion, so ``torsion_i . u = gamma (u_t . n_i)``.
+    """
+
+    def __init__(self, cs: ContactSet) -> None:
+        g = cs.torque_scale
+        axes = np.swapaxes(cs.frames, 1, 2)  # (m, 3 axes t1 t2 n, 3)
+        self.rows = np.concatenate([axes, g * np.cross(cs.lever_arms[:, None, :], axes)], axis=2)
+        self.torsion = np.concatenate([np.zeros((cs.m, 3)), g * axes[:, 2]], axis=1)
+        self.mu = np.asarray(cs.friction, dtype=float)[None, :]
+        tf = cs.torsional_friction
+        self.mut = np.zeros_like(self.mu) if tf is None else np.asarray(tf, dtype=float)[None, :]
+
+
+def _support_wrenches(rows: _SupportRows, u: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """(d, m) support values and (d, m, 6) support wrenches at (d, 6) directions u."""
+    a = np.einsum("mkj,dj->dmk", rows.rows, u)  # (d, m, 3): v . t1, v . t2, v . n
+    tw = u @ rows.torsion.T  # (d, m): gamma (u_t . n)
+    mu, mut = rows.mu, rows.mut
+    # the tangential force in frame coordinates, so that it stays exactly in the tangent plane
+    # even when v_t is rounding noise (v parallel to n: every force is optimal then)
+    q = np.sqrt(mu**2 * (a[:, :, 0] ** 2 + a[:, :, 1] ** 2) + (mut * tw) ** 2)
     safe = np.where(q > 0.0, q, 1.0)
     c = np.where(q > 0.0, mu**2 / safe, 0.0)
-    ft = (c * a1)[:, :, None] * t1[None, :, :] + (c * a2)[:, :, None] * t2[None, :, :]
-    tau = np.where(q > 0.0, g * mut**2 * un / safe, 0.0)
-    f = n[None, :, :] + ft
-    torque = g * (np.cross(r[None, :, :], f) + tau[:, :, None] * n[None, :, :])
-    h = vn + q
-    return h, np.concatenate([f, torque], axis=2)
+    tau = np.where(q > 0.0, mut**2 * tw / safe, 0.0)
+    local = np.stack([c * a[:, :, 0], c * a[:, :, 1], np.ones_like(c)], axis=2)
+    w = np.einsum("dmk,mkj->dmj", local, rows.rows) + tau[:, :, None] * rows.torsion[None]
+    return a[:, :, 2] + q, w
 
 
 class SupportOracle:
@@ -157,12 +171,13 @@ class SupportOracle:
         self.norm = norm
         self.edges = edges
         self._prims = None if edges is None else primitive_wrenches(cs, edges)
+        self._rows = _SupportRows(cs)
         self.queries = 0
 
     def contact_queries(self, u: FloatArray) -> tuple[FloatArray, FloatArray]:
         """(d, m) contact support values and (d, m, 6) their support wrenches."""
         if self._prims is None:
-            return contact_support_wrenches(self.cs, u)
+            return _support_wrenches(self._rows, u)
         hs, ws = [], []
         for prim in self._prims:
             vals = u @ prim.T
@@ -376,13 +391,18 @@ def _expand(
     max_iter: int,
     deadline: float = float("inf"),
     floor: float = float("-inf"),
+    escalate: Callable[[], dict[str, Any] | None] | None = None,
 ) -> dict[str, Any]:
     """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets.
 
     ``floor`` is a lower bound of epsilon known already (the curved certificate's): the lower
     bound is the larger of it and the nearest facet's offset. Stops unconverged, with
     ``timeout`` set, after the round in which ``time.perf_counter()`` passed ``deadline`` (the
-    bounds reached so far stay valid).
+    bounds reached so far stay valid). ``escalate``, if given, is called once, after
+    ``STALL_ROUNDS`` rounds, when the polytope is still more than ``STALL_GAP * tol`` below the
+    upper bound; the bounds it returns (``lower``, ``upper``, ``direction``, as
+    :func:`graspbench.methods._borst_moment.moment_bounds`) join the expansion's, and the result
+    keeps them as ``moment``.
     """
     out: dict[str, Any] = {"converged": False, "rounds": 0}
     try:
@@ -409,6 +429,20 @@ def _expand(
             if time.perf_counter() > deadline:
                 out["timeout"] = True
                 break
+            if (
+                escalate is not None
+                and out["rounds"] == STALL_ROUNDS
+                and "moment" not in out
+                and upper - lower > STALL_GAP * tol * upper
+            ):
+                out["moment"] = found = escalate()
+                if found is not None:
+                    h, s = oracle(found["direction"])
+                    upper = min(upper, float(h[0]), float(found["upper"]))
+                    if found["lower"] <= upper:  # (above a support value: solver noise)
+                        floor = max(floor, float(found["lower"]))
+                    hull.add(s)
+                    continue
             out["rounds"] += 1
             h, s = oracle(eq[order, :-1])
             upper = min(upper, float(h.min()))
@@ -427,59 +461,8 @@ def _expand(
     finally:
         pts = hull.points
         hull.close()
-    out.update(
-        lower=max(lower, floor), hull_lower=lower, upper=upper, points=pts, rebuilds=hull.rebuilds
-    )
+    out.update(lower=max(lower, floor), upper=upper, points=pts, rebuilds=hull.rebuilds)
     return out
-
-
-def _unfinished(res: dict[str, Any], first: int, max_iter: int, deadline: float) -> bool:
-    """The first expansion ran out of its rounds, with rounds and time left and the sign sure."""
-    return (
-        not res["converged"]
-        and time.perf_counter() < deadline
-        and res["rounds"] == first < max_iter
-        and not res.get("timeout", False)
-        and "qhull" not in res
-        and res["upper"] > 0.0
-        and res["lower"] > 0.0
-    )
-
-
-def _creeping(res: dict[str, Any], tol: float) -> bool:
-    """The inner polytope is still more than ``STALL_GAP * tol`` below the upper bound."""
-    return bool(res["upper"] - res["hull_lower"] > STALL_GAP * tol * res["upper"])
-
-
-def _resume(
-    oracle: SupportOracle,
-    res: dict[str, Any],
-    moment: dict[str, Any] | None,
-    tol: float,
-    max_iter: int,
-    deadline: float,
-    floor: float,
-) -> tuple[dict[str, Any], int]:
-    """The expansion continued, after the moment relaxation's bounds if there are any.
-
-    Returns the new result (closed at once when the bounds meet) and the rounds it ran.
-    """
-    upper = float(res["upper"])
-    lower = max(float(res["lower"]), floor)
-    pts = res["points"]
-    if moment is not None:
-        h, s = oracle(moment["direction"])
-        upper = min(upper, float(h[0]), float(moment["upper"]))
-        if moment["lower"] <= upper:  # (a bound above a support value would be solver noise)
-            lower = max(lower, float(moment["lower"]))
-        pts = np.vstack([pts, s])
-    rebuilds = int(res.get("rebuilds", 0))
-    if upper - lower <= tol * upper + ABS_TOL:
-        closed = {"lower": lower, "upper": upper, "converged": True, "points": pts}
-        return {**closed, "rebuilds": rebuilds}, 0
-    more = _expand(oracle, pts, upper, tol, max_iter, deadline, lower)
-    more["rebuilds"] = rebuilds + int(more.get("rebuilds", 0))
-    return more, int(more["rounds"])
 
 
 def borst_epsilon(
@@ -531,16 +514,11 @@ def borst_epsilon(
             floor = curved["lower"]
         if upper - floor <= tol * upper + ABS_TOL:
             res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
-    moment = None
     if full_rank and upper > 0.0 and not res:
-        first = max_iter if curved is None else min(max_iter, STALL_ROUNDS)
-        res = _expand(oracle, pts, upper, tol, first, deadline, floor)
+        escalate = None if curved is None else lambda: moment_bounds(cs, tol)
+        res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor, escalate)
         rounds += res["rounds"]
-        if _unfinished(res, first, max_iter, deadline):
-            if _creeping(res, tol):
-                moment = moment_bounds(cs, tol)
-            res, more = _resume(oracle, res, moment, tol, max_iter - first, deadline, floor)
-            rounds += more
+    moment = res.get("moment")
     inside = bool(res) and res["lower"] > 0.0
     timeout = bool(res.get("timeout", False))
     outside = upper <= 0.0

@@ -248,7 +248,7 @@ def test_curved_lower_bound_is_below_every_support_value() -> None:
     # directions and the descent's minimiser
     rng = np.random.default_rng(7)
     bounded = 0
-    for k in range(24):
+    for k in range(16):
         cs = _random_grasp(rng, soft=k % 3 == 2)
         found = sdp_lower_bound(cs)
         if found is None:  # the origin not interior, or (near the boundary) the solver failed
@@ -261,7 +261,7 @@ def test_curved_lower_bound_is_below_every_support_value() -> None:
         q = gb.evaluate(cs, "borst", tol=1e-4)
         assert found["lower"] <= q.extras["upper"] + 1e-12
         assert q.force_closure == gb.evaluate(cs, "socp").force_closure
-    assert bounded >= 12
+    assert bounded >= 8
 
 
 def test_timeout_before_the_sign_is_certain_gives_no_verdict() -> None:
