@@ -5,15 +5,15 @@ The LP of :mod:`graspbench.methods.lp`, in equality form over ``x = (mu_1 .. mu_
 
     maximise t  s.t.  [w_j; 1] mu + [sum_j w_j; N] t = [0; 1]
 
-solved by the two-phase tableau simplex with Bland's rule (no cycling on these degenerate
-problems): phase 1 minimises the sum of seven artificial variables (infeasible when that stays
-above :data:`FEAS_TOL`), artificials left basic at zero are pivoted out where their row allows,
-phase 2 maximises t. The answer is then recomputed from the final basis alone (``B x_B = b`` and
-``B^T y = c_B`` by Gaussian elimination with partial pivoting, from the original data) and
-accepted only if it is primal feasible (``|A x - b| <= FEAS_TOL``, ``x >= -FEAS_TOL``) and dual
-feasible (every reduced cost within ``FEAS_TOL``): an optimal basis, checked. Anything else
-(iteration limit, a check that fails) is reported as not solved, and the caller asks HiGHS; so
-is an infeasible phase 1, which has no such check here.
+solved by the two-phase tableau simplex (Dantzig's rule, then Bland's, which cannot cycle on
+these degenerate problems): phase 1 minimises the sum of seven artificial variables (infeasible
+when that stays above :data:`FEAS_TOL`), artificials left basic at zero are pivoted out where
+their row allows, phase 2 maximises t. The answer is then recomputed from the final basis
+alone (``B x_B = b`` and ``B^T y = c_B`` by Gaussian elimination with partial pivoting, from the
+original data) and accepted only if it is primal feasible (``|A x - b| <= FEAS_TOL``,
+``x >= -FEAS_TOL``) and dual feasible (every reduced cost within ``FEAS_TOL``): an optimal
+basis, checked. Anything else (iteration limit, a check that fails) is reported as not solved,
+and the caller asks HiGHS; so is an infeasible phase 1, which has no such check here.
 """
 
 from __future__ import annotations
@@ -22,7 +22,9 @@ import math
 
 import numpy as np
 
+from graspbench.methods._jit_cascade import frame_columns_one
 from graspbench.methods._jit_ellipsoid import kernel
+from graspbench.methods._jit_socp import rank6_bound
 
 #: primal and dual feasibility tolerance of the checked answer, and phase 1's infeasibility bound
 FEAS_TOL = 1e-9
@@ -53,21 +55,25 @@ def _simplex(
 ) -> bool:
     """Minimise ``cost^T x`` from the tableau's basis, entering columns < ncols; False if stopped.
 
-    Bland's rule: the lowest-index column with a negative reduced cost enters, the lowest-index
-    basic variable among the tied ratios leaves. (The LP is bounded, so no ray is expected; one
-    found stops the method as unsolved.)
+    Dantzig's rule (the most negative reduced cost enters) for the first ``ncols`` pivots, then
+    Bland's (the lowest-index such column enters), which cannot cycle; ties in the ratio test go
+    to the lowest-index basic variable. (The LP is bounded, so no ray is expected; one found
+    stops the method as unsolved.)
     """
     rows, width = tab.shape
     rhs = width - 1
-    for _ in range(max_iter):
+    for it in range(max_iter):
         enter = -1
+        most = -PIVOT_TOL
         for j in range(ncols):
             r = cost[j]
             for i in range(rows):
                 r -= cost[basis[i]] * tab[i, j]
-            if r < -PIVOT_TOL:
+            if r < most:
                 enter = j
-                break
+                if it >= ncols:
+                    break
+                most = r
         if enter < 0:
             return True
         leave = -1
@@ -200,3 +206,34 @@ def solve_lp(points: np.ndarray, x_out: np.ndarray) -> tuple[int, float]:
     for j in range(n_pts):
         x_out[j] = max(x[j], 0.0)
     return OPTIMAL, x[n_pts] - x[n_pts + 1]
+
+
+@kernel
+def point_contact_data(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    center: np.ndarray,
+    gamma: float,
+    friction: np.ndarray,
+    ring: np.ndarray,
+    rank_certify: float,
+    g: np.ndarray,
+    points: np.ndarray,
+) -> bool:
+    """G (6, 3 m) over the frames and the primitive wrenches (m k, 6) of point contacts.
+
+    ``ring`` (k, 3): the generators' frame coefficients ``(cos th_j, sin th_j, 1)``; generator j
+    of contact i is ``n + mu_i (cos th_j t1 + sin th_j t2)`` with its torque. Returns whether
+    rank 6 is certified (:func:`graspbench.methods._jit_socp.rank6_bound`).
+    """
+    m = positions.shape[0]
+    k = ring.shape[0]
+    frame_columns_one(positions, frames, center, gamma, 3, g)
+    for c in range(m):
+        mu = friction[c]
+        for e in range(k):
+            a0, a1, a2 = mu * ring[e, 0], mu * ring[e, 1], ring[e, 2]
+            row = c * k + e
+            for i in range(6):
+                points[row, i] = g[i, 3 * c] * a0 + g[i, 3 * c + 1] * a1 + g[i, 3 * c + 2] * a2
+    return rank6_bound(g, rank_certify)

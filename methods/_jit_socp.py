@@ -17,6 +17,38 @@ from graspbench.methods._jit_ellipsoid import cholesky6, inverse_lower6, kernel
 
 
 @kernel
+def rank6_bound(g: np.ndarray, rank_certify: float) -> bool:
+    """True if ``sigma_min / sigma_max`` of G (6, n) is certainly above ``rank_certify``.
+
+    With ``M = G G^T = L L^T``: ``lam_min >= 1 / |L^-1|_F^2`` and ``lam_max <= trace M``, so
+    ``sigma_min / sigma_max >= 1 / sqrt(trace M |L^-1|_F^2)``. False: not certified (the
+    caller takes the SVD).
+    """
+    n = g.shape[1]
+    mat = np.empty((6, 6))
+    for i in range(6):
+        for i2 in range(i + 1):
+            acc = 0.0
+            for j in range(n):
+                acc += g[i, j] * g[i2, j]
+            mat[i, i2] = mat[i2, i] = acc
+    low = np.empty((6, 6))
+    rec = np.empty(6)
+    if not cholesky6(mat, low, rec):
+        return False
+    inv = np.empty((6, 6))
+    inverse_lower6(low, rec, inv)
+    frob2 = 0.0
+    tr = 0.0
+    for i in range(6):
+        tr += mat[i, i]
+        for j in range(i + 1):
+            frob2 += inv[i, j] * inv[i, j]
+    bound = tr * frob2
+    return math.isfinite(bound) and bound > 0.0 and 1.0 / math.sqrt(bound) > rank_certify
+
+
+@kernel
 def socp_data(
     positions: np.ndarray,
     frames: np.ndarray,
@@ -40,9 +72,7 @@ def socp_data(
     ``source`` indexes ``[G row by row, coefficients]`` in A's CSC order. The coefficient of
     column j is ``coef_base[j]`` (code 0), ``-mu_i`` (1), ``-mu_i / mu_t,i`` (2) or
     ``-1 / mu_t,i`` (3) with i = ``coef_contact[j]``; one more entry (1.0) ends the list.
-    Rank: with ``M = G G^T = L L^T``, ``lam_min >= 1 / |L^-1|_F^2`` and ``lam_max <= trace M``,
-    so ``sigma_min / sigma_max >= 1 / sqrt(trace M |L^-1|_F^2)``; certified when that is above
-    ``rank_certify`` (else the caller takes the SVD).
+    Rank: :func:`rank6_bound`.
     """
     m = friction.shape[0]
     n = order.shape[0]
@@ -68,24 +98,4 @@ def socp_data(
             src[6 * n + j] = -1.0 / torsional[c]
     for k in range(source.shape[0]):
         values[k] = src[source[k]]
-    mat = np.empty((6, 6))
-    for i in range(6):
-        for i2 in range(i + 1):
-            acc = 0.0
-            for j in range(n):
-                acc += g[i, j] * g[i2, j]
-            mat[i, i2] = mat[i2, i] = acc
-    low = np.empty((6, 6))
-    rec = np.empty(6)
-    if not cholesky6(mat, low, rec):
-        return False
-    inv = np.empty((6, 6))
-    inverse_lower6(low, rec, inv)
-    frob2 = 0.0
-    tr = 0.0
-    for i in range(6):
-        tr += mat[i, i]
-        for j in range(i + 1):
-            frob2 += inv[i, j] * inv[i, j]
-    bound = tr * frob2
-    return math.isfinite(bound) and bound > 0.0 and 1.0 / math.sqrt(bound) > rank_certify
+    return rank6_bound(g, rank_certify)

@@ -46,11 +46,10 @@ import numpy as np
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
-from graspbench.methods._common import check_choice, decided, rank6_certified
+from graspbench.methods._common import RANK_CERTIFY, check_choice, decided
 from graspbench.methods._highs import run as run_highs
 from graspbench.methods._highs import thread_highs
 from graspbench.methods._hull import check_edges, primitive_points, unit_ring, wrench_rank
-from graspbench.methods._linalg import SKEW
 from graspbench.quality import (
     INFEASIBLE,
     OPTIMAL,
@@ -152,24 +151,28 @@ def _point_contact_data(cs: ContactSet, edges: int) -> tuple[np.ndarray, int]:
     """Primitive wrenches (m k, 6) and rank G for point contacts that all have friction.
 
     G's columns per contact are its frame axes ``(t1, t2, n)`` and their torques; each generator
-    ``n + mu (cos th t1 + sin th t2)`` is a combination of them, so one product with the
-    cross-product matrices gives both the rank (the singular values of
-    :func:`graspbench.methods._hull.wrench_rank`'s columns) and the points
-    (:func:`graspbench.methods._hull.primitive_points`'s rows, equal up to rounding).
+    ``n + mu (cos th t1 + sin th t2)`` is a combination of them, so one compiled pass gives both
+    the points (:func:`graspbench.methods._hull.primitive_points`'s rows, equal up to rounding)
+    and a rank-6 bound (the SVD of :func:`graspbench.methods._hull.wrench_rank`'s columns where
+    it does not certify).
     """
+    from graspbench.methods._jit_lp import point_contact_data
+
     m = cs.m
-    frames = cs.frames  # (m, 3, 3): columns t1, t2, n
-    cross = (cs.lever_arms @ SKEW).reshape(m, 3, 3)  # [r_i]x
-    basis = np.empty((m, 6, 3))
-    basis[:, :3] = frames
-    np.matmul(cross, frames, out=basis[:, 3:])
-    basis[:, 3:] *= cs.torque_scale
-    g = basis.transpose(1, 0, 2).reshape(6, 3 * m)
-    rank = 6 if rank6_certified(g) else matrix_rank(g, RANK_TOL)
-    scale = np.ones((m, 1, 3))
-    scale[:, 0, :2] = cs.friction[:, None]
-    points = np.matmul(_ring_t1_t2_n(edges) * scale, basis.transpose(0, 2, 1))
-    return points.reshape(m * edges, 6), rank
+    g = np.empty((6, 3 * m))
+    points = np.empty((m * edges, 6))
+    certified = point_contact_data(
+        cs.positions,
+        cs.frames,
+        cs.center,
+        cs.torque_scale,
+        cs.friction,
+        _ring_t1_t2_n(edges),
+        RANK_CERTIFY,
+        g,
+        points,
+    )
+    return points, 6 if certified else matrix_rank(g, RANK_TOL)
 
 
 def _local_generators(cs: ContactSet, edges: int) -> list[np.ndarray]:
@@ -213,7 +216,7 @@ def _dense(points: np.ndarray) -> tuple[int, float, np.ndarray]:
 
 def run(cs: ContactSet, *, edges: int = 8, solver: str = "dense") -> Quality:
     """Solve the LP of the module docstring for ``cs`` (``solver="highs"``: HiGHS alone)."""
-    uniform = cs.model == "point" and bool(np.all(cs.friction > 0.0))
+    uniform = cs.model == "point" and float(cs.friction.min()) > 0.0
     if uniform:
         points, rank = _point_contact_data(cs, edges)
     else:
