@@ -67,3 +67,21 @@ def test_bench_link_object_distance_with_fk(benchmark):
     can = col.from_object(objects.load("can_200ml"), pose)
     res = benchmark(col.link_object_distance, hand, hand.q0, "index_distal", can)
     assert res.distance > 0
+
+
+def test_bench_body_against_table(benchmark, talos):
+    # the planner's environment test at a new configuration: every Talos link placed (one
+    # forward-kinematics pass, the batched poses and boxes), box tests, fcl where boxes meet
+    table = col.from_environment(objects.table(height=0.75, distance=0.3))
+    shoulder = talos.q_index(talos.arm_joints[0])
+    qs = []
+    for k in range(8):  # small shoulder moves: a new configuration every call, none touching
+        q = talos.q0.copy()
+        q[shoulder] += 0.01 * k
+        qs.append(q)
+    it = iter(range(10**9))
+
+    def run():
+        return col.touching(talos, qs[next(it) % len(qs)], table)
+
+    assert benchmark(run) is None
