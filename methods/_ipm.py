@@ -28,12 +28,13 @@ verified certificates of :mod:`graspbench.methods.cascade`:
   ``cascade``) proves that no internal force exists at all.
 
 A grasp counts as decided when ``s_lower > floor`` (force closure), or ``H < -safety`` and
-``s_upper < -floor`` (no force closure); the iteration stops there (the verdict needs no more),
-unless a ``gap`` is asked for (then also ``s_upper - s_lower <= gap``). Everything else (no
-certificate within the iterations, a stalled gap, |s*| within the band, singular systems, a
-rank question: ``sigma_min(G)`` not bounded away from 0) is left undecided, for the caller to
-hand to Clarabel. The
-step is Mehrotra's predictor-corrector with Nesterov-Todd scaling (as in CVXOPT, Vandenberghe
+``s_upper < -floor`` (no force closure), or, when a ``band`` is given, ``s_upper <= band`` (s*
+inside the boundary band, which ``socp`` reads as no force closure); the iteration stops there
+(the verdict needs no more), unless a ``gap`` is asked for (then also ``s_upper - s_lower <=
+gap``). Everything else (no certificate within the iterations, a stalled gap, |s*| within the
+band without a ``band`` asked for, singular systems, a rank question: ``sigma_min(G)`` not
+bounded away from 0) is left undecided, for the caller to hand to Clarabel. The step is
+Mehrotra's predictor-corrector with Nesterov-Todd scaling (as in CVXOPT, Vandenberghe
 2010), started from a strictly feasible primal point (the least-norm
 internal force with ``sum f_n = m`` and a low enough s) and the dual point ``y = 0`` (the dual
 slack is then c, inside every cone); each step solves one 6 x 6 system per grasp (the normal
@@ -107,6 +108,7 @@ def solve_certified(
     *,
     floor: float,
     gap: float | None = None,
+    band: float | None = None,
     max_iter: int = MAX_ITER,
     g: FloatArray | None = None,
     sigma_lb: FloatArray | None = None,
@@ -121,6 +123,9 @@ def solve_certified(
     floor : the band: a verdict needs ``s_lower > floor`` or ``s_upper < -floor``;
     gap : if given, a verdict also needs ``s_upper - s_lower <= gap`` (s* to that accuracy);
         by default the iteration stops at the first certificate;
+    band : if given, a grasp whose certified ``s_upper`` is at most ``band`` is decided "not
+        force closure" too: s* lies in the boundary band that ``socp`` reads as no force
+        closure (``s* <= 10 tol``; the cascade passes tol);
     max_iter : Newton iterations at most;
     g : (b, 6, w m) :func:`cascade.frame_columns` of these grasps, if already at hand;
     sigma_lb : (b,) lower bounds on sigma_min(G) over the wrench basis already proved (such as
@@ -150,7 +155,14 @@ def solve_certified(
     out.direction = np.empty((nb, 6))
     scal = np.empty((nb, 3))
     consts = np.array(
-        [floor, -1.0 if gap is None else float(gap), STALL, TO_BOUNDARY, _cascade.SUPPORT_SAFETY]
+        [
+            floor,
+            -1.0 if gap is None else float(gap),
+            STALL,
+            TO_BOUNDARY,
+            _cascade.SUPPORT_SAFETY,
+            -1.0 if band is None else float(band),
+        ]
     )
     solve_many(
         np.ascontiguousarray(positions, dtype=float),

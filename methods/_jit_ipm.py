@@ -204,6 +204,7 @@ def _certify(
     safe_neg: float,
     floor: float,
     gap: float,
+    band: float,
     force: np.ndarray,
     u: np.ndarray,
     u2: np.ndarray,
@@ -236,7 +237,7 @@ def _certify(
             u[i] = u2[i]
     s = min(max(s, s_lower), s_upper)
     pos = s_lower > floor
-    neg = h < -safe_neg and s_upper < -floor
+    neg = (h < -safe_neg and s_upper < -floor) or (band >= 0.0 and s_upper <= band)
     if gap >= 0.0:
         tight = s_upper - s_lower <= gap
         pos = pos and tight
@@ -268,10 +269,12 @@ def solve_many(
     """Certified answers of b grasps (``_ipm.solve_certified``; outputs filled in place).
 
     ``g`` (b, 6, w m) the grasp matrices over every frame (unmasked); ``consts`` = (floor, gap
-    (negative: none), stall, to-boundary fraction, support safety); ``scal`` (b, 3) receives
-    ``s, s_lower, s_upper``. Grasps whose ``sigma_lb`` is not finite are left undecided.
+    (negative: none), stall, to-boundary fraction, support safety, band (negative: none));
+    ``scal`` (b, 3) receives ``s, s_lower, s_upper``. Grasps whose ``sigma_lb`` is not finite
+    are left undecided.
     """
     floor, gap, stall, to_boundary, supp_rel = consts[0], consts[1], consts[2], consts[3], consts[4]
+    band = consts[5]
     b, m = friction.shape
     w = 4 if soft else 3
     n = m * w
@@ -493,6 +496,7 @@ def solve_many(
                 safe_neg,
                 floor,
                 gap,
+                band,
                 force[k],
                 direction[k],
                 u2,

@@ -39,8 +39,9 @@ decided by the first of these that applies:
    In the batch form, the grasps left here go first to the batched interior-point method of
    :mod:`graspbench.methods._ipm` (``"ipm"``): it decides a grasp only by the same two kinds of
    verified certificate (an internal force with ``s_lower > 10 tol``; a separating direction
-   with every ``h_i(u) < -safety`` and ``s_upper < -10 tol``), found from its iterates; the
-   rest go to ``socp``.
+   with every ``h_i(u) < -safety`` and ``s_upper < -10 tol``), found from its iterates, or by
+   its dual bound ``s_upper <= tol`` (s* inside the boundary band that ``socp`` reads as no
+   force closure, where ``s* <= 10 tol``); the rest go to ``socp``.
 
 Margin (a bound on s* with the exact verdict's sign):
 
@@ -53,7 +54,8 @@ Margin (a bound on s* with the exact verdict's sign):
   when every ``a_i = H``: the SOCP is infeasible);
 - rank < 6: 0.0 (never force closure, whatever s*);
 - ``socp``: s* as ``socp`` reports it.
-- ``ipm`` (batch form only): ``s_lower`` if closure, ``s_upper`` if not, of its certificate.
+- ``ipm`` (batch form only): ``s_lower`` if closure, ``min(s_upper, 0)`` if not, of its
+  certificate (0.0 in the boundary band, as ``socp`` reports it there).
 
 ``extras["decided_by"]`` names the step; ``min_cone_slack``, ``safety_margin``, ``s_lower`` (or
 ``max_support``, ``safety_margin``, ``s_upper``, ``direction``) carry the certificate, and the
@@ -402,13 +404,15 @@ def decide_many(
         ipm = _ipm.solve_certified(
             *(None if a is None else a[rest] for a in arrays),
             floor=10.0 * float(tol),
+            band=float(tol),
             g=cert.g[rest],
             sigma_lb=cert.sigma_lb[rest],
         )
         done = rest[ipm.decided]
         codes[done] = 4
         fc[done] = ipm.force_closure[ipm.decided]
-        margin[done] = np.where(ipm.force_closure, ipm.s_lower, ipm.s_upper)[ipm.decided]
+        upper = np.minimum(ipm.s_upper, 0.0)  # a band grasp: s* <= s_upper <= tol reads as 0
+        margin[done] = np.where(ipm.force_closure, ipm.s_lower, upper)[ipm.decided]
         rest = rest[~ipm.decided]
     if rest.size:
         answers = _socp.solve_many(

@@ -276,3 +276,16 @@ def test_extreme_grasps_agree_with_socp_and_batch_with_single():
         assert batch.force_closure.tolist() == [singles[k].force_closure for k in idx]
         names = ["socp" if n == "ipm" else n for n in batch.extras["decided_by"].tolist()]
         assert names == [singles[k].extras["decided_by"] for k in idx]
+
+
+def test_batch_reads_the_boundary_band_as_socp_does():
+    # grasps whose s* is 0 to socp's accuracy: the batch form's IPM bounds s* <= tol there and
+    # answers "not force closure" with margin 0.0, socp's verdict and margin on them
+    grasps = sphere_grasps(4, 600, seed=5)
+    truth = [gb.evaluate(cs, "socp") for cs in grasps]
+    band = [k for k, r in enumerate(truth) if abs(r.extras.get("s_star", 1.0)) <= 1e-9]
+    assert len(band) >= 3
+    bq = gb.evaluate_batch(ContactBatch([grasps[k] for k in band]), "cascade")
+    assert not bq.force_closure.any() and not any(truth[k].force_closure for k in band)
+    assert np.all(bq.margin == 0.0)
+    assert "ipm" in set(bq.extras["decided_by"])

@@ -169,6 +169,12 @@ def test_boundary_and_rank_deficient_grasps_are_handed_on():
     assert len(band) >= 3
     ans = _solve([grasps[k] for k in band])
     assert not ans.decided.any()
+    # asked to, the method reads a dual bound inside the band as socp does: not force closure
+    tol = FLOOR / 10
+    ans = _solve([grasps[k] for k in band], band=tol)
+    assert ans.decided.sum() >= len(band) / 2, (ans.decided.sum(), len(band))
+    assert not ans.force_closure.any()
+    assert np.all(ans.s_upper[ans.decided] <= tol)
     # four frictionless contacts in a plane (rank 3) and a two-finger pinch (rank 5)
     th = 2 * np.pi * np.arange(4) / 4
     p = 0.05 * np.c_[np.cos(th), np.sin(th), np.zeros(4)]
