@@ -13,6 +13,8 @@ repeats, medians. The grasps are seeded random contacts on a sphere. Four parts:
 3. ``socp`` through Clarabel's own API against the same SOCP written in cvxpy (a new problem per
    call, and a cached parametrised problem re-solved), with the ratio and the largest s* gap;
 4. ``l1_hull`` against qhull's own time (scipy ``ConvexHull``) on the same primitive wrenches;
+5. the solvers' own floors on the m = 4 grasps (:func:`solver_floors`): Clarabel's update and
+   solve for ``socp``, HiGHS's passModel and run and the dense simplex for ``lp``;
 
 and the speed targets at m = 4 (:data:`TARGETS`) beside this run's wall and cpu figures.
 """
@@ -412,6 +414,66 @@ def hull_comparison(
     return out
 
 
+# ---------------------------------------------------------------------- solver floors
+def solver_floors(
+    grasps: Sequence[ContactSet], repeats: int, budget: float, min_time: float = 0.0
+) -> dict[str, Any]:
+    """The solvers' own calls on the grasps' problems, beside the checks that make them.
+
+    ``socp``: Clarabel's data update of A on the reused solver and its ``solve()``, the
+    problems built before the timer (settings as ``socp`` uses them), and Clarabel's
+    ``solve()`` alone on unchanged data. ``lp``: HiGHS's ``passModel`` and ``run`` on the same
+    LPs (``lp(solver="highs")``), and the compiled dense simplex alone. The difference to the
+    check's own median is the Python around the solver.
+    """
+    from graspbench.methods import _clarabel, socp
+    from graspbench.methods import lp as lp_method
+    from graspbench.methods._highs import run as run_highs
+
+    out: dict[str, Any] = {"m": grasps[0].m}
+    problems = [socp.single_problem(cs) for cs in grasps]
+    st = problems[0][0]
+    if all(p[0] is st for p in problems):  # one structure: one reused solver
+        p, q, a, b, cones = socp._problem(st, problems[0][2])
+        solver = _clarabel._build(p, q, a, b, cones, socp._settings(1e-8, 100))
+        values = [pr[2].tolist() for pr in problems]
+
+        def update_solve(k: int) -> None:
+            solver.update(A=values[k])
+            solver.solve()
+
+        index = list(range(len(grasps)))
+        out["clarabel_update_solve"] = time_calls(
+            update_solve, index, repeats, budget, min_time
+        ).as_dict()
+        out["clarabel_solve"] = time_calls(
+            lambda _k: solver.solve(), index, repeats, budget, min_time
+        ).as_dict()
+    points = []
+    for cs in grasps:
+        uniform = cs.model == "point" and float(cs.friction.min()) > 0.0
+        points.append(
+            lp_method._point_contact_data(cs, 8)[0]
+            if uniform
+            else lp_method.primitive_points(cs, 8)
+        )
+    h = lp_method._highs()
+
+    def highs(k: int) -> None:
+        h.passModel(lp_method._lp(points[k]))
+        run_highs(h)
+
+    index = list(range(len(grasps)))
+    out["highs_pass_run"] = time_calls(highs, index, repeats, budget, min_time).as_dict()
+    out["dense_simplex"] = time_calls(
+        lambda k: lp_method._dense(points[k]), index, repeats, budget, min_time
+    ).as_dict()
+    out["lp_highs"] = time_calls(
+        lambda k: lp_method.run(grasps[k], solver="highs"), index, repeats, budget, min_time
+    ).as_dict()
+    return out
+
+
 # ---------------------------------------------------------------------- targets
 #: the speed targets of the exact checks and the ellipsoid at m = 4: (label, where in the
 #: result, the wall and cpu keys there, "min" (at least) or "max" (at most), the bound)
@@ -548,6 +610,11 @@ def run_bench(
         out["socp_vs_cvxpy"] = socp_comparison(
             sets.get(m4) or sphere_grasps(m4, grasps, seed), repeats, budget, min_time
         )
+    if "socp" in names or "lp" in names:
+        say("solver floors: Clarabel and HiGHS alone")
+        out["solver_floors"] = solver_floors(
+            sets.get(m4) or sphere_grasps(m4, grasps, seed), repeats, budget, min_time
+        )
     if "l1_hull" in names:
         out["l1_hull_vs_qhull"] = []
         for m in sizes:
@@ -633,6 +700,20 @@ def print_report(result: dict[str, Any]) -> None:
                     t.add_row(str(h["m"]), label, _us(c["l1_hull"]["median_us"]),
                               _us(c["qhull"]["median_us"]), f"{c['ratio']:.2f}")  # fmt: skip
         console.print(t)
+    if "solver_floors" in result:
+        f = result["solver_floors"]
+        parts = [
+            f"{label} {_us(f[key]['median_us'])} ({_us(f[key]['cpu_median_us'])})"
+            for key, label in (
+                ("clarabel_update_solve", "Clarabel update + solve"),
+                ("clarabel_solve", "Clarabel solve alone"),
+                ("highs_pass_run", "HiGHS passModel + run"),
+                ("lp_highs", "lp(solver=highs)"),
+                ("dense_simplex", "dense simplex alone"),
+            )
+            if key in f
+        ]
+        console.print(f"[bold]solver floors[/], m={f['m']} \\[us], wall (cpu): " + ", ".join(parts))
     if "targets" in result:
         _print_targets(console, result["targets"])
     load = result["machine"].get("load_average")
@@ -784,6 +865,7 @@ __all__ = [
     "socp_comparison",
     "socp_cvxpy_cached",
     "socp_cvxpy_fresh",
+    "solver_floors",
     "sphere_grasps",
     "targets",
     "time_calls",

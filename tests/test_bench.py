@@ -60,6 +60,10 @@ def test_run_bench_structure():
     assert out["socp_vs_cvxpy"]["ratio_new"] > 0
     assert out["socp_vs_cvxpy"]["max_s_gap"] < 1e-6
     assert "l1_hull_vs_qhull" not in out
+    floors = out["solver_floors"]
+    assert floors["m"] == 3
+    for key in ("clarabel_update_solve", "clarabel_solve", "highs_pass_run", "dense_simplex"):
+        assert floors[key]["calls"] >= 1 and floors[key]["median_us"] > 0, key
     assert set(out["batches"]) == {"m", "ellipsoid", "socp", "socp_loop"}
     assert out["settings"]["exact_batch_size"] == 40 and out["batches"]["socp"]["batch"] == 40
 
