@@ -115,7 +115,8 @@ mu-independent tangential semi-axis ``fmax``, so on its own it leaves the cone n
 every mu, and at its equator for every mu < 2; it also uses tangential force at frictionless
 contacts. The 2^m choices limit it to m <= 20 contacts (:data:`MAX_COMBINATIONS`); beyond, it
 raises :class:`graspbench.ProblemTooLarge`. The batch form works through its grasps in chunks
-of at most 2^18 combinations.
+of at most 2^18 combinations where the rank is not certified; the others are evaluated by one
+compiled kernel (:mod:`graspbench.methods._jit_ellipsoid_two`).
 """
 
 from __future__ import annotations
@@ -152,6 +153,8 @@ _ALPHA = 1.0 / math.sqrt(2.0)
 #: fmax, torsion over mu fmax mu_t or fmax mu_t); E2's tangential axis does not scale with mu
 _PLUGIN = ((_TANGENTIAL, _TANGENTIAL, 1.0, _TANGENTIAL), (1.0, 0.5, 0.5, 1.0))
 RULES = ("all", "any")
+_PLUGIN_ARRAY = np.array(_PLUGIN)
+_PLUGIN_ARRAY.setflags(write=False)
 _DEFAULTS = (_ALPHA, _TANGENTIAL, 0.0)  # alpha, tangential, threshold
 # stand-ins of absent inputs for the compiled kernel, read-only like a batch's own arrays (one
 # compiled signature for every call)
@@ -459,6 +462,65 @@ def _solve_values(m_mat: FloatArray, d: FloatArray, ok: NDArray[np.bool_]) -> Fl
     return np.where(ok, np.einsum("...i,...i->...", x, d), np.nan)
 
 
+def _check_combinations(m: int) -> None:
+    if 2**m > MAX_COMBINATIONS:
+        raise ProblemTooLarge(
+            f"ellipsoid variant='two': {m} contacts give 2^{m} = {2**m:,}"
+            f" ellipsoid combinations per grasp, above {MAX_COMBINATIONS:,} (m <= 20; m = 20 takes"
+            " about 6 s and 1 GB); use variant='one' (one ellipsoid per contact, no limit)"
+        )
+
+
+def _two_batch(
+    batch: ContactBatch, fmax: float | None, wrench: FloatArray | None, threshold: float, rule: str
+) -> tuple[NDArray[np.bool_], FloatArray, list[str]]:
+    """Variant two of a batch: the compiled kernel, and the numpy form where rank 6 is unproved.
+
+    :func:`graspbench.methods._jit_ellipsoid_two.ellipsoid_two` evaluates the 2^m choices of
+    every grasp whose rank 6 it certifies; the others go to :func:`_two` (the SVD decides).
+    """
+    from graspbench.methods._jit_ellipsoid_two import ellipsoid_two
+
+    m = batch.m
+    _check_combinations(m)
+    b = len(batch)
+    fm = batch.fmax if fmax is None else np.full(b, float(fmax))
+    tors = batch.torsional_friction
+    rank6 = np.empty(b, dtype=bool)
+    values = np.empty(b)
+    pick = np.empty(b, dtype=np.int64)
+    outside = np.empty(b, dtype=np.int64)
+    ellipsoid_two(
+        batch.positions,
+        batch.frames,
+        batch.center,
+        batch.torque_scale,
+        batch.friction,
+        np.zeros((b, m)) if tors is None else np.array(tors),
+        tors is not None,
+        np.array(fm, dtype=float),
+        _PLUGIN_ARRAY,
+        _NO_WRENCH if wrench is None else _readonly(wrench),
+        wrench is not None,
+        rule == "all",
+        _CERTIFY,
+        rank6,
+        values,
+        pick,
+        outside,
+    )
+    fc, margin, statuses = _finish(m, rank6, values, threshold)
+    rest = np.flatnonzero(~rank6)
+    if rest.size:
+        fc_r, margin_r, statuses_r, _, _ = _two(
+            _problem_batch(batch, fmax, wrench, rest), threshold, rule
+        )
+        fc[rest], margin[rest] = fc_r, margin_r
+        for j, k in enumerate(rest.tolist()):
+            statuses[k] = statuses_r[j]
+    return fc, margin, statuses
+
+
 def _two(
     prob: _Problem, threshold: float, rule: str
 ) -> tuple[NDArray[np.bool_], FloatArray, list[str], list[tuple[int, ...]], NDArray[np.int_]]:
@@ -467,12 +529,7 @@ def _two(
     Returns force closure, margin and status per grasp, the deciding combination (0 = E1,
     1 = E2 per contact) and how many combinations have the wrench outside (``f_c >= m``).
     """
-    if 2**prob.m > MAX_COMBINATIONS:
-        raise ProblemTooLarge(
-            f"ellipsoid variant='two': {prob.m} contacts give 2^{prob.m} = {2**prob.m:,}"
-            f" ellipsoid combinations per grasp, above {MAX_COMBINATIONS:,} (m <= 20; m = 20 takes"
-            " about 6 s and 1 GB); use variant='one' (one ellipsoid per contact, no limit)"
-        )
+    _check_combinations(prob.m)
     b = prob.friction.shape[0]
     per_chunk = max(1, _BATCH_SYSTEMS // 2**prob.m)
     if b > per_chunk:  # bounded memory: (chunk, 2^m, 6, 6) systems at a time
@@ -573,10 +630,7 @@ def _batch(
     """
     m = batch.m
     if variant == "two":
-        fc, margin, statuses, _, _ = _two(
-            _problem_batch(batch, fmax, _as_wrench(wrench)), threshold, rule
-        )
-        return fc, margin, statuses
+        return _two_batch(batch, fmax, _as_wrench(wrench), threshold, rule)
     fm = batch.fmax if fmax is None else np.full(len(batch), float(fmax))
     w = _as_wrench(wrench)
     rank6, values = _frame_free_one(batch, fm, alpha, tangential, w)

@@ -604,3 +604,24 @@ def test_fig8_cases_err_both_ways_and_the_stand_in_contains_the_minkowski_sum():
     for case in (too_much, too_little):
         rim = fig["_minkowski"](case)
         assert max(case.stand_in_value(p) for p in rim.T) <= 2.0 + 1e-9
+
+
+@pytest.mark.parametrize("soft", [False, True])
+def test_variant_two_compiled_batch_equals_single_with_rank_deficient_and_frictionless(soft):
+    # the kernel certifies rank 6 itself and leaves the rest to the SVD: statuses, verdicts and
+    # margins as the single form, with a wrench, for grasps on a line and frictionless contacts
+    # (a frictionless soft finger makes some of E1's systems singular: f there is rounding)
+    rng = np.random.default_rng(12)
+    mus = [0.3, 0.6] if soft else [0.0, 0.6]
+    sets = [random_grasp(rng, 4, soft=soft, mu=rng.choice(mus, size=4)) for _ in range(20)]
+    p = np.array([[0.05, 0, 0], [-0.05, 0, 0], [0.03, 0, 0], [-0.02, 0, 0]])
+    kw = {"model": "soft", "torsional_friction": 0.01} if soft else {}
+    sets.insert(5, gb.ContactSet(p, -np.sign(p[:, :1]) * [1.0, 0, 0], 0.5, **kw))
+    options = {"variant": "two", "wrench": [0, 0, -1.0, 0.01, 0, 0], "threshold": 0.01}
+    bq = gb.evaluate_batch(gb.ContactBatch(sets), "ellipsoid", **options)
+    single = [gb.evaluate(cs, "ellipsoid", **options) for cs in sets]
+    assert list(bq.status) == [q.status for q in single]
+    # on a line, point contacts have no torque about it; soft fingers' torsion gives one
+    assert bq.status[5] == ("optimal" if soft else "rank_deficient")
+    assert bq.force_closure.tolist() == [q.force_closure for q in single]
+    np.testing.assert_allclose(bq.margin, [q.margin for q in single], rtol=1e-9, atol=1e-9)
