@@ -424,8 +424,15 @@ def _contained(
     gap = pa - pb
     if float(normal_b @ gap) < 0.0:
         return True
-    ba, bb = a.world_bounds(), b.world_bounds()
-    if np.any(bb[0] < ba[0]) or np.any(bb[1] > ba[1]):
+    ba, bb = a.box(), b.box()
+    if (
+        bb[0] < ba[0]
+        or bb[1] < ba[1]
+        or bb[2] < ba[2]
+        or bb[3] > ba[3]
+        or bb[4] > ba[4]
+        or (bb[5] > ba[5])
+    ):
         return False  # b does not fit inside a's box
     back = _unit(pb - pa)
     if back is None:  # pragma: no cover
