@@ -198,11 +198,16 @@ def _product_rows(c: FloatArray, i: NDArray[np.intp], j: NDArray[np.intp]) -> Fl
     return np.hstack([c[i] + c[j], -_lift(c[i], c[j])])
 
 
-def sdp_lower_bound(cs: ContactSet, products: bool = True) -> dict[str, Any] | None:
+def sdp_lower_bound(
+    cs: ContactSet, products: bool = True, cuts: FloatArray | None = None
+) -> dict[str, Any] | None:
     """Lower bound of the exact-cone L1 epsilon from the relaxation in the module docstring.
 
     ``products``: with the cone products (tighter, 2-3x the solve time), else with the
-    second-order-cone products ``l_j (l_i, B_i u)`` alone.
+    second-order-cone products ``l_j (l_i, B_i u)`` alone. ``cuts`` (k, 6): the relaxation of
+    the piece ``{u in W° : a . u >= 0 for each row a}`` only, with the products of the cuts with
+    each other and with every cone, ``(a . u) x_j`` in its second-order cone (a bound over
+    that piece of directions: :mod:`graspbench.methods._borst_branch`).
 
     Returns None when Clarabel does not solve the relaxation, at least to its reduced accuracy
     (an unbounded polar: the origin is not interior to W, or the solver stalled): then there
@@ -258,6 +263,8 @@ def sdp_lower_bound(cs: ContactSet, products: bool = True) -> dict[str, Any] | N
             blocks.append(rows)
             rhs.append(rhs_k)
             cones.append(clarabel.PSDTriangleConeT(order))
+    if cuts is not None and len(cuts):
+        _cut_rows(np.asarray(cuts, dtype=float), lifts, blocks, rhs, cones)
     blocks.append(_PSD_ROWS)
     rhs.append(_PSD_RHS)
     cones.append(clarabel.PSDTriangleConeT(7))
@@ -275,8 +282,38 @@ def sdp_lower_bound(cs: ContactSet, products: bool = True) -> dict[str, Any] | N
         "lower": scale / float(np.sqrt(tau)),
         "scale": scale,
         "tau": tau,
+        "first": x[:6].copy(),
+        "second": xm,
         **second_moment_factors(xm),
     }
+
+
+def _cut_rows(
+    cuts: FloatArray,
+    lifts: list[FloatArray],
+    blocks: list[FloatArray],
+    rhs: list[FloatArray],
+    cones: list[Any],
+) -> None:
+    """Append the rows of the cuts ``a . u >= 0`` and of their products (see sdp_lower_bound)."""
+    ea = np.hstack([np.zeros((len(cuts), 1)), cuts])  # (k, 7): a . u = ea . (1, u)
+    k = len(cuts)
+    pairs = [(i, j) for i in range(k) for j in range(i + 1, k)]
+    rows = [np.concatenate([-a, np.zeros(len(_TRI))]) for a in cuts]
+    rows += [-np.einsum("p,pqv,q->v", ea[i], _Y_COEF, ea[j]) for i, j in pairs]
+    blocks.append(np.array(rows))
+    rhs.append(np.zeros(len(rows)))
+    cones.append(clarabel.NonnegativeConeT(len(rows)))
+    for lift in lifts:  # (a . u) (l_j, B_j u) = E_j Y ea in the second-order cone
+        coef = np.einsum("kp,pqv,cq->ckv", lift, _Y_COEF, ea)  # (k cuts, 1 + r_j, n)
+        for row in coef:
+            blocks.append(-row)
+            rhs.append(np.zeros(len(row)))
+            cones.append(
+                clarabel.SecondOrderConeT(len(row))
+                if len(row) > 1
+                else clarabel.NonnegativeConeT(1)
+            )
 
 
 def certified_value(sol: Any) -> float | None:
@@ -418,6 +455,7 @@ def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
                 upper, direction = best["upper"], best["direction"]
         lower = max(float(sdp["lower"]), -np.inf if best is None else best["lower"])
         best = {"lower": lower, "upper": upper, "direction": direction, "steps": steps}
+        best["relaxation"] = sdp if products else None
         if upper - lower <= tol * upper:
             break
     return best

@@ -23,16 +23,19 @@ every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. 
 with exact cones curved certificates come first (:mod:`graspbench.methods._borst_sdp`): a
 semidefinite relaxation of ``1 / epsilon^2 = max |u|^2`` over the polar of W gives a lower bound
 without any polytope (first without, then with the products of the contacts' cones), and its
-rounding followed by a projective descent an upper bound; when they meet within ``tol`` no
-expansion round is run (``extras["rounds"] == 0``, ``extras["sdp_lower"]`` the bound),
-otherwise the expansion starts from both. An inner polytope needs facets at angular spacing
-~ sqrt(tol) along every direction family that comes near the minimum, so a grasp whose support
-function is nearly flat along a curve of directions makes it creep (the README's tripod: its
-disk terms are invariant under a one-parameter rotation of the directions, which only the
-normal-force terms break); when the polytope is still more than ``STALL_GAP * tol`` below the
-upper bound after ``STALL_ROUNDS`` rounds, the degree-4 moment relaxation
-(:mod:`graspbench.methods._borst_moment`, ``extras["moment_lower"]``) is asked once for both
-bounds before the expansion goes on. The expansion stops when ``upper - lower <= tol * upper``
+rounding followed by a projective descent an upper bound. When they do not meet within ``tol``,
+a branch and bound over pieces of directions (:mod:`graspbench.methods._borst_branch`: each
+piece a polyhedral cone, its relaxation with the products of its cuts) raises the lower bound
+and its pieces' moments give more upper-bound directions. When the bounds meet no expansion
+round is run (``extras["rounds"] == 0``; ``extras["sdp_lower"]`` the whole polar's bound,
+``extras["branch_relaxations"]`` the pieces solved), otherwise the expansion starts from both.
+Why the expansion alone is slow on symmetric grasps: an inner polytope needs facets at angular
+spacing ~ sqrt(tol) along every direction family that comes near the minimum, and the README's
+tripod has such a family (its cones' terms of h are invariant under a one-parameter rotation of
+the directions, which only the normal-force terms break; at mu -> inf a circle of minimisers),
+as have two antipodal soft fingers (rotation about their axis); the relaxation over the whole
+polar averages such minimisers, and the cuts separate them.
+The expansion stops when ``upper - lower <= tol * upper``
 (option ``tol``), or after ``max_iter`` rounds or once ``max_time`` seconds have passed (status
 ``inaccurate``: the bounds reached are valid, and the verdict stands when their sign is certain;
 ``extras["timeout"]`` says the clock stopped it; a relaxation already started is not cut short).
@@ -51,7 +54,6 @@ grasp (flat W) goes straight to the distance iteration, so its margin is <= 0.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -60,7 +62,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from graspbench.contacts import ContactSet
 from graspbench.methods import MethodSpec
-from graspbench.methods._borst_moment import moment_bounds
+from graspbench.methods._borst_branch import branch_bounds
 from graspbench.methods._borst_sdp import curved_bounds
 from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._common import check_choice, check_float, check_int, decided
@@ -88,13 +90,6 @@ QHULL_FALLBACK = "QJ"
 CONTAINS_TOL = 1e-9
 #: absolute gap [wrench units] at which both phases stop (the nearest-point SOCP's accuracy)
 ABS_TOL = 1e-8
-#: expansion rounds after which an L1 exact-cone expansion whose inner polytope is still more
-#: than ``STALL_GAP * tol`` (relative) below the upper bound counts as creeping and asks the
-#: degree-4 moment relaxation for its bounds, once (measured on the README's tripod after 30
-#: rounds: gaps 1.3e-3 and 3.9e-3 at mu 0.05 and 0.2, which converge in under 50 rounds;
-#: 2e-2 to 7e-2 at mu 2 to 10, which creep for hundreds; random grasps converge in < 15)
-STALL_ROUNDS = 30
-STALL_GAP = 10.0
 
 
 def contact_support_wrenches(
@@ -391,18 +386,13 @@ def _expand(
     max_iter: int,
     deadline: float = float("inf"),
     floor: float = float("-inf"),
-    escalate: Callable[[], dict[str, Any] | None] | None = None,
 ) -> dict[str, Any]:
     """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets.
 
     ``floor`` is a lower bound of epsilon known already (the curved certificate's): the lower
     bound is the larger of it and the nearest facet's offset. Stops unconverged, with
     ``timeout`` set, after the round in which ``time.perf_counter()`` passed ``deadline`` (the
-    bounds reached so far stay valid). ``escalate``, if given, is called once, after
-    ``STALL_ROUNDS`` rounds, when the polytope is still more than ``STALL_GAP * tol`` below the
-    upper bound; the bounds it returns (``lower``, ``upper``, ``direction``, as
-    :func:`graspbench.methods._borst_moment.moment_bounds`) join the expansion's, and the result
-    keeps them as ``moment``.
+    bounds reached so far stay valid).
     """
     out: dict[str, Any] = {"converged": False, "rounds": 0}
     try:
@@ -429,20 +419,6 @@ def _expand(
             if time.perf_counter() > deadline:
                 out["timeout"] = True
                 break
-            if (
-                escalate is not None
-                and out["rounds"] == STALL_ROUNDS
-                and "moment" not in out
-                and upper - lower > STALL_GAP * tol * upper
-            ):
-                out["moment"] = found = escalate()
-                if found is not None:
-                    h, s = oracle(found["direction"])
-                    upper = min(upper, float(h[0]), float(found["upper"]))
-                    if found["lower"] <= upper:  # (above a support value: solver noise)
-                        floor = max(floor, float(found["lower"]))
-                    hull.add(s)
-                    continue
             out["rounds"] += 1
             h, s = oracle(eq[order, :-1])
             upper = min(upper, float(h.min()))
@@ -506,6 +482,7 @@ def borst_epsilon(
     if full_rank and upper > 0.0 and norm == "l1" and edges is None:
         curved = curved_bounds(cs, tol)
     floor = float("-inf")
+    branch = None
     if curved is not None:
         h1, s1 = oracle(curved["direction"])
         upper = min(upper, float(h1[0]), curved["upper"])
@@ -514,11 +491,19 @@ def borst_epsilon(
             floor = curved["lower"]
         if upper - floor <= tol * upper + ABS_TOL:
             res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
+        elif curved["relaxation"] is not None:
+            target = upper * (1.0 - tol) - ABS_TOL
+            branch = branch_bounds(cs, curved["relaxation"], target, deadline)
+            hb, sb = oracle(branch["directions"])
+            upper = min(upper, float(hb.min()))
+            pts = np.vstack([pts, sb])
+            if floor < branch["lower"] <= upper:
+                floor = branch["lower"]
+            if upper - floor <= tol * upper + ABS_TOL:
+                res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
     if full_rank and upper > 0.0 and not res:
-        escalate = None if curved is None else lambda: moment_bounds(cs, tol)
-        res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor, escalate)
+        res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor)
         rounds += res["rounds"]
-    moment = res.get("moment")
     inside = bool(res) and res["lower"] > 0.0
     timeout = bool(res.get("timeout", False))
     outside = upper <= 0.0
@@ -563,7 +548,7 @@ def borst_epsilon(
         "hull_rebuilds": int(res.get("rebuilds", 0)),
         "sdp_lower": float("nan") if curved is None else float(curved["lower"]),
         "descent_steps": 0 if curved is None else int(curved["steps"]),
-        "moment_lower": float("nan") if moment is None else float(moment["lower"]),
+        "branch_relaxations": 0 if branch is None else int(branch["relaxations"]),
         **({"qhull": res["qhull"]} if "qhull" in res else {}),
     }
 

@@ -178,41 +178,42 @@ SOFT_PAIR_EPSILON = {None: 0.140028008, 1.0: 0.009987025}
 
 
 @pytest.mark.parametrize(
-    ("mu", "rounds", "settled_by"),
+    ("mu", "settled_by"),
     [
-        (0.05, 50, "expansion"),  # narrow cones: the polytope converges by itself
-        (1.0, 0, "sdp_lower"),  # the cone-product relaxation is exact here
-        (10.0, 30, "moment_lower"),  # the expansion creeps; the degree-4 relaxation closes it
-        (100.0, 0, "sdp_lower"),
-        (1e6, 0, "sdp_lower"),  # a continuum of minimising directions
+        (0.05, "branch"),  # the relaxation over all directions is 0.2 % low
+        (0.5, "branch"),  # the README's own example: 2.6 % low
+        (1.0, "sdp_lower"),  # the cone-product relaxation is exact here
+        (10.0, "branch"),  # 0.2 % low
+        (100.0, "sdp_lower"),
+        (1e6, "sdp_lower"),  # a continuum of minimising directions
     ],
 )
-def test_readme_tripod_is_settled_to_tol_within_bounded_rounds(
-    mu: float, rounds: int, settled_by: str
-) -> None:
-    q = gb.evaluate(_tripod(mu), "borst")
+def test_readme_tripod_is_settled_to_tol_without_expansion(mu: float, settled_by: str) -> None:
+    cs = _tripod(mu)
+    q = gb.evaluate(cs, "borst")
     upper = q.extras["upper"]
-    assert q.force_closure and q.status == "optimal" and q.extras["rounds"] <= rounds
+    assert q.force_closure and q.status == "optimal" and q.extras["rounds"] == 0
     assert q.margin <= upper <= q.margin * (1 + 1e-3)
     ref = TRIPOD_EPSILON.get(mu, mu / np.sqrt(2.0))  # eps / mu -> 1 / sqrt 2 from below
     assert ref * (1 - 1.1e-3) <= q.margin <= ref * (1 + 1e-5)
-    if settled_by == "expansion":
-        assert np.isnan(q.extras["moment_lower"]) and q.margin > q.extras["sdp_lower"]
+    pieces = q.extras["branch_relaxations"]
+    if settled_by == "sdp_lower":
+        assert q.margin == q.extras["sdp_lower"] and pieces == 0
     else:
-        assert q.margin == q.extras[settled_by]
-    if settled_by == "moment_lower":
-        # the degree-4 bound checked against the support function itself
+        assert q.margin > q.extras["sdp_lower"] * (1 + 1e-3) and 0 < pieces <= 64
+        # the pieces' bound checked against the support function itself
         u = np.random.default_rng(5).normal(size=(5000, 6))
         u /= np.linalg.norm(u, axis=1, keepdims=True)
-        assert q.margin <= contact_support(_tripod(mu), u).max(axis=1).min()
+        assert q.margin <= contact_support(cs, u).max(axis=1).min()
 
 
 def test_max_time_bounds_the_mid_cone_tripod() -> None:
-    # mu = 0.5: both relaxations are 2.6 % low (0.28019) and the expansion creeps for seconds
-    q = gb.evaluate(_tripod(0.5), "borst", max_time=0.2)
+    # mu = 0.5: the relaxations over all directions are 2.6 % low (0.28018); the pieces and then
+    # the expansion raise the bound until max_time stops them
+    q = gb.evaluate(_tripod(0.5), "borst", max_time=0.02)
     assert q.extras["timeout"] and q.status == "inaccurate" and q.extras["rounds"] < 500
     assert q.force_closure  # the lower bound's sign is certain
-    assert q.extras["sdp_lower"] == pytest.approx(0.280189, rel=1e-4)
+    assert q.extras["sdp_lower"] == pytest.approx(0.280177, rel=1e-4)
     assert 0.2801 <= q.margin <= TRIPOD_EPSILON[0.5] <= q.extras["upper"] + 1e-6
 
 
