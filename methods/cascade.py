@@ -35,7 +35,8 @@ decided by the first of these that applies:
    that rounding, ~1e-16 scale, cannot flip a sign). Then ``u . G f < 0`` for every nonzero f in
    the cones, so no internal force exists at all. Candidates: ``-y/|y|`` of every round (the
    direction away from the ellipsoid's centre) and ``-d/|d|``; the best one is kept.
-4. ``"socp"``: the SOCP itself (options ``tol``, ``max_iter`` as ``socp``).
+4. ``"socp"``: the SOCP itself (options ``tol``, ``max_iter`` as ``socp``; ``max_iter`` also
+   caps the batched interior-point method below, at most its own 40).
    In the batch form, the grasps left here go first to the batched interior-point method of
    :mod:`graspbench.methods._ipm` (``"ipm"``): it decides a grasp only by the same two kinds of
    verified certificate (an internal force with ``s_lower > 10 tol``; a separating direction
@@ -405,6 +406,7 @@ def decide_many(
             *(None if a is None else a[rest] for a in arrays),
             floor=10.0 * float(tol),
             band=float(tol),
+            max_iter=min(int(max_iter), _ipm.MAX_ITER),  # max_iter bounds every IPM here
             g=cert.g[rest],
             sigma_lb=cert.sigma_lb[rest],
         )
