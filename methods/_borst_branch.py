@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from graspbench.contacts import ContactSet
-from graspbench.methods._borst_sdp import sdp_lower_bound
+from graspbench.methods._borst_sdp import relaxation_base, solve_relaxation
 
 FloatArray = NDArray[np.float64]
 
@@ -54,6 +54,7 @@ def branch_bounds(
     heap: list[tuple[float, int, FloatArray, dict[str, Any]]] = [
         (float(root["lower"]), 0, np.zeros((0, 6)), root)
     ]
+    base = relaxation_base(cs, products=True)
     solved, count, stuck = 0, 1, False
     candidates = [root["first"], root["eigenvectors"][:, -1]]
     while heap[0][0] < target and solved < MAX_RELAXATIONS and time.perf_counter() < deadline:
@@ -61,7 +62,7 @@ def branch_bounds(
         a = _split_direction(node)
         kids = []
         for sign in (1.0, -1.0):
-            kid = sdp_lower_bound(cs, True, np.vstack([cuts, sign * a]))
+            kid = solve_relaxation(base, np.vstack([cuts, sign * a]))
             solved += 1
             if kid is None:
                 stuck = True

@@ -217,6 +217,11 @@ def sdp_lower_bound(
     ``F F^T = X`` (the relaxation's second moments: Gaussian directions ``F z`` round it to
     candidate maximisers) and ``eigenvectors`` (6, 6), X's, by increasing eigenvalue.
     """
+    return solve_relaxation(relaxation_base(cs, products), cuts)
+
+
+def relaxation_base(cs: ContactSet, products: bool = True) -> dict[str, Any]:
+    """The relaxation's data and rows before any cuts (reused by every piece of a branching)."""
     c, bs = polar_data(cs)
     scale = max([float(np.abs(c).max())] + [float(np.abs(b).max()) for b in bs if b.size])
     c = c / scale  # scaled units: epsilon / scale
@@ -263,8 +268,15 @@ def sdp_lower_bound(
             blocks.append(rows)
             rhs.append(rhs_k)
             cones.append(clarabel.PSDTriangleConeT(order))
+    return {"scale": scale, "lifts": lifts, "blocks": blocks, "rhs": rhs, "cones": cones}
+
+
+def solve_relaxation(base: dict[str, Any], cuts: FloatArray | None = None) -> dict[str, Any] | None:
+    """:func:`sdp_lower_bound` from :func:`relaxation_base`'s rows, with ``cuts`` (k, 6)."""
+    scale = base["scale"]
+    blocks, rhs, cones = list(base["blocks"]), list(base["rhs"]), list(base["cones"])
     if cuts is not None and len(cuts):
-        _cut_rows(np.asarray(cuts, dtype=float), lifts, blocks, rhs, cones)
+        _cut_rows(np.asarray(cuts, dtype=float), base["lifts"], blocks, rhs, cones)
     blocks.append(_PSD_ROWS)
     rhs.append(_PSD_RHS)
     cones.append(clarabel.PSDTriangleConeT(7))
