@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 
 import graspbench.robots as robots
+from graspbench.exceptions import ModelError
 from graspbench.planner import wholebody
 from graspbench.planner.planner import attempts_stopped_by, build_world, object_boxes
 from graspbench.planner.scenario import load_scenario
 from graspbench.planner.selection import select_styles
 from graspbench.planner.styles import load_styles
-from graspbench.robots import balance, collision
+from graspbench.robots import balance, collision, ik
 
 
 @pytest.fixture(scope="module")
@@ -126,3 +127,30 @@ def test_attempts_stopped_by_counts_every_attempt():
         "no palm pose reached by the IK 3 of 5, the palm in the object 2 of 5"
     )
     assert attempts_stopped_by({}, 0) == ""
+
+
+def test_the_table_as_a_constraint_of_the_ik_keeps_the_squatting_body_out_of_it(talos):
+    # a top approach to a can on a 0.4 m table, the palm 13 cm above the table top: the
+    # squatting answer puts the right thigh 5 mm into the table; with the table as a
+    # constraint of each QP step the same pose is reached with every body link 5 mm clear
+    from graspbench import objects
+
+    table = collision.from_environment(objects.table(height=0.4, distance=0.3))
+    pose = np.array(
+        [[0.0, -1.0, 0.0, 0.434], [-1.0, 0.0, 0.0, -0.1625], [0.0, 0.0, -1.0, 0.5315], [0, 0, 0, 1]]
+    )
+    links = wholebody.body_links(talos, "squat")
+    assert "leg_right_3_link" in links and "hdh_base" not in links
+    assert "arm_right_7_link" not in links  # fixed to the palm: the palm pose places it
+    free = wholebody.reach(talos, "squat", talos.q0, pose, restarts=1, max_iterations=60)
+    assert free.success
+    assert collision.touching(talos, free.q, table, links) == ("leg_right_3_link", "table/top")
+    kept = wholebody.reach(
+        talos, "squat", talos.q0, pose, restarts=1, max_iterations=60, environment=table
+    )
+    assert kept.success and collision.touching(talos, kept.q, table, links) is None
+    near = collision.link_distances(talos, kept.q, table, links)
+    assert min(d.distance for d in near.values()) > 0.005 - 1e-4
+    with pytest.raises(ModelError, match="clearance must be a distance >= 0"):
+        ik.whole_body_ik(talos, talos.q0, pose, environment=table, avoid_links=links,
+                         clearance=-0.01)  # fmt: skip

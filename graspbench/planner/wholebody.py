@@ -102,6 +102,7 @@ def reach(
     max_iterations: int = 100,
     payload: tuple[float, FloatArray] | None = None,
     diagnose: bool = False,
+    environment: Sequence[Any] = (),
 ) -> ReachResult:
     """Solve the palm IK at one fallback level.
 
@@ -115,6 +116,10 @@ def reach(
     max_iterations : iterations of each IK attempt.
     payload : ``(mass [kg], point (3,) [m])``: the grasped object, for the balance.
     diagnose : measure which limit stopped a failed whole-body IK (``limit``).
+    environment : collision objects (world frame) that the whole-body levels keep the body's
+        links clear of, as constraints of the IK (the hand's links and those fixed to the palm
+        excepted: the palm pose places them); none by default (the planner rejects answers
+        that touch the environment instead).
     """
     from graspbench.robots import ik
 
@@ -140,6 +145,8 @@ def reach(
         max_iterations=max_iterations,
         payload=payload,
         diagnose=diagnose,
+        environment=environment,
+        avoid_links=body_links(robot, level) if environment else (),
     )
     return ReachResult(
         bool(r.success),
@@ -150,6 +157,17 @@ def reach(
         float(r.extras["balance_margin"]),
         str(r.extras.get("limit", "")),
     )
+
+
+def body_links(robot: Any, level: str) -> list[str]:
+    """The links a level's joints move, less the hand's and those fixed to the palm."""
+    from graspbench.planner.algorithm import hand_links, moving_links
+
+    hand = set(hand_links(robot))
+    wrist = robot.model.getJointId(robot.arm_joints[-1]) if robot.arm_joints else -1
+    fixed = {robot.model.frames[g.parentFrame].name for g in robot.geometry.geometryObjects
+             if g.parentJoint == wrist}  # fmt: skip
+    return [lk for lk in moving_links(robot, level) if lk not in hand and lk not in fixed]
 
 
 def unreached(

@@ -623,6 +623,54 @@ class _Balance:
         return self.a @ jac, self.b - self.a @ com
 
 
+@dataclass(frozen=True)
+class _Avoid:
+    """The environment as linear constraints: each near link point keeps ``margin`` [m] off.
+
+    At every step, each of ``links`` whose world box comes within ``active`` [m] of an
+    environment object's is measured (python-fcl); a pair nearer than ``active`` gives
+    ``n . (J_p dq) >= margin - d``: the link's nearest point ``p`` may approach the object
+    along its outward normal ``n`` by no more than the distance it has above ``margin``.
+    """
+
+    robot: Any
+    q_full: FloatArray  # the full configuration the reduced one expands into
+    links: tuple[str, ...]
+    environment: tuple[Any, ...]
+    margin: float
+    active: float
+
+    def inequality(self, body: _Body, data: Any, qr: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """``(G, h)`` with ``G dq <= h``, rows for the near pairs at ``qr`` (maybe none).
+
+        ``data`` must hold ``computeJointJacobians(body.model, data, qr)``.
+        """
+        from graspbench.robots import collision
+
+        model = body.model
+        q = body.expand(qr, self.q_full)
+        rows, rhs = [], []
+        for g in collision.link_geometries(self.robot, q, self.links):
+            if not model.existFrame(g.link):  # pragma: no cover - a link of a locked joint
+                continue
+            for e in self.environment:
+                if collision.box_gap(g.obj.world_bounds(), e.world_bounds()) >= self.active:
+                    continue
+                d = collision.distance(g.obj, e)
+                if d.distance >= self.active:
+                    continue
+                fid = model.getFrameId(g.link)
+                pin.updateFramePlacement(model, data, fid)
+                jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+                arm = np.asarray(d.point_a) - data.oMf[fid].translation
+                point_jac = jac[:3] - _skew(arm) @ jac[3:]  # velocity of the link point
+                rows.append(-(np.asarray(d.normal_b) @ point_jac))
+                rhs.append(d.distance - self.margin)
+        if not rows:
+            return np.zeros((0, model.nv)), np.zeros(0)
+        return np.array(rows), np.array(rhs)
+
+
 #: a QP attempt stops after this many steps in a row without 2 % progress
 _STALL_QP = 8
 
@@ -663,6 +711,7 @@ def _solve_qp_ik(
     tol_position: float,
     tol_rotation: float,
     joint_limits: bool = True,
+    avoid: _Avoid | None = None,
 ) -> _Attempt:
     """Differential IK, one QP per step (DAQP), from ``qr`` until converged or stalled.
 
@@ -749,7 +798,19 @@ def _solve_qp_ik(
             a_mat[k : k + 2] = g
             bupper[nv + k : nv + k + 2] = h
             blower[nv + k : nv + k + 2] = h
-        dq, _, flag, _ = daqp.solve(hess, grad, a_mat, bupper, blower, sense)
+        if avoid is None:
+            dq, _, flag, _ = daqp.solve(hess, grad, a_mat, bupper, blower, sense)
+        else:  # the environment's rows (as many as near pairs) ahead of the others
+            g_env, h_env = avoid.inequality(body, data, q)
+            n_env = len(h_env)
+            dq, _, flag, _ = daqp.solve(
+                hess,
+                grad,
+                np.vstack([g_env, a_mat]),
+                np.concatenate([bupper[:nv], h_env, bupper[nv:]]),
+                np.concatenate([blower[:nv], np.full(n_env, -1e30), blower[nv:]]),
+                np.concatenate([sense[:nv], np.zeros(n_env, dtype=np.intc), sense[nv:]]),
+            )
         if flag <= 0:  # no step satisfies the constraints (the balance cannot hold)
             break
         q = pin.integrate(model, q, np.asarray(dq))
@@ -868,6 +929,9 @@ def whole_body_ik(
     payload: Any = None,
     diagnose: bool = False,
     method: str = "qp",
+    environment: Sequence[Any] = (),
+    avoid_links: Sequence[str] = (),
+    clearance: float = 0.005,
 ) -> IKResult:
     """Palm pose IK of the whole body: arm, torso (twist, bend) and legs (squat), feet fixed.
 
@@ -894,6 +958,11 @@ def whole_body_ik(
         ``"dls"``: damped least squares over the arm, torso and a virtual pelvis-height joint,
         legs solved afterwards, balance only checked at the end (no diagnosis). The last two
         are kept to compare against.
+    environment, avoid_links, clearance : ``method="qp"`` only: each of ``avoid_links`` keeps
+        ``clearance`` [m] off every collision object of ``environment`` (world frame), as a
+        linear constraint of each step's QP for the pairs within 5 cm (see :class:`_Avoid`);
+        none by default. The answer's ``extras["environment_distance"]`` [m] is then the
+        smallest link-environment distance at the answer.
 
     Returns
     -------
@@ -946,6 +1015,13 @@ def whole_body_ik(
         a, b = balance.support_halfplanes(robot, q)
         held = _Balance(a, b - min_balance_margin - _COM_SLACK, extra)
     posture = body.reduce(robot.q0)
+    avoid = None
+    if len(environment) and len(avoid_links) and method == "qp":
+        if not (math.isfinite(clearance) and clearance >= 0.0):
+            raise ModelError(
+                f"whole_body_ik: clearance must be a distance >= 0 [m], got {clearance}"
+            )
+        avoid = _Avoid(robot, q, tuple(avoid_links), tuple(environment), float(clearance), 0.05)
 
     def solve(start: FloatArray, iterations: int, balanced: bool = True, limited: bool = True):
         """One attempt from ``start``; ``balanced``/``limited``: keep those constraints."""
@@ -955,7 +1031,8 @@ def whole_body_ik(
                                feet, _pink_limits(body, keep, limited), posture, iterations,
                                tol_position, tol_rotation)  # fmt: skip
         return _solve_qp_ik(body, start, frame, target, feet, keep, posture, iterations,
-                            tol_position, tol_rotation, joint_limits=limited)  # fmt: skip
+                            tol_position, tol_rotation, joint_limits=limited,
+                            avoid=avoid)  # fmt: skip
 
     lo, hi = body.model.lowerPositionLimit, body.model.upperPositionLimit
     start = np.clip(body.reduce(q), lo, hi)
@@ -977,10 +1054,16 @@ def whole_body_ik(
     diagnosis = None
     if diagnose:
         diagnosis = (body, best, solve, held is not None, max_iterations)
-    return _whole_body_result(
+    out = _whole_body_result(
         robot, q, q_out, target, frame, tol_position, tol_rotation, min_balance_margin, extra,
         total, attempt, body.joints, diagnosis,
     )  # fmt: skip
+    if avoid is not None:
+        from graspbench.robots import collision
+
+        near = collision.link_distances(robot, out.q, list(environment), list(avoid_links))
+        out.extras["environment_distance"] = min(d.distance for d in near.values())
+    return out
 
 
 def _whole_body_result(
