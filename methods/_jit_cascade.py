@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from graspbench.methods._jit_ellipsoid import cholesky6, fast_kernel, inverse_lower6, kernel
+from graspbench.methods._jit_linalg import cholesky6, fast_kernel, inverse_lower6, kernel
 
 #: the codes of ``Certificates.decided``: undecided, rank (set by the caller), positive, negative
 UNDECIDED, POSITIVE, NEGATIVE = 0, 2, 3

@@ -13,8 +13,7 @@ import math
 import numpy as np
 
 from graspbench.methods._jit_cascade import frame_columns_one
-from graspbench.methods._jit_ellipsoid import cholesky6, fast_kernel
-from graspbench.methods._jit_socp import rank6_bound
+from graspbench.methods._jit_linalg import cholesky6, fast_kernel, rank6_bound
 
 
 @fast_kernel

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from graspbench.methods._jit_cascade import positive, support, support_safety
-from graspbench.methods._jit_ellipsoid import cholesky6, fast_kernel, kernel
+from graspbench.methods._jit_linalg import cholesky6, fast_kernel, kernel
 
 #: the cone's axis coordinate within a contact's block (the frame coordinates t1, t2, n[, tau])
 AXIS = 2

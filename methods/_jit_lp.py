@@ -23,8 +23,7 @@ import math
 import numpy as np
 
 from graspbench.methods._jit_cascade import frame_columns_one
-from graspbench.methods._jit_ellipsoid import kernel
-from graspbench.methods._jit_socp import rank6_bound
+from graspbench.methods._jit_linalg import kernel, rank6_bound
 
 #: primal and dual feasibility tolerance of the checked answer, and phase 1's infeasibility bound
 FEAS_TOL = 1e-9
@@ -224,7 +223,7 @@ def point_contact_data(
 
     ``ring`` (k, 3): the generators' frame coefficients ``(cos th_j, sin th_j, 1)``; generator j
     of contact i is ``n + mu_i (cos th_j t1 + sin th_j t2)`` with its torque. Returns whether
-    rank 6 is certified (:func:`graspbench.methods._jit_socp.rank6_bound`).
+    rank 6 is certified (:func:`graspbench.methods._jit_linalg.rank6_bound`).
     """
     m = positions.shape[0]
     k = ring.shape[0]

@@ -13,11 +13,13 @@ s* > 10 tol (a smaller s* is the boundary within the solver's tolerance, reporte
 0); the margin is s* [N of normal force per contact, with the mean normal force 1 N].
 
 Hot path: the constraint matrix's sparsity pattern is cached per pattern of contact kinds (only
-G, mu and mu_t change between grasps); G, A's values in that CSC order and a rank-6 certificate
-(the SVD when it does not hold) come from one compiled kernel call
-(:mod:`graspbench.methods._jit_socp`), and the values go to a reused Clarabel solver through its
-data update, with cached settings and iterative refinement off (see :func:`_settings`).
-Measured figures, and Clarabel's own floor, are in ``docs/benchmarks.md``.
+G, mu and mu_t change between grasps); G and A's values in that CSC order are written with an
+index precomputed per structure, rank 6 is certified from the eigenvalues of G G^T (the SVD when
+that does not hold), and the values go to a reused Clarabel solver through its data update,
+with cached settings and iterative refinement off (see :func:`_settings`). No compiled kernel:
+the ground truth needs no JIT (a fresh process would pay about a second for numba's import
+before its first answer). Measured figures, and Clarabel's own floor, are in
+``docs/benchmarks.md``.
 """
 
 from __future__ import annotations
@@ -36,13 +38,7 @@ from graspbench.methods._clarabel import Csc as _Csc
 from graspbench.methods._clarabel import settings as clarabel_settings
 from graspbench.methods._clarabel import solve as _solve_fresh
 from graspbench.methods._clarabel import solve_reusing as _solve_reusing
-from graspbench.methods._common import (
-    RANK_CERTIFY,
-    check_float,
-    check_int,
-    decided,
-    rank6_certified,
-)
+from graspbench.methods._common import check_float, check_int, decided, rank6_certified
 from graspbench.methods._linalg import SKEW as _SKEW
 from graspbench.quality import (
     INACCURATE,
@@ -61,9 +57,6 @@ _INFEASIBLE = {
     clarabel.SolverStatus.AlmostPrimalInfeasible,
 }
 _ANSWERED = _SOLVED | _ALMOST | _INFEASIBLE
-#: the compiled kernel's torsional friction of point contacts (read-only like a ContactSet's)
-_NO_TORSION = np.zeros(1)
-_NO_TORSION.setflags(write=False)
 
 
 def _kinds(cs: ContactSet) -> tuple[bool, tuple[tuple[bool, bool], ...]]:
@@ -171,14 +164,6 @@ class _Structure:
         ).astype(np.intp)
         self.fric_idx = np.array(self.fric_cols, dtype=np.intp)
         self.fric_contact_idx = np.array(self.fric_contacts, dtype=np.intp)
-        # the same coefficients as a recipe for the compiled kernel (see _jit_socp.socp_data)
-        self.coef_code = np.zeros(n, dtype=np.intp)
-        self.coef_contact = np.zeros(n, dtype=np.intp)
-        self.coef_code[self.fric_idx] = 1
-        self.coef_contact[self.fric_idx] = self.fric_contact_idx
-        self.coef_code[self.tors_cols] = np.where(self.tors_scale, 2, 3)
-        self.coef_contact[self.tors_cols] = self.tors_contacts
-        self.width = width
         indptr = [0, *np.cumsum(7 + is_fn.astype(np.int64)).tolist()]
         indptr.append(indptr[-1] + self.n_s)
         self.indptr = indptr
@@ -335,36 +320,36 @@ def run(cs: ContactSet, *, tol: float = 1e-8, max_iter: int = 100) -> Quality:
 
 
 def single_problem(cs: ContactSet) -> tuple[Any, np.ndarray, np.ndarray, bool]:
-    """``(structure, G (6, n), A's values, rank 6 certified)`` of one grasp, in one kernel call.
+    """``(structure, G (6, n), A's values, rank 6 certified)`` of one grasp.
 
-    G is over the wrench basis in this SOCP's column order; a rank not certified is the SVD's
+    G is over the wrench basis in this SOCP's column order; rank 6 is certified by
+    :func:`graspbench.methods._common.rank6_certified`, and a rank not certified is the SVD's
     (:func:`svd_rank`). For checks that work with G first and may then need
     :func:`answer_values` (``cascade``).
     """
-    from graspbench.methods._jit_socp import socp_data
-
     st = _structure(*_kinds(cs))
-    tors = cs.torsional_friction
-    g = np.empty((6, st.n))
-    values = np.empty(st.nnz)
-    certified = socp_data(
-        cs.positions,
-        cs.frames,
-        cs.center,
-        cs.torque_scale,
-        cs.friction,
-        _NO_TORSION if tors is None else tors,
-        st.width,
-        st.order,
-        st.source_one,
-        st.coef_base,
-        st.coef_code,
-        st.coef_contact,
-        RANK_CERTIFY,
-        g,
-        values,
-    )
-    return st, g, values, bool(certified)
+    frames = cs.frames
+    arms = (cs.positions - cs.center) * cs.torque_scale
+    bottom = (arms @ _SKEW).reshape(cs.m, 3, 3) @ frames
+    if st.soft:
+        cand = np.zeros((cs.m, 6, 4))
+        cand[:, :3, :3] = frames
+        cand[:, 3:, :3] = bottom
+        cand[:, 3:, 3] = frames[:, :, 2] * cs.torque_scale
+    else:
+        cand = np.concatenate((frames, bottom), axis=1)
+    # the columns of :func:`_columns` for this one grasp
+    g = np.ascontiguousarray(cand.transpose(1, 0, 2).reshape(6, -1)[:, st.order])
+    coef = st.coef_base.copy()
+    if st.fric_idx.size:
+        coef[st.fric_idx] = -cs.friction[st.fric_contact_idx]
+    if st.tors_cols.size:
+        tors = cs.torsional_friction
+        assert tors is not None
+        k = st.tors_contacts
+        coef[st.tors_cols] = -np.where(st.tors_scale, cs.friction[k], 1.0) / tors[k]
+    values = np.concatenate((g.ravel(), coef))[st.source_one]
+    return st, g, values, rank6_certified(g)
 
 
 def answer_values(

@@ -271,9 +271,9 @@ def test_rank_certificate_agrees_with_the_svd_and_never_certifies_a_deficient_ma
     assert not rank6_certified(rng.normal(size=(6, 5)))  # at most rank 5
 
 
-def test_compiled_rank_certificate_agrees_with_grasp_rank_near_degenerate_grasps():
+def test_single_problem_g_and_rank_agree_with_grasp_rank_near_degenerate_grasps():
     # three contacts pulled onto one line by eps: rank 6 well away from it, rank 5 on it; the
-    # kernel's bound certifies only what the SVD would count as rank 6, the rest goes to the SVD
+    # certificate holds only where the SVD counts rank 6, the rest goes to the SVD
     from graspbench.wrench import grasp_rank
 
     base = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0], [0.0, 0.05, 0.0]])
