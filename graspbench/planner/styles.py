@@ -221,7 +221,9 @@ def _load_cached(hand: str) -> tuple[GraspStyle, ...]:
     if not path.is_file():
         known = sorted(p.name.removesuffix("_styles.yaml") for p in DATA.glob("*_styles.yaml"))
         raise ConfigError(f"no grasp styles for hand {hand!r}; hands with styles: {known}")
-    doc = yaml.safe_load(path.read_text())
+    # libyaml's safe loader where PyYAML has it (about 9x faster on this file), the same document
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    doc = yaml.load(path.read_text(), Loader=loader)
     return tuple(style_from_dict(name, hand, rec, path.name) for name, rec in doc["styles"].items())
 
 
