@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from graspbench.methods._jit_linalg import cholesky6, fast_kernel, inverse_lower6, kernel
+from graspbench.methods._jit_linalg import cholesky6, fast_kernel, kernel, trace_inverse_frob2
 
 #: the codes of ``Certificates.decided``: undecided, rank (set by the caller), positive, negative
 UNDECIDED, POSITIVE, NEGATIVE = 0, 2, 3
@@ -296,13 +296,7 @@ def _certify_grasp(
         if rnd == 0:
             # rank: sigma_min(G) / sigma_max(G) >= sqrt(lam_min / lam_max) amin / amax,
             # lam_min(M) >= 1 / |L^-1|_F^2, lam_max(M) <= trace M
-            inverse_lower6(low, rec, inv)
-            frob2 = 0.0
-            tr = 0.0
-            for i in range(6):
-                tr += mat[i, i]
-                for j in range(i + 1):
-                    frob2 += inv[i, j] * inv[i, j]
+            tr, frob2 = trace_inverse_frob2(mat, low, rec, inv)
             amax = 0.0
             amin = math.inf
             for j in range(n):

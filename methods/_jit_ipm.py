@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from graspbench.methods._jit_cascade import positive, support, support_safety
-from graspbench.methods._jit_linalg import cholesky6, fast_kernel, kernel
+from graspbench.methods._jit_linalg import cholesky6, fast_kernel, gram6, kernel
 
 #: the cone's axis coordinate within a contact's block (the frame coordinates t1, t2, n[, tau])
 AXIS = 2
@@ -355,12 +355,7 @@ def solve_many(
                 a[i, c * w + AXIS] = gm[i, c * w + AXIS] * inv_mu[c]
             for j in range(n):
                 a[i, j] -= acc * cvec[j] / total
-        for i in range(6):
-            for i2 in range(i + 1):
-                acc = 0.0
-                for j in range(n):
-                    acc += a[i, j] * a[i2, j]
-                mat[i, i2] = mat[i2, i] = acc
+        gram6(a, mat)
         if not cholesky6(mat, low_aa, rec_aa):
             continue
         # start: the least-norm solution of A z = b, moved along the cone axes
@@ -416,12 +411,7 @@ def solve_many(
                             x[i, o + kk] = (vx2 * v[o + kk] - a[i, o + kk]) * beta[c]
                         else:
                             x[i, o + kk] = (vx2 * v[o + kk] + a[i, o + kk]) * beta[c]
-            for i in range(6):
-                for i2 in range(i + 1):
-                    acc = 0.0
-                    for j in range(n):
-                        acc += x[i, j] * x[i2, j]
-                    mat[i, i2] = mat[i2, i] = acc
+            gram6(x, mat)
             ok = cholesky6(mat, low, rec)
             alpha = 0.0
             if ok:

@@ -58,6 +58,36 @@ def inverse_lower6(low: np.ndarray, rec: np.ndarray, inv: np.ndarray) -> None:
             inv[i, j] = -acc * rec[i]
 
 
+@fast_kernel
+def gram6(x: np.ndarray, mat: np.ndarray) -> None:
+    """``mat = X X^T`` (6 x 6) of X (6, n)."""
+    n = x.shape[1]
+    for i in range(6):
+        for i2 in range(i + 1):
+            acc = 0.0
+            for j in range(n):
+                acc += x[i, j] * x[i2, j]
+            mat[i, i2] = mat[i2, i] = acc
+
+
+@fast_kernel
+def trace_inverse_frob2(
+    mat: np.ndarray, low: np.ndarray, rec: np.ndarray, inv: np.ndarray
+) -> tuple[float, float]:
+    """``(trace M, |L^-1|_F^2)`` of M and its factor (:func:`cholesky6`); ``inv`` is scratch.
+
+    ``lam_max(M) <= trace M`` and ``lam_min(M) >= 1 / |L^-1|_F^2``: the rank bounds' parts.
+    """
+    inverse_lower6(low, rec, inv)
+    frob2 = 0.0
+    tr = 0.0
+    for i in range(6):
+        tr += mat[i, i]
+        for j in range(i + 1):
+            frob2 += inv[i, j] * inv[i, j]
+    return tr, frob2
+
+
 @kernel
 def rank6_bound(g: np.ndarray, rank_certify: float) -> bool:
     """True if ``sigma_min / sigma_max`` of G (6, n) is certainly above ``rank_certify``.
@@ -66,25 +96,12 @@ def rank6_bound(g: np.ndarray, rank_certify: float) -> bool:
     ``sigma_min / sigma_max >= 1 / sqrt(trace M |L^-1|_F^2)``. False: not certified (the
     caller takes the SVD).
     """
-    n = g.shape[1]
     mat = np.empty((6, 6))
-    for i in range(6):
-        for i2 in range(i + 1):
-            acc = 0.0
-            for j in range(n):
-                acc += g[i, j] * g[i2, j]
-            mat[i, i2] = mat[i2, i] = acc
+    gram6(g, mat)
     low = np.empty((6, 6))
     rec = np.empty(6)
     if not cholesky6(mat, low, rec):
         return False
-    inv = np.empty((6, 6))
-    inverse_lower6(low, rec, inv)
-    frob2 = 0.0
-    tr = 0.0
-    for i in range(6):
-        tr += mat[i, i]
-        for j in range(i + 1):
-            frob2 += inv[i, j] * inv[i, j]
+    tr, frob2 = trace_inverse_frob2(mat, low, rec, np.empty((6, 6)))
     bound = tr * frob2
     return math.isfinite(bound) and bound > 0.0 and 1.0 / math.sqrt(bound) > rank_certify
