@@ -92,3 +92,20 @@ def test_socp_formulations_m4(benchmark, form):
     }[form]
     s = benchmark(call, cs)
     assert np.isclose(s, gb.evaluate(cs, "socp").extras["s_star"], atol=1e-6)
+
+
+def test_ellipsoid_variant_two_batch_m4(benchmark):
+    # the authors' plugin (2^4 ellipsoid choices per grasp) through its compiled batch form
+    sets = sphere_grasps(4, 2_000, seed=1)
+    batch = gb.ContactBatch(sets)
+    result = benchmark.pedantic(
+        gb.evaluate_batch,
+        args=(batch, "ellipsoid"),
+        kwargs={"variant": "two"},
+        rounds=5,
+        iterations=1,
+        warmup_rounds=1,
+    )
+    if benchmark.stats is not None:
+        benchmark.extra_info["grasps_per_s"] = len(sets) / benchmark.stats.stats.median
+    assert len(result) == len(sets)
