@@ -1,4 +1,4 @@
-"""The ``graspbench`` command: ``run | report | plan | methods | models | bench``.
+"""The ``graspbench`` command: ``run | report | plan | methods | models | bench | compile``.
 
 Each area owns its sub-commands: a module listed in :data:`COMMAND_MODULES` defines
 ``register(subparsers)``, which adds its parsers and sets ``func(args) -> int`` on each. This file
@@ -21,6 +21,7 @@ COMMAND_MODULES = (
     "graspbench.cli_methods",  # methods
     "graspbench.robots.cli",  # models
     "graspbench.bench",  # bench
+    "graspbench.compile",  # compile
 )
 
 

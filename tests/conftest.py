@@ -21,6 +21,32 @@ settings.register_profile(
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 
+def pytest_configure(config):
+    """Compile the numba kernels once, before any test (and before xdist starts its workers).
+
+    Without this, each worker would compile the same kernels at once on a fresh checkout (tens of
+    seconds of CPU each). With a warm cache (``graspbench compile`` or an earlier run) this is a
+    file-date test and nothing more.
+    """
+    if hasattr(config, "workerinput"):  # an xdist worker: the controller did it
+        return
+    from graspbench.compile import compile_kernels, kernels_cached
+
+    if kernels_cached():
+        return
+    import sys
+    import time
+
+    start = time.perf_counter()
+    try:
+        compile_kernels()
+    except Exception as error:  # the tests then compile on first use, and say what fails
+        print(f"graspbench: compiling the kernels failed ({error!r})", file=sys.stderr)
+        return
+    took = time.perf_counter() - start
+    print(f"graspbench: compiled the numba kernels in {took:.0f} s (cached)", file=sys.stderr)
+
+
 def pytest_collection_modifyitems(config, items):
     """Under pytest-xdist, keep the tests that share a module-scoped fixture on one worker.
 

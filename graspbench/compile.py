@@ -1,0 +1,135 @@
+"""``graspbench compile``: build the compiled (numba) kernels of the checks once, ahead of use.
+
+The hot loops of ``ellipsoid``'s batch form, ``lp``, and ``cascade`` (single and batch, with its
+batched interior-point method) are numba kernels (``methods/_jit_*.py``), compiled on a
+machine's first call and cached on disk (``cache=True``, in ``methods/__pycache__``). A cold
+compile takes tens of seconds of CPU; every later process loads the cache in about a second.
+This command pays the compile up front, spread over worker processes, so that a first
+experiment or test run does not (and two processes never compile the same kernel at once).
+
+Each task below reaches its kernels through the public API, so it compiles exactly what a user's
+call compiles. With a warm cache it only loads them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import os
+import time
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+#: the folder numba caches the kernels in (beside their source files)
+KERNEL_DIR = Path(__file__).resolve().parent.parent / "methods"
+
+
+def _grasps(soft: bool) -> list:
+    from graspbench.bench import sphere_grasps
+    from graspbench.contacts import ContactSet
+
+    grasps = sphere_grasps(4, 40, 0)
+    if not soft:
+        return grasps
+    return [
+        ContactSet(g.positions, g.normals, 0.5, model="soft", torsional_friction=0.01)
+        for g in grasps
+    ]
+
+
+def _ellipsoid_batch() -> None:
+    from graspbench.contacts import ContactBatch
+    from graspbench.methods import evaluate_batch
+
+    batch = ContactBatch(_grasps(False))
+    evaluate_batch(batch, "ellipsoid")
+    evaluate_batch(batch, "ellipsoid", variant="two")
+
+
+def _lp() -> None:
+    from graspbench.methods import evaluate
+
+    for cs in _grasps(False)[:5]:
+        evaluate(cs, "lp")
+
+
+def _cascade_single() -> None:
+    from graspbench.methods import evaluate
+
+    for cs in _grasps(False) + _grasps(True):
+        evaluate(cs, "cascade")
+
+
+def _cascade_batch() -> None:
+    from graspbench.contacts import ContactBatch
+    from graspbench.methods import evaluate_batch
+
+    for soft in (False, True):
+        evaluate_batch(ContactBatch(_grasps(soft)), "cascade")
+
+
+#: name -> task, the longest first (they are handed to the workers in this order)
+TASKS: dict[str, Callable[[], None]] = {
+    "cascade batch (certificates, interior point)": _cascade_batch,
+    "cascade single": _cascade_single,
+    "ellipsoid batch (variants one and two)": _ellipsoid_batch,
+    "lp": _lp,
+}
+
+
+def _run(name: str) -> tuple[str, float]:
+    start = time.perf_counter()
+    TASKS[name]()
+    return name, time.perf_counter() - start
+
+
+def kernels_cached() -> bool:
+    """True when every kernel module has numba cache files newer than its source.
+
+    A cheap test (no import of numba): numba itself decides whether a cache entry is valid.
+    """
+    sources = sorted(KERNEL_DIR.glob("_jit_*.py"))
+    cache = KERNEL_DIR / "__pycache__"
+    for source in sources:
+        index = list(cache.glob(f"{source.stem}.*.nbi"))
+        if not index or min(p.stat().st_mtime for p in index) < source.stat().st_mtime:
+            return False
+    return bool(sources)
+
+
+def compile_kernels(workers: int | None = None) -> list[tuple[str, float]]:
+    """Run every task of :data:`TASKS` in ``workers`` fresh processes.
+
+    ``workers`` defaults to the CPU count (at most the number of tasks); returns ``(task,
+    seconds)`` per task, in :data:`TASKS` order.
+    """
+    count = min(len(TASKS), workers or os.cpu_count() or 1)
+    if count <= 1:
+        return [_run(name) for name in TASKS]
+    context = multiprocessing.get_context("spawn")  # fresh interpreters: nothing inherited
+    with ProcessPoolExecutor(count, mp_context=context) as pool:
+        return list(pool.map(_run, TASKS))
+
+
+def _command(args: argparse.Namespace) -> int:
+    start = time.perf_counter()
+    warm = kernels_cached()
+    for name, seconds in compile_kernels(args.workers):
+        print(f"{name}: {seconds:.1f} s")
+    state = "loaded from the cache" if warm else "compiled and cached"
+    print(f"kernels {state} in {time.perf_counter() - start:.1f} s ({KERNEL_DIR / '__pycache__'})")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add ``graspbench compile``."""
+    parser = sub.add_parser(
+        "compile",
+        help="compile the numba kernels of the checks once (cached on disk)",
+        description=__doc__.split("\n\n")[0],
+    )
+    parser.add_argument(
+        "--workers", type=int, default=None, help="processes to compile in (default: CPU count)"
+    )
+    parser.set_defaults(func=_command)
