@@ -274,8 +274,8 @@ def evaluate_batch(contacts: Any, method: str, **options: Any) -> BatchQuality:
     elapsed = (time.perf_counter_ns() - start) * 1e-9
     fc = np.array(fc, dtype=bool)
     margin = np.array(margin, dtype=float)
-    undecided = np.array([s not in DECIDED_STATUSES for s in statuses], dtype=bool)
-    if undecided.any():
+    if not set(statuses) <= set(DECIDED_STATUSES):  # one set test, not one per grasp
+        undecided = np.array([s not in DECIDED_STATUSES for s in statuses], dtype=bool)
         fc[undecided] = False
         margin[undecided] = _NAN
     return BatchQuality(

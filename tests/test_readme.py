@@ -50,7 +50,7 @@ def test_using_it_snippet_runs(capsys):
 def test_models_snippet_runs_and_writes_its_picture(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     namespace: dict = {}
-    snippet = _snippet('scene.png', DOCS["planner.md"])
+    snippet = _snippet("scene.png", DOCS["planner.md"])
     exec(compile(snippet, "docs/planner.md:models", "exec"), namespace)
     assert (tmp_path / "scene.png").stat().st_size > 10_000
     assert namespace["res"].success and namespace["d"]
