@@ -303,19 +303,26 @@ def _derive_one(
     palm = robot.palm_frame
     q = robot.q0.copy()
 
-    frames = [palm] + [f for name in robot.fingers for f in robot.links[name] + [robot.tips[name]]]
+    # the frames of one finger (and the palm's) are computed together: a residual reads one
+    # finger's links at a time, so the other fingers' frames would be computed for nothing
+    groups = {name: [palm, *robot.links[name], robot.tips[name]] for name in robot.fingers}
+    group_of = {f: frames for frames in groups.values() for f in frames[1:]}
+    group_of[palm] = [palm]
     memo: dict[str, Any] = {"key": None, "points": {}}
 
     def palm_point(qq: FloatArray, frame: str) -> FloatArray:
-        """``frame``'s origin in the palm frame at ``qq`` (every frame's, computed once per q)."""
+        """``frame``'s origin in the palm frame at ``qq`` (its finger's frames, once per q)."""
         key = qq.tobytes()
-        if memo["key"] != key:
+        if memo["key"] != key or frame not in memo["points"]:
+            frames = group_of[frame]
             poses = robot.frame_poses(robot.apply_couplings(qq), frames)
             inv = np.linalg.inv(poses[palm])
-            memo["key"] = key
-            memo["points"] = {f: inv[:3, :3] @ poses[f][:3, 3] + inv[:3, 3] for f in frames}
-            for point in memo["points"].values():
+            points = {f: inv[:3, :3] @ poses[f][:3, 3] + inv[:3, 3] for f in frames}
+            for point in points.values():
                 point.setflags(write=False)  # shared by every caller at this q
+            if memo["key"] != key:
+                memo["key"], memo["points"] = key, {}
+            memo["points"].update(points)
         return memo["points"][frame]
 
     from graspbench.robots.hdh_urdf import PALM_EXTENTS, PALM_ORIGIN
