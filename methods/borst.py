@@ -23,12 +23,14 @@ every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. 
 with exact cones curved certificates come first (:mod:`graspbench.methods._borst_sdp`): a
 semidefinite relaxation of ``1 / epsilon^2 = max |u|^2`` over the polar of W gives a lower bound
 without any polytope (first without, then with the products of the contacts' cones), and its
-rounding followed by a projective descent an upper bound. When they do not meet within ``tol``,
-a branch and bound over pieces of directions (:mod:`graspbench.methods._borst_branch`: each
-piece a polyhedral cone, its relaxation with the products of its cuts) raises the lower bound
-and its pieces' moments give more upper-bound directions. When the bounds meet no expansion
-round is run (``extras["rounds"] == 0``; ``extras["sdp_lower"]`` the whole polar's bound,
-``extras["branch_relaxations"]`` the pieces solved), otherwise the expansion starts from both.
+rounding followed by a projective descent an upper bound. When they meet within ``tol`` no
+expansion round is run (``extras["rounds"] == 0``; ``extras["sdp_lower"]`` the whole polar's
+bound). Otherwise the expansion runs up to ``CREEP_ROUNDS`` rounds (most grasps close there,
+cheaper than one piece relaxation at many contacts); a grasp still open then is creeping, and a
+branch and bound over pieces of directions (:mod:`graspbench.methods._borst_branch`: each piece
+a polyhedral cone, its relaxation with the products of its cuts) raises the lower bound, its
+pieces' moments giving more upper-bound directions (``extras["branch_relaxations"]`` the pieces
+solved); the expansion goes on from there if they still do not meet.
 Why the expansion alone is slow on symmetric grasps: an inner polytope needs facets at angular
 spacing ~ sqrt(tol) along every direction family that comes near the minimum, and the README's
 tripod has such a family (its cones' terms of h are invariant under a one-parameter rotation of
@@ -90,6 +92,10 @@ QHULL_FALLBACK = "QJ"
 CONTAINS_TOL = 1e-9
 #: absolute gap [wrench units] at which both phases stop (the nearest-point SOCP's accuracy)
 ABS_TOL = 1e-8
+#: expansion rounds run before the branch and bound: seeded random grasps of 5-8 contacts
+#: converged within 33 (0.03-0.32 s), cheaper than one piece relaxation at m = 8 (0.25-0.3 s);
+#: a grasp still open after these is creeping (the symmetric ones), and the pieces take over
+CREEP_ROUNDS = 40
 
 
 def contact_support_wrenches(
@@ -492,17 +498,23 @@ def borst_epsilon(
         if upper - floor <= tol * upper + ABS_TOL:
             res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
         elif curved["relaxation"] is not None:
-            target = upper * (1.0 - tol) - ABS_TOL
-            branch = branch_bounds(cs, curved["relaxation"], target, deadline)
-            hb, sb = oracle(branch["directions"])
-            upper = min(upper, float(hb.min()))
-            # only the best candidate's support point joins the polytope: a hull started from
-            # the many clustered ones was measured over 100x slower per expansion round
-            pts = np.vstack([pts, sb[np.argmin(hb)]])
-            if floor < branch["lower"] <= upper:
-                floor = branch["lower"]
-            if upper - floor <= tol * upper + ABS_TOL:
-                res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
+            res = _expand(oracle, pts, upper, tol, min(CREEP_ROUNDS, max_iter), deadline, floor)
+            rounds += res["rounds"]
+            creeping = not res["converged"] and not res.get("timeout") and "qhull" not in res
+            if creeping and res["upper"] > 0.0:
+                upper, pts = min(upper, float(res["upper"])), res["points"]
+                target = upper * (1.0 - tol) - ABS_TOL
+                branch = branch_bounds(cs, curved["relaxation"], target, deadline)
+                hb, sb = oracle(branch["directions"])
+                upper = min(upper, float(hb.min()))
+                # only the best candidate's support point joins the polytope: a hull started
+                # from the many clustered ones was measured over 100x slower per round
+                pts = np.vstack([pts, sb[np.argmin(hb)]])
+                if floor < branch["lower"] <= upper:
+                    floor = branch["lower"]
+                res = {}
+                if upper - floor <= tol * upper + ABS_TOL:
+                    res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
     if full_rank and upper > 0.0 and not res:
         res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor)
         rounds += res["rounds"]

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 import graspbench as gb
+from graspbench.bench import sphere_grasps
 from graspbench.methods._borst_sdp import sdp_lower_bound
-from graspbench.methods.borst import SupportOracle, contact_support_wrenches
+from graspbench.methods.borst import CREEP_ROUNDS, SupportOracle, contact_support_wrenches
 from graspbench.wrench import contact_support
 
 
@@ -180,31 +181,46 @@ SOFT_PAIR_EPSILON = {None: 0.140028008, 1.0: 0.009987025}
 @pytest.mark.parametrize(
     ("mu", "settled_by"),
     [
-        (0.05, "branch"),  # the relaxation over all directions is 0.2 % low
-        (0.5, "branch"),  # the README's own example: 2.6 % low
+        (0.05, "expansion"),  # the relaxation is 0.2 % low; the expansion closes it in time
+        (0.5, "branch"),  # the README's own example: 2.6 % low, and the expansion creeps
         (1.0, "sdp_lower"),  # the cone-product relaxation is exact here
         (10.0, "branch"),  # 0.2 % low
         (100.0, "sdp_lower"),
         (1e6, "sdp_lower"),  # a continuum of minimising directions
     ],
 )
-def test_readme_tripod_is_settled_to_tol_without_expansion(mu: float, settled_by: str) -> None:
+def test_readme_tripod_is_settled_to_tol(mu: float, settled_by: str) -> None:
     cs = _tripod(mu)
     q = gb.evaluate(cs, "borst")
     upper = q.extras["upper"]
-    assert q.force_closure and q.status == "optimal" and q.extras["rounds"] == 0
+    rounds, pieces = q.extras["rounds"], q.extras["branch_relaxations"]
+    assert q.force_closure and q.status == "optimal"
     assert q.margin <= upper <= q.margin * (1 + 1e-3)
     ref = TRIPOD_EPSILON.get(mu, mu / np.sqrt(2.0))  # eps / mu -> 1 / sqrt 2 from below
     assert ref * (1 - 1.1e-3) <= q.margin <= ref * (1 + 1e-5)
-    pieces = q.extras["branch_relaxations"]
     if settled_by == "sdp_lower":
-        assert q.margin == q.extras["sdp_lower"] and pieces == 0
-    else:
-        assert q.margin > q.extras["sdp_lower"] * (1 + 1e-3) and 0 < pieces <= 64
+        assert q.margin == q.extras["sdp_lower"] and pieces == 0 and rounds == 0
+    elif settled_by == "expansion":
+        assert 0 < rounds <= CREEP_ROUNDS and pieces == 0
+    else:  # the expansion ran its creep budget, then the pieces closed the gap at once
+        assert rounds == CREEP_ROUNDS and 0 < pieces <= 64
+        assert q.margin > q.extras["sdp_lower"] * (1 + 1e-3)
         # the pieces' bound checked against the support function itself
         u = np.random.default_rng(5).normal(size=(5000, 6))
         u /= np.linalg.norm(u, axis=1, keepdims=True)
         assert q.margin <= contact_support(cs, u).max(axis=1).min()
+
+
+def test_many_contacts_are_settled_by_the_expansion_not_the_pieces() -> None:
+    # eight contacts: one piece relaxation costs about 0.3 s, and a branch and bound run first
+    # took over 10 s on such grasps (fc_compare timed out on 8 of 300); the expansion closes them
+    # in a few dozen rounds, so the pieces are never asked
+    for cs in sphere_grasps(8, 4, 1, friction=1.0):
+        q = gb.evaluate(cs, "borst")
+        assert q.status == "optimal" and q.extras["branch_relaxations"] == 0
+        assert q.extras["rounds"] <= CREEP_ROUNDS
+        assert q.margin <= q.extras["upper"] <= q.margin * (1 + 1e-3) + 1e-8
+        assert q.force_closure == gb.evaluate(cs, "socp").force_closure
 
 
 def test_max_time_bounds_the_mid_cone_tripod() -> None:
