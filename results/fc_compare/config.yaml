@@ -66,10 +66,13 @@ methods:
   max_points: 1000
 - name: lp
   edges: 4
+  solver: dense
 - name: lp
   edges: 8
+  solver: dense
 - name: lp
   edges: 16
+  solver: dense
 - name: ellipsoid
   alpha: 0.5
   tangential: 0.7071067811865475
@@ -134,6 +137,7 @@ ground_truth:
 timing:
   repeats: 3
   budget: 0.05
+  warm: true
   time_limit: 10.0
   shift: 1.0e-05
 executor:
