@@ -14,11 +14,10 @@ from __future__ import annotations
 
 import os
 
-import numpy as np
 import pytest
 
 import graspbench as gb
-from graspbench.bench import sphere_grasps
+from graspbench.bench import soft_pair, sphere_grasps, tripod
 
 pytestmark = pytest.mark.benchmark
 
@@ -69,21 +68,8 @@ def test_linf_hull_k8_m4(benchmark):
     assert [q.margin for q in results] == pytest.approx(exact, abs=1e-6)
 
 
-def _tripod(mu: float) -> gb.ContactSet:
-    th = 2 * np.pi * np.arange(3) / 3
-    p = np.c_[np.cos(th), np.sin(th), np.zeros(3)] * 0.05
-    return gb.ContactSet(p, -p, friction=mu)
-
-
-def _soft_pair(scale: float | None) -> gb.ContactSet:
-    p = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0]])
-    return gb.ContactSet(
-        p, -p, friction=0.2, model="soft", torsional_friction=0.02, torque_scale=scale
-    )
-
-
-SYMMETRIC = {f"tripod_mu{mu:g}": _tripod(mu) for mu in (0.05, 0.2, 0.5, 1, 2, 5, 10, 100, 1e6)}
-SYMMETRIC |= {"soft_pair_default_scale": _soft_pair(None), "soft_pair_unit_scale": _soft_pair(1.0)}
+SYMMETRIC = {f"tripod_mu{mu:g}": tripod(mu) for mu in (0.05, 0.2, 0.5, 1, 2, 5, 10, 100, 1e6)}
+SYMMETRIC |= {"soft_pair_default_scale": soft_pair(None), "soft_pair_unit_scale": soft_pair(1.0)}
 
 
 @pytest.mark.parametrize("case", list(SYMMETRIC))

@@ -93,6 +93,21 @@ class Timing:
         }
 
 
+def tripod(mu: float) -> ContactSet:
+    """The README's grasp: 3 point contacts at 120 degrees on a 5 cm sphere, inward normals."""
+    th = 2 * np.pi * np.arange(3) / 3
+    p = np.c_[np.cos(th), np.sin(th), np.zeros(3)] * 0.05
+    return ContactSet(p, -p, friction=mu)
+
+
+def soft_pair(torque_scale: float | None = None) -> ContactSet:
+    """Two antipodal soft fingers, mu 0.2, torsional friction 0.02 m (symmetric about the axis)."""
+    p = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0]])
+    return ContactSet(
+        p, -p, friction=0.2, model="soft", torsional_friction=0.02, torque_scale=torque_scale
+    )
+
+
 def time_calls(
     call: Callable[[Any], Any],
     items: Sequence[Any],

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import graspbench as gb
-from graspbench.bench import sphere_grasps
+from graspbench.bench import soft_pair, sphere_grasps, tripod
 from graspbench.methods._borst_sdp import sdp_lower_bound
 from graspbench.methods.borst import CREEP_ROUNDS, SupportOracle, contact_support_wrenches
 from graspbench.wrench import contact_support
@@ -149,21 +149,6 @@ def test_oracle_l1_and_linf_relation() -> None:
     assert np.allclose(np.einsum("dk,dk->d", u, s), hinf)
 
 
-def _tripod(mu: float) -> gb.ContactSet:
-    """The README's grasp: 3 contacts at 120 degrees on a 5 cm sphere, inward normals."""
-    th = 2 * np.pi * np.arange(3) / 3
-    p = np.c_[np.cos(th), np.sin(th), np.zeros(3)] * 0.05
-    return gb.ContactSet(p, -p, friction=mu)
-
-
-def _soft_pair(scale: float | None) -> gb.ContactSet:
-    """Two antipodal soft fingers: a grasp symmetric about its axis."""
-    p = np.array([[0.05, 0.0, 0.0], [-0.05, 0.0, 0.0]])
-    return gb.ContactSet(
-        p, -p, friction=0.2, model="soft", torsional_friction=0.02, torque_scale=scale
-    )
-
-
 #: the tripod's L1 epsilon: the least max_i h_i(u) that a local minimisation over the unit sphere
 #: reached from 20 to 60 seeded starts (SLSQP; an upper bound that agrees with borst's certified
 #: lower bound to 5e-6; at mu = 100 the minimisers form a continuum)
@@ -190,7 +175,7 @@ SOFT_PAIR_EPSILON = {None: 0.140028008, 1.0: 0.009987025}
     ],
 )
 def test_readme_tripod_is_settled_to_tol(mu: float, settled_by: str) -> None:
-    cs = _tripod(mu)
+    cs = tripod(mu)
     q = gb.evaluate(cs, "borst")
     upper = q.extras["upper"]
     rounds, pieces = q.extras["rounds"], q.extras["branch_relaxations"]
@@ -226,7 +211,7 @@ def test_many_contacts_are_settled_by_the_expansion_not_the_pieces() -> None:
 def test_max_time_bounds_the_mid_cone_tripod() -> None:
     # mu = 0.5: the relaxations over all directions are 2.6 % low (0.28018); the pieces and then
     # the expansion raise the bound until max_time stops them
-    q = gb.evaluate(_tripod(0.5), "borst", max_time=0.02)
+    q = gb.evaluate(tripod(0.5), "borst", max_time=0.02)
     assert q.extras["timeout"] and q.status == "inaccurate" and q.extras["rounds"] < 500
     assert q.force_closure  # the lower bound's sign is certain
     assert q.extras["sdp_lower"] == pytest.approx(0.280177, rel=1e-4)
@@ -237,7 +222,7 @@ def test_max_time_bounds_the_mid_cone_tripod() -> None:
 def test_antipodal_soft_fingers_are_settled_at_once(scale: float | None) -> None:
     # a continuum of minimising directions (the grasp's axis is a symmetry axis); at unit scale
     # the torsion bounds epsilon near mu_t = 0.02 and the lever arms near mu * 0.05 = 0.01
-    cs = _soft_pair(scale)
+    cs = soft_pair(scale)
     q = gb.evaluate(cs, "borst")
     assert q.force_closure == gb.evaluate(cs, "socp").force_closure is True
     assert q.status == "optimal" and q.extras["rounds"] == 0
