@@ -13,6 +13,18 @@ from graspbench.planner.selection import match, select_styles, sort_desc
 from graspbench.planner.styles import GRC, KINDS, SEED_KINDS, SIZES, load_styles
 
 
+def _blocked_on(world, table):
+    """The faces of the world-placed box ``world`` that the table's parts block."""
+    import fcl
+
+    env = [
+        fcl.CollisionObject(fcl.Box(*b.extents), fcl.Transform(b.pose[:3, :3], b.pose[:3, 3]))
+        for b in table.parts.values()
+    ]
+    (marked,) = mark_touching([world], env)
+    return [f for f in marked.faces() if not marked.free[f.index]]
+
+
 def test_ocp_of_a_rotated_box_recovers_its_axes_and_edges():
     rot = trimesh.transformations.euler_matrix(0.3, -0.5, 1.1)
     mesh = trimesh.creation.box(extents=(0.20, 0.10, 0.05), transform=rot)
@@ -51,16 +63,10 @@ def test_a_handle_does_not_tilt_the_box_of_an_upright_mug():
     can = ocp_from_mesh(objects.load("can_350ml").mesh)
     assert can.axis_of_revolution is not None
     # on a table, the face on the table top is the one blocked, level (it leaned 9.4 degrees)
-    import fcl
-
     table = objects.table(0.95)
-    world = box.transformed(mug.pose_on(table.surface_height, (0.6, -0.1), 0.7))
-    env = [
-        fcl.CollisionObject(fcl.Box(*b.extents), fcl.Transform(b.pose[:3, :3], b.pose[:3, 3]))
-        for b in table.parts.values()
-    ]
-    (marked,) = mark_touching([world], env)
-    blocked = [f for f in marked.faces() if not marked.free[f.index]]
+    blocked = _blocked_on(
+        box.transformed(mug.pose_on(table.surface_height, (0.6, -0.1), 0.7)), table
+    )
     assert len(blocked) == 1
     np.testing.assert_allclose(blocked[0].normal, [0.0, 0.0, -1.0], atol=1e-12)
 
@@ -86,15 +92,7 @@ def test_face_on_the_table_is_not_free():
     table = objects.table(0.72)
     pose = can.pose_on(table.surface_height, (0.6, 0.0))
     (box,) = split_regions(can.mesh)
-    world = box.transformed(pose)
-    import fcl
-
-    env = [
-        fcl.CollisionObject(fcl.Box(*b.extents), fcl.Transform(b.pose[:3, :3], b.pose[:3, 3]))
-        for b in table.parts.values()
-    ]
-    (marked,) = mark_touching([world], env)
-    blocked = [f for f in marked.faces() if not marked.free[f.index]]
+    blocked = _blocked_on(box.transformed(pose), table)
     assert len(blocked) == 1
     np.testing.assert_allclose(blocked[0].normal, [0, 0, -1], atol=1e-6)
 
