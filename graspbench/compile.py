@@ -1,9 +1,10 @@
 """``graspbench compile``: build the compiled (numba) kernels of the checks once, ahead of use.
 
-The hot loops of ``ellipsoid``'s batch form, ``lp``, and ``cascade`` (single and batch, with its
-batched interior-point method) are numba kernels (``methods/_jit_*.py``), compiled on a
-machine's first call and cached on disk (``cache=True``, in ``methods/__pycache__``). A cold
-compile takes tens of seconds of CPU; every later process loads the cache in about a second.
+The hot loops of ``ellipsoid``'s batch form, ``lp``, ``cascade`` (single and batch, with its
+batched interior-point method) and the raw-array batches' unit normals, torque scales and frames
+are numba kernels (``methods/_jit_*.py``), compiled on a machine's first call and cached on disk
+(``cache=True``, in ``methods/__pycache__``). A cold compile takes tens of seconds of CPU; every
+later process loads the cache in about a second.
 This command pays the compile up front, spread over worker processes, so that a first
 experiment or test run does not (and two processes never compile the same kernel at once).
 
@@ -69,12 +70,23 @@ def _cascade_batch() -> None:
         evaluate_batch(ContactBatch(_grasps(soft)), "cascade")
 
 
+def _raw_arrays() -> None:
+    from graspbench.contacts import ContactBatch
+    from graspbench.methods import evaluate_batch
+
+    batch = ContactBatch(_grasps(False))
+    arrays = {"positions": batch.positions, "normals": batch.normals, "friction": 0.5}
+    for method in ("ellipsoid", "cascade"):
+        evaluate_batch(arrays, method)
+
+
 #: name -> task, the longest first (they are handed to the workers in this order)
 TASKS: dict[str, Callable[[], None]] = {
     "cascade batch (certificates, interior point)": _cascade_batch,
     "cascade single": _cascade_single,
     "ellipsoid batch (variants one and two)": _ellipsoid_batch,
     "lp": _lp,
+    "raw-array batches (unit normals, torque scales, frames)": _raw_arrays,
 }
 
 

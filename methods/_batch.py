@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from graspbench.contacts import MODELS, ContactSet, tangent_basis
+from graspbench.contacts import MODELS, ContactSet
 from graspbench.exceptions import ContactSetError
 
 FloatArray = NDArray[np.float64]
@@ -50,6 +50,13 @@ def _real(value: ArrayLike, name: str) -> FloatArray:
             f"{name}: value at index {where} is {float(out[where])!r}; every entry must be"
             f" finite (shape {out.shape})"
         )
+    return out
+
+
+def _frozen(values: FloatArray) -> FloatArray:
+    """A read-only C-ordered view (a copy only if not C-ordered): one compiled signature."""
+    out = np.ascontiguousarray(values).view()
+    out.setflags(write=False)
     return out
 
 
@@ -129,15 +136,17 @@ class ArrayBatch(Sequence[ContactSet]):
                 f"normals: expected shape {p.shape} like positions, got shape {n.shape}"
             )
         b, m = p.shape[:2]
-        lengths = np.sqrt(np.einsum("bmk,bmk->bm", n, n))  # (a sum over length 3 is slow)
-        zero = lengths < 1e-12
-        if zero.any():
-            k, i = (int(x) for x in np.argwhere(zero)[0])
+        from graspbench.methods._jit_batch import default_scale, unit_normals
+
+        unit = np.empty(p.shape)
+        zero = unit_normals(_frozen(n), unit)
+        if zero >= 0:
+            k, i = divmod(zero, m)
             raise ContactSetError(
                 f"normals: grasp {k}, contact {i} is {n[k, i].tolist()} (zero length); normals"
                 " must be non-zero"
             )
-        n = n / lengths[:, :, None]
+        n = unit
         if model not in MODELS:
             raise ContactSetError(f"model: {model!r} is not one of {list(MODELS)}")
         mu = _per_contact(friction, b, m, "friction")
@@ -162,9 +171,8 @@ class ArrayBatch(Sequence[ContactSet]):
                 )
             c = np.ascontiguousarray(np.broadcast_to(c0, (b, 3)))
         if torque_scale is None:
-            arm = p - c[:, None, :]
-            radius = np.sqrt(np.einsum("bmk,bmk->bm", arm, arm)).max(axis=1)
-            gamma = np.where(radius > 1e-12, 1.0 / np.where(radius > 1e-12, radius, 1.0), 1.0)
+            gamma = np.empty(b)
+            default_scale(_frozen(p), _frozen(c), gamma)
         else:
             gamma = _per_grasp(torque_scale, b, "torque_scale")
         self.m = m
@@ -184,11 +192,14 @@ class ArrayBatch(Sequence[ContactSet]):
     def frames(self) -> FloatArray:
         """(b, m, 3, 3) contact frames, columns t1 t2 n, built on first use.
 
-        The frame-free batch forms (the ellipsoid's) never need them.
+        The tangents of :func:`graspbench.contacts.tangent_basis` (the same numbers, one
+        compiled pass: :mod:`graspbench.methods._jit_batch`). The frame-free batch forms (the
+        ellipsoid's) never need them.
         """
-        b, m = self.friction.shape
-        t1, t2 = tangent_basis(self.normals.reshape(-1, 3))
-        out = np.stack((t1.reshape(b, m, 3), t2.reshape(b, m, 3), self.normals), axis=3)
+        from graspbench.methods._jit_batch import tangent_frames
+
+        out = np.empty((*self.normals.shape, 3))
+        tangent_frames(_frozen(self.normals), out)
         out.setflags(write=False)
         return out
 
