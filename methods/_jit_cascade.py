@@ -14,7 +14,13 @@ import math
 
 import numpy as np
 
-from graspbench.methods._jit_linalg import cholesky6, fast_kernel, kernel, trace_inverse_frob2
+from graspbench.methods._jit_linalg import (
+    cholesky6,
+    fast_kernel,
+    kernel,
+    solve6,
+    trace_inverse_frob2,
+)
 
 #: the codes of ``Certificates.decided``: undecided, rank (set by the caller), positive, negative
 UNDECIDED, POSITIVE, NEGATIVE = 0, 2, 3
@@ -66,34 +72,76 @@ def project(
 ) -> bool:
     """One ellipsoid projection: ``M = G D^2 G^T``, ``M y = G c``, ``f = c - D^2 G^T y``.
 
-    ``low``/``rec`` keep M's Cholesky factor; False (nothing else written) if M is not PD.
+    One pass over G's columns, M's 21 sums (``mij``) and G c's six (``yi``) in registers.
+    ``low``/``rec`` keep M's Cholesky factor; False (``force`` not written) if M is not PD.
     """
-    n = g.shape[1]
-    for i in range(6):
-        acc = 0.0
-        for k in range(n):
-            acc += g[i, k] * centres[k]
-        y[i] = acc
-        for j in range(i + 1):
-            acc = 0.0
-            for k in range(n):
-                a2 = axes[k] * axes[k]
-                acc += g[i, k] * g[j, k] * a2
-            mat[i, j] = acc
-            mat[j, i] = acc
+    m00 = m01 = m02 = m03 = m04 = m05 = m11 = m12 = m13 = m14 = m15 = m22 = m23 = m24 = m25 = (
+        m33
+    ) = m34 = m35 = m44 = m45 = m55 = 0.0
+    y0 = y1 = y2 = y3 = y4 = y5 = 0.0
+    for k in range(g.shape[1]):
+        a2 = axes[k] * axes[k]
+        ck = centres[k]
+        x0, x1, x2, x3, x4, x5 = g[0, k], g[1, k], g[2, k], g[3, k], g[4, k], g[5, k]
+        y0 += x0 * ck
+        y1 += x1 * ck
+        y2 += x2 * ck
+        y3 += x3 * ck
+        y4 += x4 * ck
+        y5 += x5 * ck
+        s0 = a2 * x0
+        s1 = a2 * x1
+        s2 = a2 * x2
+        s3 = a2 * x3
+        s4 = a2 * x4
+        s5 = a2 * x5
+        m00 += s0 * x0
+        m01 += s0 * x1
+        m02 += s0 * x2
+        m03 += s0 * x3
+        m04 += s0 * x4
+        m05 += s0 * x5
+        m11 += s1 * x1
+        m12 += s1 * x2
+        m13 += s1 * x3
+        m14 += s1 * x4
+        m15 += s1 * x5
+        m22 += s2 * x2
+        m23 += s2 * x3
+        m24 += s2 * x4
+        m25 += s2 * x5
+        m33 += s3 * x3
+        m34 += s3 * x4
+        m35 += s3 * x5
+        m44 += s4 * x4
+        m45 += s4 * x5
+        m55 += s5 * x5
+    mat[0, 0] = m00
+    mat[0, 1] = mat[1, 0] = m01
+    mat[0, 2] = mat[2, 0] = m02
+    mat[0, 3] = mat[3, 0] = m03
+    mat[0, 4] = mat[4, 0] = m04
+    mat[0, 5] = mat[5, 0] = m05
+    mat[1, 1] = m11
+    mat[1, 2] = mat[2, 1] = m12
+    mat[1, 3] = mat[3, 1] = m13
+    mat[1, 4] = mat[4, 1] = m14
+    mat[1, 5] = mat[5, 1] = m15
+    mat[2, 2] = m22
+    mat[2, 3] = mat[3, 2] = m23
+    mat[2, 4] = mat[4, 2] = m24
+    mat[2, 5] = mat[5, 2] = m25
+    mat[3, 3] = m33
+    mat[3, 4] = mat[4, 3] = m34
+    mat[3, 5] = mat[5, 3] = m35
+    mat[4, 4] = m44
+    mat[4, 5] = mat[5, 4] = m45
+    mat[5, 5] = m55
+    y[0], y[1], y[2], y[3], y[4], y[5] = y0, y1, y2, y3, y4, y5
     if not cholesky6(mat, low, rec):
         return False
-    for i in range(6):  # forward: L z = d
-        acc = y[i]
-        for k in range(i):
-            acc -= low[i, k] * y[k]
-        y[i] = acc * rec[i]
-    for i in range(5, -1, -1):  # back: L^T y = z
-        acc = y[i]
-        for k in range(i + 1, 6):
-            acc -= low[k, i] * y[k]
-        y[i] = acc * rec[i]
-    for k in range(n):
+    solve6(low, rec, y, y)
+    for k in range(g.shape[1]):
         acc = 0.0
         for i in range(6):
             acc += g[i, k] * y[i]

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from graspbench.methods._jit_cascade import positive, support, support_safety
-from graspbench.methods._jit_linalg import cholesky6, fast_kernel, gram6, kernel
+from graspbench.methods._jit_linalg import cholesky6, fast_kernel, gram6, kernel, solve6
 
 #: the cone's axis coordinate within a contact's block (the frame coordinates t1, t2, n[, tau])
 AXIS = 2
@@ -78,21 +78,6 @@ def _transposed(a: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
         for i in range(6):
             acc += a[i, j] * y[i]
         out[j] = acc
-
-
-@fast_kernel
-def _solve6(low: np.ndarray, rec: np.ndarray, rhs: np.ndarray, out: np.ndarray) -> None:
-    """``out`` with ``L L^T out = rhs`` (the factor of :func:`cholesky6`)."""
-    for i in range(6):
-        acc = rhs[i]
-        for k in range(i):
-            acc -= low[i, k] * out[k]
-        out[i] = acc * rec[i]
-    for i in range(5, -1, -1):
-        acc = out[i]
-        for k in range(i + 1, 6):
-            acc -= low[k, i] * out[k]
-        out[i] = acc * rec[i]
 
 
 @fast_kernel
@@ -169,7 +154,7 @@ def _directions(
     _times(a, t2, s6)
     for i in range(6):
         s6[i] += r_p[i]
-    _solve6(low, rec, s6, dy)
+    solve6(low, rec, s6, dy)
     _transposed(a, dy, dw)
     for j in range(n):
         dw[j] = r_d[j] - dw[j]
@@ -181,9 +166,8 @@ def _directions(
     _times(a, dz, s6)
     for i in range(6):
         s6[i] = r_p[i] - s6[i]
-    miss = np.empty(6)
-    _solve6(low_aa, rec_aa, s6, miss)
-    _transposed(a, miss, t1)
+    solve6(low_aa, rec_aa, s6, s6)
+    _transposed(a, s6, t1)
     for j in range(n):
         dz[j] += t1[j]
 
@@ -359,7 +343,7 @@ def solve_many(
         if not cholesky6(mat, low_aa, rec_aa):
             continue
         # start: the least-norm solution of A z = b, moved along the cone axes
-        _solve6(low_aa, rec_aa, bvec, s6)
+        solve6(low_aa, rec_aa, bvec, s6)
         _transposed(a, s6, z)
         need = -math.inf
         for c in range(m):
