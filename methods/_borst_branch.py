@@ -43,8 +43,9 @@ def branch_bounds(
 ) -> dict[str, Any]:
     """Split the directions until every piece's bound reaches ``target`` [wrench units].
 
-    ``root``: the cone-product relaxation over all directions (as ``sdp_lower_bound`` returns
-    it). Stops at ``target``, after ``MAX_RELAXATIONS`` relaxations, once
+    ``root``: the cone-product relaxation over all directions or over a symmetry domain (as
+    ``sdp_lower_bound`` returns it, with that domain's walls in ``root["cuts"]``: the pieces
+    then split the domain). Stops at ``target``, after ``MAX_RELAXATIONS`` relaxations, once
     ``time.perf_counter()`` passes ``deadline``, or when a piece's relaxation fails (its
     parent's bound then stays the piece's). Returns ``lower`` (the smallest bound over the
     leaves), ``relaxations`` (solved), ``leaves`` and ``directions`` (k, 6): unit candidates
@@ -52,9 +53,9 @@ def branch_bounds(
     moments.
     """
     heap: list[tuple[float, int, FloatArray, dict[str, Any]]] = [
-        (float(root["lower"]), 0, np.zeros((0, 6)), root)
+        (float(root["lower"]), 0, np.asarray(root.get("cuts", np.zeros((0, 6)))), root)
     ]
-    base = relaxation_base(cs, products=True)
+    base = root["base"] if "base" in root else relaxation_base(cs, products=True)
     solved, count, stuck = 0, 1, False
     candidates = [root["first"], root["eigenvectors"][:, -1]]
     while heap[0][0] < target and solved < MAX_RELAXATIONS and time.perf_counter() < deadline:

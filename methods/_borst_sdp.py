@@ -38,7 +38,7 @@ from graspbench.methods._clarabel import Csc, settings, solve
 FloatArray = NDArray[np.float64]
 
 #: Clarabel settings of the relaxation and of the descent steps
-_SETTINGS = settings(1e-9, 1e-9, 1e-9, presolve=False)
+_SETTINGS = settings(1e-7, 1e-7, 1e-7, presolve=False)
 #: relative safety margin added to the relaxation's value before it becomes a bound (Clarabel
 #: mostly stops at its reduced accuracy here, "AlmostSolved"; measured: where the relaxation is
 #: exact, its epsilon exceeded a support value by up to 1.2e-5 of itself on 24 seeded grasps,
@@ -447,19 +447,167 @@ def rounded_upper(
     return projective_descent(cs, dirs[best], DESCENT_STEPS, 0.1 * tol, lower / (1.0 - tol))
 
 
+#: relative tolerance of the symmetry test (positions, normals, friction and the polar data)
+SYMMETRY_TOL = 1e-9
+#: copies ``T p`` of the best unit direction nearer p than this give no wall (the domain grows)
+WALL_MIN = 1e-3
+#: the most walls of a symmetry domain, those of the nearest copies first (measured on the
+#: README tripod, group order 12: 6 walls brought the relaxation within 2e-4 of epsilon at every
+#: mu from 0.05 to 1e6, 2 to 4 walls left up to 0.4 % at mu 5 and 10)
+DOMAIN_WALLS = 6
+
+
+def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Cross products of (..., 3) arrays (np.cross's checks cost more than the products)."""
+    return np.stack(
+        [
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ],
+        axis=-1,
+    )
+
+
+def _frames(a: FloatArray, b: FloatArray) -> FloatArray:
+    """(..., 3, 3) orthonormal columns: a's direction, b's part normal to a, their cross."""
+    e1 = a / np.linalg.norm(a, axis=-1, keepdims=True)
+    e2 = b - np.sum(b * e1, axis=-1, keepdims=True) * e1
+    e2 = e2 / np.linalg.norm(e2, axis=-1, keepdims=True)
+    return np.stack([e1, e2, _cross(e1, e2)], axis=-1)
+
+
+def symmetry_group(cs: ContactSet) -> list[FloatArray]:
+    """The wrench-space isometries ``T`` with ``h(T u) = h(u)`` that rigid motions induce.
+
+    A rotation or reflection Q about the torque reference point that maps every contact to a
+    contact (lever arm, normal, friction and torsional friction) maps the wrench set W to
+    itself through ``T = diag(Q, det(Q) Q)`` (torques are pseudovectors). Q is found from two
+    features (contact 0's normal and the first lever arm or normal not parallel to it) and
+    their candidate images, then every candidate is checked on all contacts and on the polar
+    data (``T c_i = c_j`` and ``T B_i^T B_i T^T = B_j^T B_j`` for a permutation j of i); the
+    maps found must form a group (else only the identity is returned). Grasps whose features
+    all lie on one line (a continuous symmetry) get the identity only. Returns (|G|, 6, 6)
+    matrices, identity first.
+    """
+    eye = np.eye(6)
+    m = cs.m
+    r = np.asarray(cs.lever_arms, dtype=float)
+    n = np.asarray(cs.normals, dtype=float)
+    n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    mu = np.asarray(cs.friction, dtype=float) * np.ones(m)
+    tf = cs.torsional_friction
+    mut = np.zeros(m) if tf is None else np.asarray(tf, dtype=float) * np.ones(m)
+    labels = np.column_stack([mu, mut])
+    tol = SYMMETRY_TOL * max(1.0, float(np.abs(r).max()), float(np.abs(labels).max()))
+    feats = np.vstack([r, n])  # row k: lever arm of contact k (k < m), else a normal
+    lengths = np.linalg.norm(feats, axis=1)
+    v1 = n[0]
+    off = np.linalg.norm(feats - np.outer(feats @ v1, v1), axis=1)
+    second = np.flatnonzero(off > 1e-6 * np.maximum(lengths, 1e-300))
+    if m < 2 or not len(second):
+        return [eye]
+    k2 = int(second[0])
+    v2, i2, first = feats[k2], k2 % m, k2 - k2 % m
+    same = np.all(np.abs(labels[:, None, :] - labels[None, :, :]) <= tol, axis=2)  # (m, m)
+    js, ls = np.nonzero(same[0][:, None] & same[i2][None, :])
+    w1, w2 = n[js], feats[first + ls]
+    fit = (np.abs(np.linalg.norm(w2, axis=1) - lengths[k2]) <= tol) & (
+        np.abs(np.sum(w1 * w2, axis=1) - v1 @ v2) <= tol
+    )
+    if not fit.any():
+        return [eye]
+    images = _frames(w1[fit], w2[fit])  # (k, 3, 3)
+    frame = _frames(v1, v2)
+    flip = np.array([np.eye(3), np.diag([1.0, 1.0, -1.0])])
+    qs = np.einsum("kab,sbc,dc->ksad", images, flip, frame).reshape(-1, 3, 3)
+    # each contact's image must be a contact with the same labels (a permutation)
+    qr, qn = np.einsum("kab,ib->kia", qs, r), np.einsum("kab,ib->kia", qs, n)
+    dist = np.linalg.norm(qr[:, :, None] - r[None, None], axis=3) + np.linalg.norm(
+        qn[:, :, None] - n[None, None], axis=3
+    )
+    hit = (dist <= tol) & same[None]
+    perm_ok = np.all(hit.sum(axis=2) == 1, axis=1) & np.all(hit.sum(axis=1) == 1, axis=1)
+    qs, hit = qs[perm_ok], hit[perm_ok]
+    if not len(qs):
+        return [eye]
+    ts = np.zeros((len(qs), 6, 6))
+    ts[:, :3, :3] = qs
+    ts[:, 3:, 3:] = np.linalg.det(qs)[:, None, None] * qs
+    perms = np.argmax(hit, axis=2)  # (k, m): contact i goes to perms[k, i]
+    c, bs = polar_data(cs)
+    grams = np.array([b.T @ b for b in bs])  # (m, 6, 6)
+    c_gap = np.abs(np.einsum("kab,ib->kia", ts, c) - c[perms]).max(axis=(1, 2))
+    g_gap = np.abs(np.einsum("kab,ibc,kdc->kiad", ts, grams, ts) - grams[perms]).max(axis=(1, 2, 3))
+    ok = (c_gap <= SYMMETRY_TOL * max(1.0, float(np.abs(c).max()))) & (
+        g_gap <= SYMMETRY_TOL * max(1.0, float(np.abs(grams).max()))
+    )
+    group = [eye]
+    for t in ts[ok]:
+        if all(np.abs(t - g).max() > 1e-6 for g in group):
+            group.append(t)
+    # closed under products (numerically), or no symmetry is used
+    gs = np.array(group)
+    products = np.einsum("aij,bjk->abik", gs, gs)
+    gaps = np.abs(products[:, :, None] - gs[None, None]).max(axis=(3, 4)).min(axis=2)
+    return group if gaps.max() <= 1e-6 else [eye]
+
+
+def domain_walls(group: list[FloatArray], direction: FloatArray) -> FloatArray:
+    """(k, 6) unit normals ``a`` of a symmetry domain ``{u : a . u >= 0}`` around ``direction``.
+
+    For a unit p and a group G of isometries with ``h(T u) = h(u)``, the Dirichlet domain
+    ``D(p) = {u : (p - T p) . u >= 0 for every T in G}`` meets every orbit: for any u, the T
+    maximising ``(T p) . u`` maps ``T^-1 u`` into D(p). So ``max |u|`` over the polar equals its
+    maximum over ``D(p)``, and over any domain with fewer of these walls (a larger set): the
+    relaxation over it is a bound for all directions. Kept: the ``DOMAIN_WALLS`` walls of the
+    copies ``T p`` nearest p, none of a copy nearer than ``WALL_MIN`` (whose wall's normal would
+    be rounding noise). p is the best direction found, so that its copies, the symmetric
+    minimisers, lie in other domains and the relaxation cannot average them.
+    """
+    p = np.asarray(direction, dtype=float)
+    p = p / np.linalg.norm(p)
+    walls = np.array([p - t @ p for t in group[1:]]).reshape(-1, 6)
+    gaps = np.linalg.norm(walls, axis=1)
+    order = np.argsort(gaps)
+    order = order[gaps[order] >= WALL_MIN][:DOMAIN_WALLS]
+    return np.asarray(walls[order] / gaps[order, None])
+
+
 def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
     """Epsilon bounds from the relaxation (lower) and its roundings and descent (upper).
 
-    The relaxation without the cone products is solved first; when its bounds do not meet
-    within ``tol``, the one with them. Returns None when no relaxation gives a bound (or one
-    below ``SDP_MIN_BOUND`` of the data's scale); else ``lower``, ``upper`` (wrench units),
-    ``direction`` (6,) the unit direction of ``upper``, ``steps`` (descent steps taken).
+    Up to three relaxations, until the bounds meet within ``tol``: without the cone products;
+    with them over the symmetry domain of the best direction found so far, when the grasp has
+    symmetries (:func:`symmetry_group`, :func:`domain_walls`); with them over all directions
+    (the branch and bound's root: measured, a branching from a domain of one wall, a grasp
+    with only a mirror symmetry, took 64 pieces where the whole polar's took 22). Returns None
+    when no relaxation gives a bound (or one below ``SDP_MIN_BOUND`` of the data's scale); else
+    ``lower``, ``upper`` (wrench units), ``direction`` (6,) the unit direction of ``upper``,
+    ``steps`` (descent steps taken), ``symmetries`` (the group's order, 1 for none or when it
+    was not asked for) and ``relaxation`` (the last cone-product relaxation solved, with its
+    ``cuts`` and the rows ``base`` for more pieces, or None).
     """
     best: dict[str, Any] | None = None
-    for products in (False, True):
-        sdp = sdp_lower_bound(cs, products)
+    order = 1
+    bases: dict[bool, dict[str, Any]] = {}
+    for stage in ("plain", "domain", "products"):
+        products = stage != "plain"
+        cuts = np.zeros((0, 6))
+        if stage == "domain":
+            if best is None:
+                continue
+            group = symmetry_group(cs)
+            order = len(group)
+            if order == 1:
+                continue
+            cuts = domain_walls(group, best["direction"])
+        if products not in bases:
+            bases[products] = relaxation_base(cs, products)
+        sdp = solve_relaxation(bases[products], cuts)
         if sdp is None or sdp["lower"] < SDP_MIN_BOUND * sdp["scale"]:
             continue
+        sdp["cuts"], sdp["base"] = cuts, bases[products]
         upper, direction, steps = rounded_upper(cs, sdp, tol)
         if best is not None:
             steps += best["steps"]
@@ -468,6 +616,7 @@ def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
         lower = max(float(sdp["lower"]), -np.inf if best is None else best["lower"])
         best = {"lower": lower, "upper": upper, "direction": direction, "steps": steps}
         best["relaxation"] = sdp if products else None
+        best["symmetries"] = order
         if upper - lower <= tol * upper:
             break
     return best

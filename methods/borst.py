@@ -563,6 +563,7 @@ def borst_epsilon(
         "sdp_lower": float("nan") if curved is None else float(curved["lower"]),
         "descent_steps": 0 if curved is None else int(curved["steps"]),
         "branch_relaxations": 0 if branch is None else int(branch["relaxations"]),
+        "symmetries": 1 if curved is None else int(curved["symmetries"]),
         **({"qhull": res["qhull"]} if "qhull" in res else {}),
     }
 

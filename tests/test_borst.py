@@ -7,7 +7,12 @@ import pytest
 
 import graspbench as gb
 from graspbench.bench import soft_pair, sphere_grasps, tripod
-from graspbench.methods._borst_sdp import sdp_lower_bound
+from graspbench.methods._borst_sdp import (
+    DOMAIN_WALLS,
+    domain_walls,
+    sdp_lower_bound,
+    symmetry_group,
+)
 from graspbench.methods.borst import CREEP_ROUNDS, SupportOracle, contact_support_wrenches
 from graspbench.wrench import contact_support
 
@@ -164,36 +169,59 @@ SOFT_PAIR_EPSILON = {None: 0.140028008, 1.0: 0.009987025}
 
 
 @pytest.mark.parametrize(
-    ("mu", "settled_by"),
+    ("mu", "symmetries"),
     [
-        (0.05, "expansion"),  # the relaxation is 0.2 % low; the expansion closes it in time
-        (0.5, "branch"),  # the README's own example: 2.6 % low, and the expansion creeps
-        (1.0, "sdp_lower"),  # the cone-product relaxation is exact here
-        (10.0, "branch"),  # 0.2 % low
-        (100.0, "sdp_lower"),
-        (1e6, "sdp_lower"),  # a continuum of minimising directions
+        (0.05, 12),  # the relaxation over all directions is 0.2 % low, over the domain exact
+        (0.5, 12),  # the README's own example: 2.6 % low over all directions
+        (1.0, 12),
+        (10.0, 12),  # 0.2 % low over all directions
+        (100.0, 1),  # exact without the cone products: the group is not asked for
+        (1e6, 1),  # a continuum of minimising directions
     ],
 )
-def test_readme_tripod_is_settled_to_tol(mu: float, settled_by: str) -> None:
+def test_readme_tripod_is_settled_by_one_relaxation(mu: float, symmetries: int) -> None:
     cs = tripod(mu)
     q = gb.evaluate(cs, "borst")
     upper = q.extras["upper"]
-    rounds, pieces = q.extras["rounds"], q.extras["branch_relaxations"]
     assert q.force_closure and q.status == "optimal"
     assert q.margin <= upper <= q.margin * (1 + 1e-3)
     ref = TRIPOD_EPSILON.get(mu, mu / np.sqrt(2.0))  # eps / mu -> 1 / sqrt 2 from below
     assert ref * (1 - 1.1e-3) <= q.margin <= ref * (1 + 1e-5)
-    if settled_by == "sdp_lower":
-        assert q.margin == q.extras["sdp_lower"] and pieces == 0 and rounds == 0
-    elif settled_by == "expansion":
-        assert 0 < rounds <= CREEP_ROUNDS and pieces == 0
-    else:  # the expansion ran its creep budget, then the pieces closed the gap at once
-        assert rounds == CREEP_ROUNDS and 0 < pieces <= 64
-        assert q.margin > q.extras["sdp_lower"] * (1 + 1e-3)
-        # the pieces' bound checked against the support function itself
-        u = np.random.default_rng(5).normal(size=(5000, 6))
-        u /= np.linalg.norm(u, axis=1, keepdims=True)
-        assert q.margin <= contact_support(cs, u).max(axis=1).min()
+    assert q.margin == q.extras["sdp_lower"]
+    assert q.extras["branch_relaxations"] == 0 and q.extras["rounds"] == 0
+    assert q.extras["symmetries"] == symmetries
+    # the bound checked against the support function itself
+    u = np.random.default_rng(5).normal(size=(5000, 6))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    assert q.margin <= contact_support(cs, u).max(axis=1).min()
+
+
+def _turned_tripod(mu: float, turn: float) -> gb.ContactSet:
+    # the README tripod with its second contact turned by ``turn`` rad about the axis
+    th = 2 * np.pi * np.arange(3) / 3 + np.array([0.0, turn, 0.0])
+    p = np.c_[np.cos(th), np.sin(th), np.zeros(3)] * 0.05
+    return gb.ContactSet(p, -p, friction=mu)
+
+
+def test_symmetry_group_keeps_the_support_function_and_its_domain_meets_every_orbit() -> None:
+    rng = np.random.default_rng(11)
+    u = rng.normal(size=(2000, 6))
+    cs = tripod(0.5)
+    group = symmetry_group(cs)
+    assert len(group) == 12  # 3 rotations x the mirrors through a contact and the plane
+    h = contact_support(cs, u).max(axis=1)
+    for t in group:
+        assert np.allclose(t @ t.T, np.eye(6), atol=1e-12)
+        assert np.allclose(contact_support(cs, u @ t.T).max(axis=1), h, rtol=1e-12)
+    walls = domain_walls(group, rng.normal(size=6))
+    assert len(walls) == DOMAIN_WALLS
+    # every direction has an image in the domain (so the domain's maximum is the polar's)
+    inside = np.array([np.min((u @ t.T) @ walls.T, axis=1) for t in group])  # (|G|, 2000)
+    assert np.all(inside.max(axis=0) >= -1e-12)
+    # a turned contact leaves only the mirror in the contacts' plane; random grasps none
+    assert len(symmetry_group(_turned_tripod(0.5, 1e-3))) == 2
+    assert [len(symmetry_group(g)) for g in sphere_grasps(4, 3, 0)] == [1, 1, 1]
+    assert len(symmetry_group(soft_pair())) == 1  # a continuous symmetry: none used
 
 
 def test_many_contacts_are_settled_by_the_expansion_not_the_pieces() -> None:
@@ -208,14 +236,16 @@ def test_many_contacts_are_settled_by_the_expansion_not_the_pieces() -> None:
         assert q.force_closure == gb.evaluate(cs, "socp").force_closure
 
 
-def test_max_time_bounds_the_mid_cone_tripod() -> None:
-    # mu = 0.5: the relaxations over all directions are 2.6 % low (0.28018); the pieces and then
-    # the expansion raise the bound until max_time stops them
-    q = gb.evaluate(tripod(0.5), "borst", max_time=0.02)
+def test_max_time_bounds_a_nearly_symmetric_tripod() -> None:
+    # the tripod at mu = 0.5 with a contact turned by 1 mrad: only a mirror symmetry is exact,
+    # the relaxations are 2.6 % low (0.28017) and the expansion creeps (converged: 0.287518 to
+    # 0.287533); the pieces and the expansion raise the bound until max_time stops them
+    q = gb.evaluate(_turned_tripod(0.5, 1e-3), "borst", max_time=0.02)
     assert q.extras["timeout"] and q.status == "inaccurate" and q.extras["rounds"] < 500
     assert q.force_closure  # the lower bound's sign is certain
-    assert q.extras["sdp_lower"] == pytest.approx(0.280177, rel=1e-4)
-    assert 0.2801 <= q.margin <= TRIPOD_EPSILON[0.5] <= q.extras["upper"] + 1e-6
+    assert q.extras["symmetries"] == 2
+    assert q.extras["sdp_lower"] == pytest.approx(0.28017, rel=1e-4)
+    assert 0.2801 <= q.margin <= 0.287533 <= q.extras["upper"] + 1e-6
 
 
 @pytest.mark.parametrize("scale", [None, 1.0], ids=["default_scale", "unit_scale"])
