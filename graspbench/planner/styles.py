@@ -27,7 +27,6 @@ measured by forward kinematics:
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from functools import cache
 from itertools import product
@@ -286,6 +285,7 @@ def _derive_one(
     A finger's problem (its joints, target, cylinder and kind) is the same in ``envelope4`` and
     ``envelope3`` of one size, so the memo solves it once.
     """
+    import pinocchio as pin
     from scipy.optimize import least_squares
 
     from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
@@ -306,48 +306,64 @@ def _derive_one(
     # the frames of one finger (and the palm's) are computed together: a residual reads one
     # finger's links at a time, so the other fingers' frames would be computed for nothing
     groups = {name: [palm, *robot.links[name], robot.tips[name]] for name in robot.fingers}
-    group_of = {f: frames for frames in groups.values() for f in frames[1:]}
-    group_of[palm] = [palm]
+    group_of = {f: name for name, frames in groups.items() for f in frames[1:]}
+    slot = {f: k for frames in groups.values() for k, f in enumerate(frames)}
+    ids = {name: [robot.frame_id(f) for f in frames] for name, frames in groups.items()}
     memo: dict[str, Any] = {"key": None, "points": {}}
 
-    def palm_point(qq: FloatArray, frame: str) -> FloatArray:
-        """``frame``'s origin in the palm frame at ``qq`` (its finger's frames, once per q)."""
+    def chain(qq: FloatArray, finger: str) -> FloatArray:
+        """The palm-frame origins of ``finger``'s frames at ``qq`` (one FK pass, kept for this q).
+
+        Row 0 is the palm's, then the finger's links and tip.
+        """
         key = qq.tobytes()
-        if memo["key"] != key or frame not in memo["points"]:
-            frames = group_of[frame]
-            poses = robot.frame_poses(robot.apply_couplings(qq), frames)
-            inv = np.linalg.inv(poses[palm])
-            points = {f: inv[:3, :3] @ poses[f][:3, 3] + inv[:3, 3] for f in frames}
-            for point in points.values():
-                point.setflags(write=False)  # shared by every caller at this q
-            if memo["key"] != key:
-                memo["key"], memo["points"] = key, {}
-            memo["points"].update(points)
-        return memo["points"][frame]
+        if memo["key"] != key:
+            memo["key"], memo["points"] = key, {}
+        points = memo["points"].get(finger)
+        if points is None:
+            pin.framesForwardKinematics(robot.model, robot.data, robot.apply_couplings(qq))
+            frames = robot.data.oMf
+            origins = np.array([frames[i].translation for i in ids[finger]])
+            points = (origins - origins[0]) @ frames[ids[finger][0]].rotation  # R^T (p - t)
+            points.setflags(write=False)  # shared by every caller at this q
+            memo["points"][finger] = points
+        return points
+
+    def palm_point(qq: FloatArray, frame: str) -> FloatArray:
+        """``frame``'s origin in the palm frame at ``qq``."""
+        if frame == palm:
+            return np.zeros(3)
+        return chain(qq, group_of[frame])[slot[frame]]
 
     from graspbench.robots.hdh_urdf import PALM_EXTENTS, PALM_ORIGIN
 
     palm_half = 0.5 * np.asarray(PALM_EXTENTS)
     palm_centre = np.array([palm_half[0], 0.0, 0.0]) - np.asarray(PALM_ORIGIN)  # palm frame
 
-    along = np.linspace(0.0, 1.0, 11)[:, None]
+    along = np.linspace(0.0, 1.0, 11)[None, :, None]
 
-    def palm_gap(qq: FloatArray, a: str, b: str) -> float:
-        """Signed distance [m] from the segment a-b (link axis) to the palm box."""
-        pa, pb = palm_point(qq, a), palm_point(qq, b)
-        pts = pa + along * (pb - pa)
-        e = np.abs(pts - palm_centre) - palm_half
-        sdf = np.linalg.norm(np.maximum(e, 0.0), axis=1) + np.minimum(e.max(axis=1), 0.0)
-        return float(sdf.min())
+    def palm_gaps(points: FloatArray) -> FloatArray:
+        """Signed distances [m] to the palm box of the segments between consecutive ``points``."""
+        a, b = points[:-1, None, :], points[1:, None, :]
+        e = np.abs(a + along * (b - a) - palm_centre) - palm_half
+        sdf = np.sqrt((np.maximum(e, 0.0) ** 2).sum(axis=2)) + np.minimum(e.max(axis=2), 0.0)
+        return sdf.min(axis=1)
+
+    def segs(points: FloatArray, c: FloatArray) -> FloatArray:
+        """Distances (palm x-z plane) from the segments of ``points`` to the axis through c.
+
+        The axis is the palm-y line through ``c``; one distance per consecutive pair of points.
+        """
+        xz = points[:, ::2]
+        a, ab = xz[:-1], xz[1:] - xz[:-1]
+        ac = c[::2] - a
+        t = np.clip((ac * ab).sum(axis=1) / np.maximum((ab * ab).sum(axis=1), 1e-12), 0.0, 1.0)
+        gap = t[:, None] * ab - ac
+        return np.sqrt((gap * gap).sum(axis=1))
 
     def seg(qq: FloatArray, a: str, b: str, c: FloatArray) -> float:
         """Distance from the segment a-b to the cylinder axis (the palm-y line through c)."""
-        pa, pb = palm_point(qq, a), palm_point(qq, b)
-        ax, az = float(pa[0]), float(pa[2])
-        abx, abz = float(pb[0]) - ax, float(pb[2]) - az
-        cx_, cz_ = float(c[0]) - ax, float(c[2]) - az
-        t = min(max((cx_ * abx + cz_ * abz) / max(abx * abx + abz * abz, 1e-12), 0.0), 1.0)
-        return math.hypot(t * abx - cx_, t * abz - cz_)
+        return float(segs(np.array([palm_point(qq, a), palm_point(qq, b)]), c)[0])
 
     contacts: list[StyleContact] = []
     thumb_sign = 1.0
@@ -376,49 +392,36 @@ def _derive_one(
             target: FloatArray = target,
             wrap: bool = envelope and finger != "thumb",
             thumb_wrap: bool = envelope and finger == "thumb",
+            finger: str = finger,
         ) -> Any:
             qq = base.copy()
             qq[idx] = x
+            points = chain(qq, finger)[1:]  # the rows of ``links``
+            to_axis = segs(points, center)  # segment k: links[k] - links[k + 1]
             # no link that is not adjacent to the palm within PALM_GAP of the palm box
-            off_palm = [
-                max(0.0, r + PALM_GAP - palm_gap(qq, links[k], links[k + 1]))
-                for k in range(1, len(links) - 1)
-            ]
-            # no segment of the finger inside the cylinder but the touching ones
-            keep_out = [
-                max(0.0, radius + r + 0.002 - seg(qq, links[k], links[k + 1], center))
-                for k in range(len(links) - (1 if wrap or envelope else 2))
-            ]
+            off_palm = np.maximum(0.0, r + PALM_GAP - palm_gaps(points[1:]))
             if thumb_wrap:
                 # the envelope's thumb: the distal capsule's end on the cylinder, its other
                 # links WRAP_GAP off it, the tip round the cylinder by THUMB_WRAP (softer)
-                base_d, tip_d = palm_point(qq, links[-2]), palm_point(qq, links[-1])
+                base_d, tip_d = points[-2], points[-1]
                 end = tip_d - r * (tip_d - base_d) / max(
                     float(np.linalg.norm(tip_d - base_d)), 1e-9
                 )
-                d = [float(np.linalg.norm((end - center)[[0, 2]])) - (radius + r)]
-                inside = [
-                    max(0.0, radius + r + WRAP_GAP - seg(qq, links[k], links[k + 1], center))
-                    for k in range(len(links) - 2)
-                ]
+                d = np.array([float(np.linalg.norm((end - center)[::2])) - (radius + r)])
+                inside = np.maximum(0.0, radius + r + WRAP_GAP - to_axis[: len(links) - 2])
                 where = 0.1 * (tip_d - target)
-                return np.r_[d, 3.0 * np.array(inside), where, 3.0 * np.array(off_palm), 0.003 * x]
+                return np.concatenate((d, 3.0 * inside, where, 3.0 * off_palm, 0.003 * x))
             if wrap:
                 # the contact links on the cylinder, every other link WRAP_GAP off it
-                d = [seg(qq, links[a], links[b], center) - (radius + r) for a, b in pairs]
-                inside = [
-                    max(0.0, radius + r + WRAP_GAP - seg(qq, links[k], links[k + 1], center))
-                    for k in range(len(links) - 1)
-                    if (k, k + 1) not in pairs and (k - len(links), k + 1 - len(links)) not in pairs
-                ]
-                return np.r_[d, 3.0 * np.array(inside), 3.0 * np.array(off_palm), 0.003 * x]
-            # fingertips, and the envelope's thumb: the tip on the far side of the cylinder
-            return np.r_[
-                palm_point(qq, links[-1]) - target,
-                3.0 * np.array(keep_out),
-                3.0 * np.array(off_palm),
-                0.01 * x,
-            ]
+                touching = [a % len(links) for a, _ in pairs]
+                d = to_axis[touching] - (radius + r)
+                others = [k for k in range(len(links) - 1) if k not in touching]
+                inside = np.maximum(0.0, radius + r + WRAP_GAP - to_axis[others])
+                return np.concatenate((d, 3.0 * inside, 3.0 * off_palm, 0.003 * x))
+            # fingertips, and the envelope's thumb: the tip on the far side of the cylinder;
+            # no segment of the finger inside the cylinder but the touching ones
+            keep_out = np.maximum(0.0, radius + r + 0.002 - to_axis[: len(links) - 2])
+            return np.concatenate((points[-1] - target, 3.0 * keep_out, 3.0 * off_palm, 0.01 * x))
 
         starts = [np.full(len(idx), 0.5)]
         if envelope and finger == "thumb":  # several starts: the wrap has local minima
