@@ -96,15 +96,37 @@ def _run(name: str) -> tuple[str, float]:
     return name, time.perf_counter() - start
 
 
+def _is_current(index: Path, lines: list[str]) -> bool:
+    """Whether a cache index (``<module>.<function>-<line>.<tag>.nbi``) names a current kernel.
+
+    numba keys an index by the line of the function's first decorator, so the index of a
+    function since moved or removed stays behind, stale forever.
+    """
+    key = index.name.split(".")[1]  # "<function>-<line>"
+    name, _, line = key.rpartition("-")
+    if not line.isdigit() or not 1 <= int(line) <= len(lines):
+        return False
+    k = int(line) - 1
+    if not lines[k].lstrip().startswith("@"):
+        return False
+    while k < len(lines) and lines[k].lstrip().startswith("@"):
+        k += 1
+    return k < len(lines) and lines[k].lstrip().startswith(f"def {name}(")
+
+
 def kernels_cached() -> bool:
     """True when every kernel module has numba cache files newer than its source.
 
     A cheap test (no import of numba): numba itself decides whether a cache entry is valid.
+    Only the indexes of the kernels the source defines now count (the others are left behind
+    by edits); a module none of whose indexes matches its source falls back to all of them.
     """
     sources = sorted(KERNEL_DIR.glob("_jit_*.py"))
     cache = KERNEL_DIR / "__pycache__"
     for source in sources:
         index = list(cache.glob(f"{source.stem}.*.nbi"))
+        lines = source.read_text().splitlines()
+        index = [p for p in index if _is_current(p, lines)] or index
         if not index or min(p.stat().st_mtime for p in index) < source.stat().st_mtime:
             return False
     return bool(sources)

@@ -9,6 +9,8 @@ direction below zero. Bounds hold against socp's s* within 1e-7 (socp's own accu
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pytest
 from grasps import FORM_CLOSURE_BOX_N, FORM_CLOSURE_BOX_P, support_from_scratch
@@ -176,7 +178,10 @@ def test_positive_certificate_needs_more_than_the_decision_tolerance():
 
 
 # ------------------------------------------------------------------ many seeded grasps
-def _dataset():
+@functools.cache
+def dataset():
+    """2,300 seeded grasps (m 3-6; random friction, soft, frictionless mixed in), built on first
+    use (not at collection: every xdist worker collects this module)."""
     sets = []
     for m in (3, 4, 5, 6):
         sets += sphere_grasps(m, 300, seed=20 + m)
@@ -191,13 +196,10 @@ def _dataset():
     return sets
 
 
-DATA = _dataset()
-
-
 def test_agrees_with_socp_on_thousands_of_seeded_grasps():
     paths = {name: 0 for name in cascade.DECIDED_BY}
     compared = 0
-    for cs in DATA:
+    for cs in dataset():
         r = gb.evaluate(cs, "socp")
         s_star = r.extras.get("s_star", 0.0)
         q = gb.evaluate(cs, "cascade")
@@ -211,12 +213,12 @@ def test_agrees_with_socp_on_thousands_of_seeded_grasps():
     assert compared >= 1600
     # every path decides a share of these grasps
     assert min(paths.values()) > 0, paths
-    assert paths["certified_positive"] + paths["certified_negative"] > 0.5 * len(DATA)
+    assert paths["certified_positive"] + paths["certified_negative"] > 0.5 * len(dataset())
 
 
 @pytest.mark.parametrize("model", ["point", "soft"])
 def test_batch_equals_single(model):
-    grasps = [cs for cs in DATA if cs.model == model and cs.m == 4][:150]
+    grasps = [cs for cs in dataset() if cs.model == model and cs.m == 4][:150]
     batch = gb.evaluate_batch(ContactBatch(grasps), "cascade")
     singles = [gb.evaluate(cs, "cascade") for cs in grasps]
     assert batch.force_closure.tolist() == [q.force_closure for q in singles]

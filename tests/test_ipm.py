@@ -10,6 +10,8 @@ own accuracy); with a requested gap of 1e-7, s* itself is within 1e-6 of socp's.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pytest
 from grasps import support_from_scratch
@@ -23,9 +25,11 @@ from graspbench.methods._batch import grasp_arrays
 FLOOR = 1e-7  # socp's band, 10 tol at tol = 1e-8
 
 
-def _groups() -> list[list[gb.ContactSet]]:
+@functools.cache
+def groups() -> list[list[gb.ContactSet]]:
     """Seeded grasps, m 3-8: point, random friction, soft (some without torsion), frictionless
-    mixed in; one list per (m, model) so that each is one batch."""
+    mixed in; one list per (m, model) so that each is one batch. Built on first use (not at
+    collection: every xdist worker collects this module)."""
     rng = np.random.default_rng(7)
     out = []
     for m in range(3, 9):
@@ -47,9 +51,6 @@ def _groups() -> list[list[gb.ContactSet]]:
     return out
 
 
-GROUPS = _groups()
-
-
 def _solve(grasps, **kw):
     return _ipm.solve_certified(*grasp_arrays(ContactBatch(grasps)), floor=FLOOR, **kw)
 
@@ -58,7 +59,10 @@ def _truth(grasps):
     return [gb.evaluate(cs, "socp") for cs in grasps]
 
 
-ANSWERS = [(grasps, _solve(grasps), _truth(grasps)) for grasps in GROUPS]
+@functools.cache
+def answers() -> list[tuple[list[gb.ContactSet], _ipm.IpmAnswer, list[gb.Quality]]]:
+    """``(grasps, the method's answers, socp's)`` per group of :func:`groups`, built once."""
+    return [(grasps, _solve(grasps), _truth(grasps)) for grasps in groups()]
 
 
 # ------------------------------------------------------------ independent recomputation
@@ -97,7 +101,7 @@ def slacks_from_scratch(cs, f):
 # ------------------------------------------------------------ tests
 def test_verdicts_agree_with_socp_on_thousands_of_seeded_grasps():
     compared = decided = total = 0
-    for grasps, ans, truth in ANSWERS:
+    for grasps, ans, truth in answers():
         total += len(grasps)
         for k, r in enumerate(truth):
             if not ans.decided[k]:
@@ -115,7 +119,7 @@ def test_verdicts_agree_with_socp_on_thousands_of_seeded_grasps():
 
 
 def test_bounds_bracket_socp_s_star():
-    for _grasps, ans, truth in ANSWERS:
+    for _grasps, ans, truth in answers():
         for k, r in enumerate(truth):
             if not ans.decided[k] or r.status not in ("optimal", "inaccurate"):
                 continue
@@ -127,7 +131,7 @@ def test_bounds_bracket_socp_s_star():
 
 def test_certificates_recheck_from_scratch():
     positives = negatives = 0
-    for grasps, ans, _ in ANSWERS:
+    for grasps, ans, _ in answers():
         for k, cs in enumerate(grasps):
             if not ans.decided[k]:
                 continue
@@ -150,7 +154,7 @@ def test_certificates_recheck_from_scratch():
 
 
 def test_requested_gap_gives_s_star_within_1e_6_of_clarabel():
-    grasps = [cs for group in GROUPS[:8] for cs in group if cs.m == 3 or cs.m == 4]
+    grasps = [cs for group in groups()[:8] for cs in group if cs.m == 3 or cs.m == 4]
     grasps = [cs for cs in grasps if cs.model == "point"][:120]
     ans = _solve(grasps, gap=1e-7)
     checked = 0
@@ -183,7 +187,7 @@ def test_boundary_and_rank_deficient_grasps_are_handed_on():
 
 
 def test_few_iterations_hand_on_and_decide_nothing_wrong():
-    grasps, _, truth = ANSWERS[1]
+    grasps, _, truth = answers()[1]
     ans = _solve(grasps, max_iter=2)
     assert (~ans.decided).sum() > 0
     for k, r in enumerate(truth):
@@ -196,7 +200,7 @@ def test_caller_bound_on_sigma_min_gives_certificates_that_recheck_from_scratch(
     # (nan where it proved none): every answer must still recheck from scratch
     from graspbench.methods import cascade
 
-    grasps = [cs for group in GROUPS for cs in group if cs.m == 4 and cs.model == "point"]
+    grasps = [cs for group in groups() for cs in group if cs.m == 4 and cs.model == "point"]
     arrays = grasp_arrays(ContactBatch(grasps))
     cert = cascade.certify(*arrays, FLOOR)
     sigma = np.array(cert.sigma_lb)
