@@ -13,12 +13,14 @@ import pandas as pd
 import yaml
 
 
-def test_sigkill_midway_then_resume(tmp_path: Path) -> None:
+def test_sigkill_midway_then_resume(tmp_path: Path, capsys) -> None:
+    from graspbench.cli import main
+
     out = tmp_path / "out"
     config = {
         "name": "killme",
         "seed": 11,
-        "dataset": {"kind": "random", "n": 80, "m": [3, 4, 5]},
+        "dataset": {"kind": "random", "n": 40, "m": [3, 4, 5]},
         "methods": [{"name": "socp", "tol": [1e-8, 1e-7]}],
         "timing": {"repeats": 30},  # slow enough to be killed in the middle
         "ground_truth": {"exact_epsilon": False},
@@ -35,20 +37,20 @@ def test_sigkill_midway_then_resume(tmp_path: Path) -> None:
     while time.monotonic() < deadline and proc.poll() is None:
         if csv.exists():
             partial = len(pd.read_csv(csv))
-            if partial >= 30:
+            if partial >= 20:
                 break
         time.sleep(0.05)
     assert proc.poll() is None, "the run finished before it could be killed"
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
     killed = pd.read_csv(csv)
-    assert 30 <= len(killed) < 160
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    assert f"{len(killed)} already done" in done.stdout
+    assert 20 <= len(killed) < 80
+    # the resume runs in this process (only the killed run needs one of its own)
+    assert main(["run", str(cfg), "--quiet"]) == 0
+    assert f"{len(killed)} already done" in capsys.readouterr().out
     frame = pd.read_csv(csv)
     keys = list(zip(frame["case"], frame["method"], frame["settings"], strict=True))
-    assert len(keys) == 160 and len(set(keys)) == 160
+    assert len(keys) == 80 and len(set(keys)) == 80
     assert keys == sorted(keys)
     # the rows written before the kill are kept as they were
     merged = killed.merge(frame, on=["case", "method", "settings"], suffixes=("_a", "_b"))

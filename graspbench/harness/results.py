@@ -66,22 +66,38 @@ TIMEOUT = "timeout"  #: a call ran past ``timing.time_limit`` and was interrupte
 NO_ANSWER = (REFUSED, UNSUPPORTED, ERROR, SKIPPED, CRASHED, TIMEOUT)
 
 
+def _text(values: Any) -> np.ndarray:
+    """Strings, a missing value (None, NaN, NA) as ``""``: pandas' ``string`` reading of it."""
+    return np.array(["" if v is None or v is pd.NA or v != v else str(v) for v in values], object)
+
+
 def normalise(frame: pd.DataFrame) -> pd.DataFrame:
-    """Columns in :data:`COLUMNS` order with fixed dtypes (missing columns filled)."""
-    out = frame.copy()
+    """Columns in :data:`COLUMNS` order with fixed dtypes (missing columns filled).
+
+    Built column by column into one new frame (assigning into a copy costs pandas' block
+    management per column, about 40 ms a checkpoint of a few rows).
+    """
+    n = len(frame)
+    have = set(frame.columns)
+    out: dict[str, Any] = {}
     for col in COLUMNS:
-        if col not in out.columns:
-            out[col] = pd.NA
-    for col in _TEXT:
-        out[col] = out[col].astype("string").fillna("").astype(object).astype(str)
-    for col in _BOOL:
-        out[col] = out[col].astype("boolean")
-    for col in _FLOAT:
-        out[col] = pd.to_numeric(out[col], errors="coerce").astype(float)
-    for col in _INT:
-        out[col] = pd.to_numeric(out[col], errors="coerce").astype("Int64")
-    extra = [c for c in out.columns if c not in COLUMNS]
-    return out[COLUMNS + extra]
+        given = frame[col] if col in have else pd.Series([pd.NA] * n, index=frame.index)
+        if col in _TEXT:
+            out[col] = pd.Series(_text(given.to_numpy(dtype=object)), frame.index).astype(str)
+        elif col in _BOOL:
+            out[col] = given.astype("boolean")
+        elif col in _FLOAT:
+            out[col] = (
+                given.to_numpy()
+                if given.dtype == np.float64
+                else pd.to_numeric(given, errors="coerce").astype(float)
+            )
+        else:
+            out[col] = pd.to_numeric(given, errors="coerce").astype("Int64")
+    for col in frame.columns:
+        if col not in out:
+            out[col] = frame[col]
+    return pd.DataFrame(out, index=frame.index)
 
 
 def sort_rows(frame: pd.DataFrame) -> pd.DataFrame:
