@@ -26,6 +26,7 @@ descent (:func:`projective_descent`) improves a direction d by the second-order 
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import clarabel
@@ -280,9 +281,11 @@ def solve_relaxation(base: dict[str, Any], cuts: FloatArray | None = None) -> di
     blocks.append(_PSD_ROWS)
     rhs.append(_PSD_RHS)
     cones.append(clarabel.PSDTriangleConeT(7))
+    start = time.process_time()
     a_mat = np.vstack(blocks)
     b_vec = np.concatenate(rhs).tolist()
     sol = solve(Csc.zeros(a_mat.shape[1]), _MAX_TRACE, dense_csc(a_mat), b_vec, cones, _SETTINGS)
+    seconds = time.process_time() - start  # this process's CPU time, not the machine's load
     tau = certified_value(sol)
     if tau is None:
         return None
@@ -296,6 +299,7 @@ def solve_relaxation(base: dict[str, Any], cuts: FloatArray | None = None) -> di
         "tau": tau,
         "first": x[:6].copy(),
         "second": xm,
+        "seconds": seconds,
         **second_moment_factors(xm),
     }
 

@@ -25,8 +25,9 @@ semidefinite relaxation of ``1 / epsilon^2 = max |u|^2`` over the polar of W giv
 without any polytope (first without, then with the products of the contacts' cones), and its
 rounding followed by a projective descent an upper bound. When they meet within ``tol`` no
 expansion round is run (``extras["rounds"] == 0``; ``extras["sdp_lower"]`` the whole polar's
-bound). Otherwise the expansion runs up to ``CREEP_ROUNDS`` rounds (most grasps close there,
-cheaper than one piece relaxation at many contacts); a grasp still open then is creeping, and a
+bound). Otherwise the expansion runs for ``CREEP_COST`` times the cone-product relaxation's
+own CPU time (a piece costs about one such relaxation; most grasps close in that time); a
+grasp still open then is creeping, and a
 branch and bound over pieces of directions (:mod:`graspbench.methods._borst_branch`: each piece
 a polyhedral cone, its relaxation with the products of its cuts) raises the lower bound, its
 pieces' moments giving more upper-bound directions (``extras["branch_relaxations"]`` the pieces
@@ -92,10 +93,13 @@ QHULL_FALLBACK = "QJ"
 CONTAINS_TOL = 1e-9
 #: absolute gap [wrench units] at which both phases stop (the nearest-point SOCP's accuracy)
 ABS_TOL = 1e-8
-#: expansion rounds run before the branch and bound: seeded random grasps of 5-8 contacts
-#: converged within 33 (0.03-0.32 s), cheaper than one piece relaxation at m = 8 (0.25-0.3 s);
-#: a grasp still open after these is creeping (the symmetric ones), and the pieces take over
-CREEP_ROUNDS = 40
+#: the expansion's CPU time before the branch and bound, in units of the CPU time the
+#: cone-product relaxation took (so the switch depends neither on the machine's speed nor on
+#: its load): a piece
+#: costs about one such relaxation, 15-20 ms at 3 contacts, 0.3-0.6 s at 7-8, where an
+#: expansion round costs 5-20 ms; fc_compare's three slowest grasps (7-8 contacts) close by
+#: expansion in 43-80 rounds, 0.8-1.6 s, and took 17-31 s after 40 rounds and 48-64 pieces
+CREEP_COST = 4.0
 
 
 def contact_support_wrenches(
@@ -392,13 +396,15 @@ def _expand(
     max_iter: int,
     deadline: float = float("inf"),
     floor: float = float("-inf"),
+    cpu_deadline: float = float("inf"),
 ) -> dict[str, Any]:
     """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets.
 
     ``floor`` is a lower bound of epsilon known already (the curved certificate's): the lower
     bound is the larger of it and the nearest facet's offset. Stops unconverged, with
     ``timeout`` set, after the round in which ``time.perf_counter()`` passed ``deadline`` (the
-    bounds reached so far stay valid).
+    bounds reached so far stay valid), or with ``creep`` set after the round in which
+    ``time.process_time()`` passed ``cpu_deadline``.
     """
     out: dict[str, Any] = {"converged": False, "rounds": 0}
     try:
@@ -424,6 +430,9 @@ def _expand(
                 break
             if time.perf_counter() > deadline:
                 out["timeout"] = True
+                break
+            if time.process_time() > cpu_deadline:
+                out["creep"] = True
                 break
             out["rounds"] += 1
             h, s = oracle(eq[order, :-1])
@@ -498,7 +507,8 @@ def borst_epsilon(
         if upper - floor <= tol * upper + ABS_TOL:
             res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
         elif curved["relaxation"] is not None:
-            res = _expand(oracle, pts, upper, tol, min(CREEP_ROUNDS, max_iter), deadline, floor)
+            creep_end = time.process_time() + CREEP_COST * curved["relaxation"]["seconds"]
+            res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor, creep_end)
             rounds += res["rounds"]
             creeping = not res["converged"] and not res.get("timeout") and "qhull" not in res
             if creeping and res["upper"] > 0.0:

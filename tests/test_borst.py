@@ -13,7 +13,7 @@ from graspbench.methods._borst_sdp import (
     sdp_lower_bound,
     symmetry_group,
 )
-from graspbench.methods.borst import CREEP_ROUNDS, SupportOracle, contact_support_wrenches
+from graspbench.methods.borst import SupportOracle, contact_support_wrenches
 from graspbench.wrench import contact_support
 
 
@@ -231,7 +231,6 @@ def test_many_contacts_are_settled_by_the_expansion_not_the_pieces() -> None:
     for cs in sphere_grasps(8, 4, 1, friction=1.0):
         q = gb.evaluate(cs, "borst")
         assert q.status == "optimal" and q.extras["branch_relaxations"] == 0
-        assert q.extras["rounds"] <= CREEP_ROUNDS
         assert q.margin <= q.extras["upper"] <= q.margin * (1 + 1e-3) + 1e-8
         assert q.force_closure == gb.evaluate(cs, "socp").force_closure
 
