@@ -61,6 +61,8 @@ MAX_ITER = 40
 TO_BOUNDARY = 0.99
 #: the eigenvalue bound for sigma_min(G) loses this times trace(G G^T) to rounding
 EIG_SAFETY = 1e-12
+#: the start's worst cone has its axis coordinate this far inside (in units of s)
+SHIFT = 0.3
 
 
 class IpmAnswer:
@@ -112,6 +114,7 @@ def solve_certified(
     max_iter: int = MAX_ITER,
     g: FloatArray | None = None,
     sigma_lb: FloatArray | None = None,
+    rows: NDArray[np.intp] | None = None,
 ) -> IpmAnswer:
     """Certified s* of b grasps of m contacts (arrays as :func:`cascade.certify`).
 
@@ -129,24 +132,27 @@ def solve_certified(
     max_iter : Newton iterations at most;
     g : (b, 6, w m) :func:`cascade.frame_columns` of these grasps, if already at hand;
     sigma_lb : (b,) lower bounds on sigma_min(G) over the wrench basis already proved (such as
-        :func:`cascade.certify`'s), nan where none is known (computed here then).
+        :func:`cascade.certify`'s), nan where none is known (computed here then);
+    rows : the grasps to solve, as indices into the arrays above (default: all of them); the
+        answer has one entry per row, in this order (no copy of the inputs is made).
     """
     from graspbench.methods._jit_ipm import solve_many
 
-    nb, m = friction.shape
+    m = friction.shape[1]
     soft = torsional is not None
+    pick = np.arange(friction.shape[0]) if rows is None else np.asarray(rows, dtype=np.intp)
+    nb = pick.size
     if g is None:
         g = _cascade.frame_columns(positions, frames, center, gamma, soft)
     if sigma_lb is None:
-        sigma_lb = _sigma_lower(_cascade.basis_columns(g, friction, torsional))
+        sigma_lb = np.full(friction.shape[0], np.nan)
     else:
         sigma_lb = np.array(sigma_lb, dtype=float)
-        unknown = np.flatnonzero(~np.isfinite(sigma_lb))
-        if unknown.size:
-            tors = None if torsional is None else torsional[unknown]
-            sigma_lb[unknown] = _sigma_lower(
-                _cascade.basis_columns(g[unknown], friction[unknown], tors)
-            )
+    unknown = pick[~np.isfinite(sigma_lb[pick])]
+    if unknown.size:
+        tors = None if torsional is None else torsional[unknown]
+        masked = _cascade.basis_columns(g[unknown], friction[unknown], tors)
+        sigma_lb[unknown] = _sigma_lower(masked)
     out = IpmAnswer()
     out.decided = np.empty(nb, dtype=bool)
     out.force_closure = np.empty(nb, dtype=bool)
@@ -162,6 +168,7 @@ def solve_certified(
             TO_BOUNDARY,
             _cascade.SUPPORT_SAFETY,
             -1.0 if band is None else float(band),
+            SHIFT,
         ]
     )
     solve_many(
@@ -175,6 +182,7 @@ def solve_certified(
         sigma_lb,
         consts,
         int(max_iter),
+        pick,
         out.decided,
         out.force_closure,
         scal,

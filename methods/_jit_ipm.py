@@ -219,6 +219,8 @@ def _certify(
         h, s_upper = h2, upper2
         for i in range(6):
             u[i] = u2[i]
+    if math.isnan(s_upper):  # y = 0 (no step taken yet): no dual bound
+        s_upper = math.inf
     s = min(max(s, s_lower), s_upper)
     pos = s_lower > floor
     neg = (h < -safe_neg and s_upper < -floor) or (band >= 0.0 and s_upper <= band)
@@ -243,6 +245,7 @@ def solve_many(
     sigma_lb: np.ndarray,
     consts: np.ndarray,
     max_iter: int,
+    rows: np.ndarray,
     decided: np.ndarray,
     force_closure: np.ndarray,
     scal: np.ndarray,
@@ -250,16 +253,18 @@ def solve_many(
     force: np.ndarray,
     direction: np.ndarray,
 ) -> None:
-    """Certified answers of b grasps (``_ipm.solve_certified``; outputs filled in place).
+    """Certified answers of the grasps ``rows`` (``_ipm.solve_certified``; outputs in place).
 
-    ``g`` (b, 6, w m) the grasp matrices over every frame (unmasked); ``consts`` = (floor, gap
-    (negative: none), stall, to-boundary fraction, support safety, band (negative: none));
-    ``scal`` (b, 3) receives ``s, s_lower, s_upper``. Grasps whose ``sigma_lb`` is not finite
-    are left undecided.
+    The inputs hold every grasp, the outputs one row per entry of ``rows``. ``g`` (B, 6, w m)
+    the grasp matrices over every frame (unmasked); ``consts`` = (floor, gap (negative: none),
+    stall, to-boundary fraction, support safety, band (negative: none), the start's shift);
+    ``scal`` (len(rows), 3) receives ``s, s_lower, s_upper``. Grasps whose ``sigma_lb`` is not
+    finite are left undecided.
     """
     floor, gap, stall, to_boundary, supp_rel = consts[0], consts[1], consts[2], consts[3], consts[4]
-    band = consts[5]
-    b, m = friction.shape
+    band, shift = consts[5], consts[6]
+    m = friction.shape[1]
+    b = rows.shape[0]
     w = 4 if soft else 3
     n = m * w
     gm = np.empty((6, n))
@@ -304,10 +309,11 @@ def solve_many(
             force[k, j] = math.nan
         for i in range(6):
             direction[k, i] = math.nan
-        if not math.isfinite(sigma_lb[k]):
+        r = rows[k]
+        if not math.isfinite(sigma_lb[r]):
             continue
-        fr = friction[k]
-        tor = torsional[k] if soft else torsional[0]
+        fr = friction[r]
+        tor = torsional[r] if soft else torsional[0]
         # the problem min c^T z s.t. A z = b, z in K (the _ipm module docstring)
         total = 0.0
         for c in range(m):
@@ -329,11 +335,11 @@ def solve_many(
         for i in range(6):
             acc = 0.0
             for c in range(m):
-                acc += g[k, i, c * w + AXIS] * inv_mu[c]
+                acc += g[r, i, c * w + AXIS] * inv_mu[c]
             ghat[i] = acc
             bvec[i] = -(m / total) * acc
             for j in range(n):
-                gm[i, j] = g[k, i, j] * keep[j]
+                gm[i, j] = g[r, i, j] * keep[j]
                 a[i, j] = gm[i, j] * p_scale[j]
             for c in range(m):
                 a[i, c * w + AXIS] = gm[i, c * w + AXIS] * inv_mu[c]
@@ -351,12 +357,12 @@ def solve_many(
             za = z[o + AXIS]
             need = max(need, math.sqrt(_cone_dot(z, z, o, w) - za * za) - za)
         for c in range(m):
-            z[c * w + AXIS] += need + 1.0
+            z[c * w + AXIS] += need + shift
         for j in range(n):
             wv[j] = cvec[j]
         for i in range(6):
             y[i] = 0.0
-        safe_neg = support_safety(positions[k], fr, tor, soft, center[k], gamma[k], supp_rel)
+        safe_neg = support_safety(positions[r], fr, tor, soft, center[r], gamma[r], supp_rel)
         for it in range(1, max_iter + 1):
             # ---- one Mehrotra predictor-corrector step with Nesterov-Todd scaling
             _times(a, z, r_p)
@@ -466,7 +472,7 @@ def solve_many(
                 keep,
                 inv_mu,
                 total,
-                sigma_lb[k],
+                sigma_lb[r],
                 safe_neg,
                 floor,
                 gap,

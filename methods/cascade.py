@@ -380,7 +380,7 @@ def decide_many(
     codes = cert.decided.copy()
     fc = codes == 2
     margin = np.where(fc, cert.s_lower, cert.s_upper)
-    status = np.full(b, OPTIMAL, dtype=object)
+    status = [OPTIMAL] * b  # one list, then the few other statuses
     unsure = np.flatnonzero(~cert.rank_certified)
     if unsure.size:
         g = frame_columns(
@@ -395,20 +395,26 @@ def decide_many(
         codes[low] = 1
         fc[low] = False
         margin[low] = 0.0
-        status[low] = RANK_DEFICIENT
+        for k in low.tolist():
+            status[k] = RANK_DEFICIENT
     rest = np.flatnonzero(codes == 0)
     if rest.size:
         # the batched interior-point method first: only its verified certificates decide
         from graspbench.methods import _ipm
 
-        arrays = (positions, frames, friction, torsional, center, gamma)
         ipm = _ipm.solve_certified(
-            *(None if a is None else a[rest] for a in arrays),
+            positions,
+            frames,
+            friction,
+            torsional,
+            center,
+            gamma,
             floor=10.0 * float(tol),
             band=float(tol),
             max_iter=min(int(max_iter), _ipm.MAX_ITER),  # max_iter bounds every IPM here
-            g=cert.g[rest],
-            sigma_lb=cert.sigma_lb[rest],
+            g=cert.g,
+            sigma_lb=cert.sigma_lb,
+            rows=rest,
         )
         done = rest[ipm.decided]
         codes[done] = 4
@@ -429,8 +435,9 @@ def decide_many(
         )
         fc[rest] = [q.force_closure for q in answers]
         margin[rest] = [q.margin for q in answers]
-        status[rest] = [q.status for q in answers]
-    return fc, margin, status.tolist(), codes
+        for k, q in zip(rest.tolist(), answers, strict=True):
+            status[k] = q.status
+    return fc, margin, status, codes
 
 
 def _batch(
