@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -9,6 +10,8 @@ import pytest
 import yaml
 from rich.console import Console
 
+from graspbench.harness.config import ExecutorConfig
+from graspbench.harness.executors import map_tasks
 from graspbench.harness.runner import run_experiment
 
 VERDICTS = ["case", "method", "settings", "force_closure", "margin", "status",
@@ -25,8 +28,7 @@ def _run(tmp_path: Path, kind: str) -> pd.DataFrame:
         "methods": [{"name": "socp"}],
         "timing": {"repeats": 1, "time_limit": 60.0},
         "ground_truth": {"epsilon_norms": ["l1"]},
-        # one LocalCluster worker process: each costs a start-up and the imports
-        "executor": {"kind": kind, "workers": 1 if kind == "dask" else 2, "chunk": 5},
+        "executor": {"kind": kind, "workers": 2, "chunk": 5},
         "output": {"dir": str(tmp_path / kind), "figures": False},
     }  # fmt: skip
     cfg = tmp_path / f"{kind}.yaml"
@@ -36,10 +38,17 @@ def _run(tmp_path: Path, kind: str) -> pd.DataFrame:
 
 
 @pytest.mark.slow
-def test_dask_processes_and_local_give_identical_verdicts(tmp_path: Path) -> None:
+def test_processes_and_local_give_identical_verdicts(tmp_path: Path) -> None:
+    # dask's labels against local ones: tests/test_planner_dataset.py, on a real scheduler
     local = _run(tmp_path, "local")
     assert len(local) == 16
     assert local["exact_force_closure"].notna().all()
-    for kind in ("processes", "dask"):
-        other = _run(tmp_path, kind)
-        pd.testing.assert_frame_equal(local, other)
+    pd.testing.assert_frame_equal(local, _run(tmp_path, "processes"))
+
+
+def test_a_local_dask_cluster_maps_every_task() -> None:
+    # no scheduler address: a LocalCluster of worker processes, closed afterwards (the task is
+    # a builtin, so a worker imports nothing of ours: the harness's tasks run on a real
+    # scheduler in tests/test_planner_dataset.py)
+    config = ExecutorConfig(kind="dask", workers=1)
+    assert sorted(map_tasks(math.isqrt, [81, 4, 49, 0], config)) == [0, 2, 7, 9]

@@ -14,8 +14,10 @@ EXAMPLES: dict[str, list[tuple[str, str]]] = {
         ("graspbench run experiments/fc_compare.yaml --output results/fc_compare --rerun",
          "refresh the committed reference results"),
         ("graspbench run experiments/fc_compare.yaml --set dataset.parts.0.n=10"
-         " --set dataset.parts.1.n=1 --set output.figures=false --output runs/quick",
-         "a small version: 10 random grasps, 2 boundary cases, no figures"),
+         " --set dataset.parts.1.n=1 --set output.figures=false --set executor.kind=local"
+         " --output runs/quick",
+         "a small version: 10 random grasps, 2 boundary cases, labelled in this process"
+         " (no worker processes to start), no figures"),
     ],
     "report": [
         ("graspbench report runs/quick --no-figures", "report.md again from its results.csv"),
