@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import cvxpy as cp
 import numpy as np
 import pytest
 from grasps import FORM_CLOSURE_BOX_N, FORM_CLOSURE_BOX_P
@@ -22,6 +21,8 @@ def ring(m=3, mu=0.5, radius=0.05, **kw):
 
 def cvxpy_s_star(cs):
     """The SOCP of DESIGN.md written independently in cvxpy (over grasp_matrix)."""
+    import cvxpy as cp  # here: every xdist worker collects this module, few run this
+
     gm = grasp_matrix(cs)
     f = cp.Variable(gm.n)
     s = cp.Variable()
