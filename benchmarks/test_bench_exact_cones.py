@@ -2,8 +2,9 @@
 
 Borst's expansion, ray shooting, the LMI test (both forms) and the QP distance; and ``borst``
 on the symmetric grasps where an inner polytope creeps (the README's 3-contact tripod over
-mu = 0.05 to 1e6, two antipodal soft fingers at two torque scales; each round one call, under
-``max_time`` 5 s, with its rounds, status and bounds in ``extra_info``). Run with
+mu = 0.05 to 1e6, the same tripod with one contact turned by 1 mrad (nearly symmetric), two
+antipodal soft fingers at two torque scales; each round one call, under ``max_time`` 5 s, with
+its rounds, pieces, symmetry group order, status and bounds in ``extra_info``). Run with
 ``python -m pytest benchmarks/test_bench_exact_cones.py`` (``--benchmark-only`` etc. as
 needed). Grasps: the seeded random sphere grasps of ``graspbench bench`` (m = 4, mu = 0.5), the
 first ``N_GRASPS`` force-closure ones, so that every check does its full work. Each benchmark
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
 import pytest
 
 import graspbench as gb
@@ -68,8 +70,17 @@ def test_linf_hull_k8_m4(benchmark):
     assert [q.margin for q in results] == pytest.approx(exact, abs=1e-6)
 
 
+def _turned_tripod(mu: float, turn: float) -> gb.ContactSet:
+    """The tripod with its second contact turned by ``turn`` rad: only a mirror stays exact."""
+    th = 2 * np.pi * np.arange(3) / 3 + np.array([0.0, turn, 0.0])
+    p = np.c_[np.cos(th), np.sin(th), np.zeros(3)] * 0.05
+    return gb.ContactSet(p, -p, friction=mu)
+
+
 SYMMETRIC = {f"tripod_mu{mu:g}": tripod(mu) for mu in (0.05, 0.2, 0.5, 1, 2, 5, 10, 100, 1e6)}
 SYMMETRIC |= {"soft_pair_default_scale": soft_pair(None), "soft_pair_unit_scale": soft_pair(1.0)}
+# nearly symmetric: the one symmetry domain does not apply, the expansion and pieces do
+SYMMETRIC |= {"tripod_turned_1mrad_mu0.5": _turned_tripod(0.5, 1e-3)}
 
 
 @pytest.mark.parametrize("case", list(SYMMETRIC))
@@ -80,6 +91,12 @@ def test_borst_symmetric_grasps(benchmark, case):
     )
     e = q.extras
     benchmark.extra_info.update(
-        rounds=e["rounds"], status=q.status, lower=q.margin, upper=e["upper"], load=os.getloadavg()
+        rounds=e["rounds"],
+        pieces=e["branch_relaxations"],
+        symmetries=e["symmetries"],
+        status=q.status,
+        lower=q.margin,
+        upper=e["upper"],
+        load=os.getloadavg(),
     )
     assert q.force_closure

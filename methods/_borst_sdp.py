@@ -27,6 +27,7 @@ descent (:func:`projective_descent`) improves a direction d by the second-order 
 from __future__ import annotations
 
 import time
+from functools import lru_cache
 from typing import Any
 
 import clarabel
@@ -95,15 +96,10 @@ def _lift(a: FloatArray, b: FloatArray) -> FloatArray:
 
 def dense_csc(a: FloatArray) -> Csc:
     """A dense matrix as Clarabel's CSC attributes (explicit zeros dropped)."""
-    data: list[float] = []
-    indices: list[int] = []
-    indptr = [0]
-    for col in a.T:
-        nz = np.flatnonzero(col)
-        data.extend(col[nz].tolist())
-        indices.extend(nz.tolist())
-        indptr.append(len(data))
-    return Csc(data, indices, indptr, a.shape)
+    nonzero = a.T != 0.0  # column by column, rows ascending within a column
+    _, rows = np.nonzero(nonzero)
+    indptr = np.concatenate([[0], np.cumsum(nonzero.sum(axis=1))])
+    return Csc(a.T[nonzero].tolist(), rows.tolist(), indptr.tolist(), a.shape)
 
 
 def _psd_rows() -> tuple[FloatArray, FloatArray]:
@@ -159,6 +155,14 @@ def psd_triangle(n: int) -> tuple[NDArray[np.intp], NDArray[np.intp], FloatArray
     return rows, cols, np.where(rows == cols, 1.0, _SQRT2)
 
 
+@lru_cache(maxsize=16)
+def _spin_products(a: int, b: int) -> NDArray[np.complex128]:
+    """(a * b, 16) the Kronecker products ``s_i (x) s_j`` of the first a and b Pauli matrices."""
+    out = np.einsum("aij,bkl->abikjl", SPIN[:a], SPIN[:b]).reshape(a * b, 16)
+    out.flags.writeable = False
+    return out
+
+
 def cone_product_rows(
     ei: FloatArray, ej: FloatArray, y_const: FloatArray, y_coef: FloatArray
 ) -> tuple[FloatArray, FloatArray, int]:
@@ -173,23 +177,22 @@ def cone_product_rows(
 
     Returns (rows ``-svec`` (k, n), right-hand side (k,), the PSD cone's order).
     """
-    spin = np.einsum("aij,bkl->abikjl", SPIN[: len(ei)], SPIN[: len(ej)]).reshape(
-        len(ei), len(ej), 4, 4
-    )
-    k = np.einsum("ap,bq,abrs->pqrs", ei, ej, spin)  # (7, 7, 4, 4)
-    const = np.einsum("pq,pqrs->rs", y_const, k)
-    coef = np.einsum("pqv,pqrs->rsv", y_coef, k)
-    if np.abs(k.imag).max() > 0.0:
-        const = np.block([[const.real, -const.imag], [const.imag, const.real]])
+    spin = _spin_products(len(ei), len(ej))  # (len(ei) * len(ej), 16)
+    # Z's entries (E_i Y E_j^T)_ab for the constant and for each variable, then sum_ab Z_ab s_ab
+    zc = ((ei @ y_const @ ej.T).reshape(-1) @ spin).reshape(4, 4)
+    per_var = ei @ np.moveaxis(y_coef, 2, 0) @ ej.T  # (n, len(ei), len(ej))
+    zv = np.moveaxis((per_var.reshape(len(per_var), -1) @ spin).reshape(-1, 4, 4), 0, 2)
+    const: FloatArray = zc.real
+    coef: FloatArray = zv.real
+    if np.abs(zv.imag).max() > 0.0 or np.abs(zc.imag).max() > 0.0:
+        const = np.block([[zc.real, -zc.imag], [zc.imag, zc.real]])
         coef = np.concatenate(
             [
-                np.concatenate([coef.real, -coef.imag], axis=1),
-                np.concatenate([coef.imag, coef.real], axis=1),
+                np.concatenate([zv.real, -zv.imag], axis=1),
+                np.concatenate([zv.imag, zv.real], axis=1),
             ],
             axis=0,
         )
-    else:
-        const, coef = const.real, coef.real
     r, c, scale = psd_triangle(len(const))
     return -coef[r, c] * scale[:, None], const[r, c] * scale, len(const)
 
@@ -546,12 +549,11 @@ def symmetry_group(cs: ContactSet) -> list[FloatArray]:
     ok = (c_gap <= SYMMETRY_TOL * max(1.0, float(np.abs(c).max()))) & (
         g_gap <= SYMMETRY_TOL * max(1.0, float(np.abs(grams).max()))
     )
-    group = [eye]
-    for t in ts[ok]:
-        if all(np.abs(t - g).max() > 1e-6 for g in group):
-            group.append(t)
+    found = np.concatenate([eye[None], ts[ok]])
+    near = np.abs(found[:, None] - found[None]).max(axis=(2, 3)) <= 1e-6
+    gs = found[~np.any(np.tril(near, -1), axis=1)]  # each map once, the identity first
+    group = list(gs)
     # closed under products (numerically), or no symmetry is used
-    gs = np.array(group)
     products = np.einsum("aij,bjk->abik", gs, gs)
     gaps = np.abs(products[:, :, None] - gs[None, None]).max(axis=(3, 4)).min(axis=2)
     return group if gaps.max() <= 1e-6 else [eye]
