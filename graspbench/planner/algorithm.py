@@ -132,10 +132,21 @@ def _probe(
     Returns (a ``guard`` link enters the object deeper than ``tol`` [m], the distance result of
     the nearest of ``links`` or None when one of them penetrates, that link's name).
     """
+    return _probe_links(scene, q, links, guard, tol)[:3]
+
+
+def _probe_links(
+    scene: Scene, q: FloatArray, links: list[str], guard: list[str], tol: float = 0.0
+) -> tuple[bool, Any, str, dict[str, float]]:
+    """:func:`_probe`, and the distance [m] of each of ``links`` it measured.
+
+    Every one of ``links`` is measured when none of them penetrates.
+    """
     col = _collision()
     best, which = None, links[0]
     blocked = False
     hit = False
+    each: dict[str, float] = {}
     for g in col.link_geometries(scene.robot, q, sorted(set(guard) | set(links))):
         if g.link not in links:
             if not blocked and col.collide(g.obj, scene.target):
@@ -145,9 +156,81 @@ def _probe(
             hit = True
             continue
         d = col.distance(g.obj, scene.target)
+        each[g.link] = min(each.get(g.link, np.inf), d.distance)
         if best is None or d.distance < best.distance:
             best, which = d, g.link
-    return blocked, (None if hit else best), which
+    return blocked, (None if hit else best), which, each
+
+
+#: the closing scans (:func:`_close_contact`, :func:`_hook`) skip the probes of steps that a
+#: probe before them proves cannot change the scan's outcome (:class:`_Sweep`); False: every
+#: step is probed (the plain scan, the same results)
+SKIP_AHEAD = True
+
+
+class _Sweep:
+    """What one probe proves about the configurations after it (the closing's skip-ahead).
+
+    At the probed configuration ``q`` each watched link ``l`` is at least ``D_l`` from the
+    object; a later configuration moves it by at most :func:`collision.motion_bound` ``m_l``
+    (joint-to-vertex radii times the joint changes, couplings included). If every watched link
+    keeps ``m_l < D_l - margin_l - SWEEP_SLACK``, no collision test of those links can answer
+    differently from the one at ``q`` and every distance stays above its margin, all along the
+    way there: a step of the scan landing there has the outcome the probe had (go on). Links
+    whose coordinates did not change have the very poses (bits) they had at ``q``.
+
+    ``known``: link -> (measured distance [m], margin [m]); ``lazy``: links (each with its
+    margin) whose distance is measured only when a step needs it: the surface separation
+    (:func:`collision.separation`, after their box gap), which bounds their collision tests.
+    """
+
+    def __init__(
+        self,
+        scene: Scene,
+        q: FloatArray,
+        known: dict[str, tuple[float, float]],
+        lazy: dict[str, tuple[float, bool]] | None = None,
+    ) -> None:
+        self.scene, self.q = scene, np.array(q, dtype=float)  # a copy: scans step in place
+        self.known = dict(known)
+        self.lazy = dict(lazy or {})
+        self._gap: dict[str, float] = {}
+        self._radii: dict[str, dict[int, float]] = {}
+
+    def _lower(self, link: str, need: float) -> float:
+        """A lower bound of ``link``'s distance at ``q`` (see the class), measured once."""
+        col = _collision()
+        margin, full = self.lazy[link]
+        if full:  # the distance of the probe, containment included
+            d = _probe(self.scene, self.q, [link], [])[1]
+            self.known[link] = (-np.inf if d is None else float(d.distance), margin)
+            del self.lazy[link]
+            return self.known[link][0]
+        geoms = col.link_geometries(self.scene.robot, self.q, [link])
+        if link not in self._gap:
+            bounds = self.scene.target.world_bounds()
+            self._gap[link] = min(col.box_gap(g.obj.world_bounds(), bounds) for g in geoms)
+        gap = self._gap[link]
+        if gap > need:
+            return gap
+        sep = min(col.separation(g.obj, self.scene.target) for g in geoms)
+        self.known[link] = (sep, margin)
+        del self.lazy[link]
+        return sep
+
+    def covers(self, q: FloatArray) -> bool:
+        """Whether the probe at :attr:`q` proves the outcome at ``q`` (see the class)."""
+        col = _collision()
+        robot, slack = self.scene.robot, col.SWEEP_SLACK
+        for link, (dist, margin) in list(self.known.items()):
+            move = col.motion_bound(robot, link, self.q, q, self._radii.setdefault(link, {}))
+            if move > 0.0 and not move < dist - margin - slack:
+                return False
+        for link, (margin, _) in list(self.lazy.items()):
+            move = col.motion_bound(robot, link, self.q, q, self._radii.setdefault(link, {}))
+            if move > 0.0 and not move < self._lower(link, move + margin + slack) - margin - slack:
+                return False
+        return True
 
 
 def _link_object(scene: Scene, q: FloatArray, link: str) -> Any:
@@ -406,12 +489,14 @@ def _close_contact(
         qq[i] = value
         return robot.apply_couplings(qq)
 
+    room: list[Any] = [None]  # make_room's last distance result of ``later``'s link
+
     def make_room(value: float) -> bool:
         """Open ``later``'s joint until its link is clear of the object; False if it cannot."""
         assert later is not None
         k = robot.q_index(later.joint)
         for _ in range(40):
-            d = _probe(scene, at(value), [later.link], [])[1]
+            d = room[0] = _probe(scene, at(value), [later.link], [])[1]
             if d is not None and d.distance >= threshold:
                 return True
             nxt = base[k] - later.direction * step
@@ -419,6 +504,19 @@ def _close_contact(
                 return False
             base[k] = nxt
         return False
+
+    def sweep(qq: FloatArray, d: Any) -> _Sweep | None:
+        """What the probe at ``qq`` (contact distance ``d``) proves about the next steps."""
+        if not SKIP_AHEAD:
+            return None
+        known = {c.link: (float(d.distance), threshold)}
+        lazy = {lk: (0.0, False) for lk in guard if lk not in known}
+        if later is not None:  # its distance from make_room's probe there, or measured
+            if room[0] is None:
+                lazy[later.link] = (threshold, True)
+            else:
+                known[later.link] = (float(room[0].distance), threshold)
+        return _Sweep(scene, qq, known, lazy)
 
     opening = float(p["open"]) if open_by is None else float(open_by)
     widest = abs(q[i] - (lo[i] if s > 0 else hi[i]))  # to the joint's opening limit
@@ -431,11 +529,18 @@ def _close_contact(
             scene.count("closing_touch_when_open")
             return None  # the finger still touches the object when fully open
         opening = min(2.0 * opening + step, widest)
+    proof = sweep(at(value), d)
     while True:
         scene.count("closing_steps")
         nxt = value + s * step
         if (nxt - limit) * s > 0:
             nxt = limit
+        if proof is not None and proof.covers(at(nxt)):  # the plain scan's outcome: go on
+            if nxt == limit:
+                scene.count("closing_limit")
+                return None
+            value = nxt
+            continue
         if later is not None and not make_room(nxt):
             scene.count("closing_no_room")
             return None
@@ -445,6 +550,9 @@ def _close_contact(
             for _ in range(7):
                 scene.count("closing_steps")
                 mid = 0.5 * (free + hit)
+                if proof is not None and proof.covers(at(mid)):  # free, not yet in contact
+                    free = mid
+                    continue
                 blocked_m, dm, _ = _probe(scene, at(mid), capable, guard, tol)
                 if dm is None:
                     hit = mid
@@ -466,6 +574,7 @@ def _close_contact(
             scene.count("closing_limit")
             return None
         value = nxt
+        proof = sweep(at(nxt), d)
 
 
 def _driver(robot: Any, link: str) -> str:
@@ -496,13 +605,17 @@ def _hook(
     qq = q.copy()
     qq[i] = float(np.clip(q[i] - c.direction * open_by, lo[i], hi[i]))
     qq = robot.apply_couplings(qq)
+    proof = None
     while True:
         scene.count("closing_steps")
-        d = _probe(scene, qq, links, [])[1]
-        if d is None:
-            return None  # a link touches the object before the finger is near
-        if d.distance < gap:
-            break
+        if proof is None or not proof.covers(qq):  # else the outcome is the probe's: go on
+            _, d, _, each = _probe_links(scene, qq, links, [])
+            if d is None:
+                return None  # a link touches the object before the finger is near
+            if d.distance < gap:
+                break
+            if SKIP_AHEAD:
+                proof = _Sweep(scene, qq, {lk: (each[lk], gap) for lk in links})
         nxt = qq[i] + c.direction * step
         if not lo[i] <= nxt <= hi[i]:
             return None

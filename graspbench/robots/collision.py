@@ -572,6 +572,25 @@ def collide(a: CollisionObject, b: CollisionObject) -> bool:
     return bool(fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0)
 
 
+_SREQ = fcl.DistanceRequest()  # the distance only: no nearest points, no signed distance
+
+
+def separation(a: CollisionObject, b: CollisionObject) -> float:
+    """The distance [m] between the surfaces of ``a`` and ``b``, 0 where they touch.
+
+    fcl's distance between the same two objects :func:`collide` tests (meshes, or two
+    primitives), without the nearest points, normals or penetration depth of :func:`distance`.
+    A motion of either body by less than it (less fcl's error, see :data:`SWEEP_SLACK`) cannot
+    make :func:`collide` answer True. It is no containment test: a body wholly inside the other
+    has a separation > 0 (and does not collide either).
+    """
+    if a.is_primitive and b.is_primitive:
+        oa, ob = a.fcl_object, b.fcl_object
+    else:
+        oa, ob = a.mesh_object(), b.mesh_object()
+    return max(float(fcl.distance(oa, ob, _SREQ, fcl.DistanceResult())), 0.0)
+
+
 # --- robot links ----------------------------------------------------------------------------
 @dataclass
 class LinkGeometry:
@@ -774,6 +793,136 @@ def box_gap(bounds_a: FloatArray, bounds_b: FloatArray) -> float:
     """
     gap = np.maximum(0.0, np.maximum(bounds_a[0] - bounds_b[1], bounds_b[0] - bounds_a[1]))
     return math.sqrt(float(gap @ gap))
+
+
+#: [m] the slack a swept-motion bound keeps from a measured distance before it concludes that
+#: a motion changes no collision test: fcl's GJK places the nearest points of curved primitive
+#: pairs to about 1e-5 m (module docstring); mesh pairs (every link against a mesh object) are
+#: measured triangle against triangle, exact to rounding (about 1e-15 m)
+SWEEP_SLACK = 1e-5
+
+_REVOLUTE = ("JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned")
+_SWEEP: dict[tuple[int, str], FloatArray] = {}
+
+
+def sweep_radii(robot: Any, link: str) -> FloatArray:
+    """How far [m] a point of ``link``'s geometry moves per radian of each coordinate, (nq,).
+
+    Entry ``j``: an upper bound, over every configuration, of the distance from joint ``j``'s
+    origin (on its axis) to a point of the link's collision geometry: the largest distance
+    from the link's own joint origin to a corner of each geometry's box, plus the lengths of
+    the joint-to-joint offsets down the chain from ``j`` (the triangle inequality; each offset
+    is a fixed translation in its parent joint's frame). A point turned by ``dq`` about an axis
+    at most ``r`` from it moves at most ``r |dq|``, so the link moves at most
+    ``sum_j r_j |dq_j|`` (:func:`motion_bound`) between two configurations on any path where
+    each coordinate moves monotonically. 0 for a coordinate that does not move the link;
+    ``inf`` where a joint on the chain is not a revolute one (its offsets vary with q).
+    """
+    key = (id(robot.geometry), link)
+    out = _SWEEP.get(key)
+    if out is not None:
+        return out
+    model = robot.model
+    out = np.zeros(model.nq)
+    rows = [v for v in _robot_cache(robot).values() if v[0] == link]
+    if not rows:
+        raise ModelError(f"link {link!r} of {robot.name!r} has no collision geometry")
+    for _, joint, placement, obj in rows:
+        signs = np.array(list(itertools.product((-1.0, 1.0), repeat=3)))
+        corners = (obj._center + signs * obj._half) @ placement[:3, :3].T + placement[:3, 3]
+        reach = float(np.sqrt((corners**2).sum(axis=1)).max())
+        j = joint
+        while j > 0:
+            jm = model.joints[j]
+            idx = slice(jm.idx_q, jm.idx_q + jm.nq)
+            if jm.shortname() not in _REVOLUTE:
+                for k in [j, *_ancestors(model, j)]:
+                    km = model.joints[k]
+                    out[km.idx_q : km.idx_q + km.nq] = np.inf
+                break
+            out[idx] = np.maximum(out[idx], reach)
+            reach += float(np.linalg.norm(model.jointPlacements[j].translation))
+            j = int(model.parents[j])
+    out.setflags(write=False)
+    _SWEEP[key] = out
+    return out
+
+
+def _ancestors(model: Any, j: int) -> list[int]:
+    out = []
+    j = int(model.parents[j])
+    while j > 0:
+        out.append(j)
+        j = int(model.parents[j])
+    return out
+
+
+def motion_bound(
+    robot: Any, link: str, q_a: FloatArray, q_b: FloatArray, radii: dict[int, float] | None = None
+) -> float:
+    """An upper bound [m] of how far any point of ``link`` moves from ``q_a`` to ``q_b``.
+
+    ``sum_j r_j |q_b[j] - q_a[j]|`` with :func:`sweep_radii`: the largest displacement of a
+    link point along any path on which each joint moves monotonically from one value to the
+    other (the closing scans' steps), driven joints of couplings included (they are
+    coordinates of ``q`` like any other). 0 if no coordinate that moves the link changed.
+
+    ``radii`` (coordinate -> radius, filled here): the changed coordinate nearest the link
+    (the deepest joint of the chain, the last in q's order) uses :func:`axis_radius` at
+    ``q_a`` instead, the link's distance from that joint's axis, which the motion of every
+    changed joint above it keeps.
+    """
+    dq = np.abs(np.asarray(q_b, float) - np.asarray(q_a, float))
+    moved = np.flatnonzero(dq)
+    if len(moved) == 0:
+        return 0.0
+    r = sweep_radii(robot, link)[moved]
+    if not np.any(r):
+        return 0.0
+    if radii is not None and np.all(np.isfinite(r)):
+        r = r.copy()
+        low = int(np.flatnonzero(r > 0)[-1])  # the deepest joint: pinocchio orders q by depth
+        j = int(moved[low])
+        if j not in radii:
+            radii[j] = axis_radius(robot, link, j, q_a)
+        r[low] = min(r[low], radii[j])
+    return float(r @ dq[moved])
+
+
+def _joint_of_coordinate(robot: Any, index: int) -> int:
+    model = robot.model
+    for j in range(1, model.njoints):
+        if model.joints[j].idx_q == index and model.joints[j].nq == 1:
+            return j
+    raise ModelError(f"coordinate {index} of {robot.name!r} is not a one-dof joint's")
+
+
+def axis_radius(robot: Any, link: str, index: int, q: FloatArray) -> float:
+    """The largest distance [m] at ``q`` from a joint's axis to ``link``'s geometry.
+
+    The joint is that of coordinate ``index`` (inf if it is not a revolute one); the distance is
+    to the corners of the boxes of the link's geometries, which contain them. A turn of that
+    joint, and of joints above it, keeps it.
+    """
+    model = robot.model
+    j = _joint_of_coordinate(robot, index)
+    jm = model.joints[j]
+    name = jm.shortname()
+    if name not in _REVOLUTE:
+        return float("inf")
+    axis = np.asarray(jm.extract().axis, float) if name.endswith("Unaligned") else (
+        np.eye(3)["XYZ".index(name[-1])])  # fmt: skip
+    frame = robot.fk(q).oMi[j]
+    rot, origin = np.asarray(frame.rotation), np.asarray(frame.translation)
+    a = rot @ (axis / np.linalg.norm(axis))
+    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=3)))
+    best = 0.0
+    for g in link_geometries(robot, q, [link]):
+        corners = (g.obj._center + signs * g.obj._half) @ g.pose[:3, :3].T + g.pose[:3, 3]
+        rel = corners - origin
+        perp = rel - np.outer(rel @ a, a)
+        best = max(best, float(np.sqrt((perp**2).sum(axis=1)).max()))
+    return best
 
 
 def nearest(
