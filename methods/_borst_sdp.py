@@ -462,6 +462,10 @@ WALL_MIN = 1e-3
 #: README tripod, group order 12: 6 walls brought the relaxation within 2e-4 of epsilon at every
 #: mu from 0.05 to 1e6, 2 to 4 walls left up to 0.4 % at mu 5 and 10)
 DOMAIN_WALLS = 6
+#: relative tolerance of the approximate symmetry maps that place the sites of the cells
+APPROX_SYMMETRY = 1e-2
+#: the most cells (relaxations) of a nearly symmetric grasp
+MAX_CELLS = 24
 
 
 def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -484,7 +488,7 @@ def _frames(a: FloatArray, b: FloatArray) -> FloatArray:
     return np.stack([e1, e2, _cross(e1, e2)], axis=-1)
 
 
-def symmetry_group(cs: ContactSet) -> list[FloatArray]:
+def symmetry_group(cs: ContactSet, slack: float = SYMMETRY_TOL) -> list[FloatArray]:
     """The wrench-space isometries ``T`` with ``h(T u) = h(u)`` that rigid motions induce.
 
     A rotation or reflection Q about the torque reference point that maps every contact to a
@@ -494,8 +498,10 @@ def symmetry_group(cs: ContactSet) -> list[FloatArray]:
     their candidate images, then every candidate is checked on all contacts and on the polar
     data (``T c_i = c_j`` and ``T B_i^T B_i T^T = B_j^T B_j`` for a permutation j of i); the
     maps found must form a group (else only the identity is returned). Grasps whose features
-    all lie on one line (a continuous symmetry) get the identity only. Returns (|G|, 6, 6)
-    matrices, identity first.
+    all lie on one line (a continuous symmetry) get the identity only. ``slack``: the relative
+    tolerance of every comparison (``APPROX_SYMMETRY``: the maps of a nearly symmetric grasp,
+    which are not symmetries and serve only to place sites, :func:`cell_bounds`). Returns
+    (|G|, 6, 6) matrices, identity first.
     """
     eye = np.eye(6)
     m = cs.m
@@ -506,7 +512,7 @@ def symmetry_group(cs: ContactSet) -> list[FloatArray]:
     tf = cs.torsional_friction
     mut = np.zeros(m) if tf is None else np.asarray(tf, dtype=float) * np.ones(m)
     labels = np.column_stack([mu, mut])
-    tol = SYMMETRY_TOL * max(1.0, float(np.abs(r).max()), float(np.abs(labels).max()))
+    tol = slack * max(1.0, float(np.abs(r).max()), float(np.abs(labels).max()))
     feats = np.vstack([r, n])  # row k: lever arm of contact k (k < m), else a normal
     lengths = np.linalg.norm(feats, axis=1)
     v1 = n[0]
@@ -546,17 +552,18 @@ def symmetry_group(cs: ContactSet) -> list[FloatArray]:
     grams = np.array([b.T @ b for b in bs])  # (m, 6, 6)
     c_gap = np.abs(np.einsum("kab,ib->kia", ts, c) - c[perms]).max(axis=(1, 2))
     g_gap = np.abs(np.einsum("kab,ibc,kdc->kiad", ts, grams, ts) - grams[perms]).max(axis=(1, 2, 3))
-    ok = (c_gap <= SYMMETRY_TOL * max(1.0, float(np.abs(c).max()))) & (
-        g_gap <= SYMMETRY_TOL * max(1.0, float(np.abs(grams).max()))
+    ok = (c_gap <= slack * max(1.0, float(np.abs(c).max()))) & (
+        g_gap <= slack * max(1.0, float(np.abs(grams).max()))
     )
+    same_map = max(1e-6, 10.0 * slack)
     found = np.concatenate([eye[None], ts[ok]])
-    near = np.abs(found[:, None] - found[None]).max(axis=(2, 3)) <= 1e-6
+    near = np.abs(found[:, None] - found[None]).max(axis=(2, 3)) <= same_map
     gs = found[~np.any(np.tril(near, -1), axis=1)]  # each map once, the identity first
     group = list(gs)
     # closed under products (numerically), or no symmetry is used
     products = np.einsum("aij,bjk->abik", gs, gs)
     gaps = np.abs(products[:, :, None] - gs[None, None]).max(axis=(3, 4)).min(axis=2)
-    return group if gaps.max() <= 1e-6 else [eye]
+    return group if gaps.max() <= same_map else [eye]
 
 
 def domain_walls(group: list[FloatArray], direction: FloatArray) -> FloatArray:
@@ -572,57 +579,109 @@ def domain_walls(group: list[FloatArray], direction: FloatArray) -> FloatArray:
     minimisers, lie in other domains and the relaxation cannot average them.
     """
     p = np.asarray(direction, dtype=float)
-    p = p / np.linalg.norm(p)
-    walls = np.array([p - t @ p for t in group[1:]]).reshape(-1, 6)
+    return _walls(np.array([t @ p for t in group]) / np.linalg.norm(p), 0)  # group[0]: identity
+
+
+def _walls(sites: FloatArray, k: int) -> FloatArray:
+    """(j, 6) unit walls ``s_k - s_l`` of site k's cell, the ``DOMAIN_WALLS`` nearest sites'."""
+    walls = sites[k] - sites
     gaps = np.linalg.norm(walls, axis=1)
     order = np.argsort(gaps)
     order = order[gaps[order] >= WALL_MIN][:DOMAIN_WALLS]
     return np.asarray(walls[order] / gaps[order, None])
 
 
+def cell_bounds(
+    base: dict[str, Any], maps: list[FloatArray], direction: FloatArray, floor: float
+) -> dict[str, Any] | None:
+    """A bound over every Voronoi cell of the sites ``T p`` (a nearly symmetric grasp).
+
+    For any vectors s_k the cells ``{u : (s_k - s_l) . u >= 0 for all l}`` cover every
+    direction (u lies in the cell of the s_k with the largest ``s_k . u``), also with fewer
+    walls (larger cells). So the smallest of the cells' bounds is a bound of epsilon whatever
+    the maps are; the approximate symmetries of :func:`symmetry_group` place one site near each
+    of the near-copies of the minimiser, which a relaxation over all directions averages.
+    Returns the relaxation of p's own cell with ``lower`` the smallest over the cells and
+    ``cells`` their count, or None when a cell has no bound or one at most ``floor`` (then the
+    cells cannot raise the bound; the remaining cells are not solved).
+    """
+    p = np.asarray(direction, dtype=float)
+    sites = np.array([t @ p for t in maps]) / np.linalg.norm(p)
+    first: dict[str, Any] | None = None
+    lower = np.inf
+    solved = 0
+    for k in range(len(sites)):
+        if k and np.linalg.norm(sites[:k] - sites[k], axis=1).min() < WALL_MIN:
+            continue  # the same site twice: the same cell
+        cell = solve_relaxation(base, _walls(sites, k))
+        solved += 1
+        if cell is None or cell["lower"] <= floor:
+            return None
+        lower = min(lower, float(cell["lower"]))
+        if first is None:
+            first = cell
+    assert first is not None  # site 0 is always solved
+    return {**first, "lower": lower, "cells": solved}
+
+
 def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
     """Epsilon bounds from the relaxation (lower) and its roundings and descent (upper).
 
-    Up to three relaxations, until the bounds meet within ``tol``: without the cone products;
-    with them over the symmetry domain of the best direction found so far, when the grasp has
-    symmetries (:func:`symmetry_group`, :func:`domain_walls`); with them over all directions
-    (the branch and bound's root: measured, a branching from a domain of one wall, a grasp
-    with only a mirror symmetry, took 64 pieces where the whole polar's took 22). Returns None
-    when no relaxation gives a bound (or one below ``SDP_MIN_BOUND`` of the data's scale); else
+    Relaxations in turn until the bounds meet within ``tol``: without the cone products; with
+    them over the symmetry domain of the best direction found so far, when the grasp has
+    symmetries (:func:`symmetry_group`, :func:`domain_walls`); over the cells of its near-copies
+    when the grasp is nearly symmetric (:func:`cell_bounds`); over all directions (the branch
+    and bound's root: measured, a branching from a domain of one wall, a grasp with only a
+    mirror symmetry, took 64 pieces where the whole polar's took 22). Returns None when no
+    relaxation gives a bound (or one below ``SDP_MIN_BOUND`` of the data's scale); else
     ``lower``, ``upper`` (wrench units), ``direction`` (6,) the unit direction of ``upper``,
     ``steps`` (descent steps taken), ``symmetries`` (the group's order, 1 for none or when it
-    was not asked for) and ``relaxation`` (the last cone-product relaxation solved, with its
-    ``cuts`` and the rows ``base`` for more pieces, or None).
+    was not asked for), ``cells`` (the cells solved, 0 if none) and ``relaxation`` (the last
+    cone-product relaxation over all directions or a symmetry domain, the branch and bound's
+    root, with its ``cuts`` and the rows ``base`` for more pieces; or None).
     """
     best: dict[str, Any] | None = None
-    order = 1
+    order, cells = 1, 0
     bases: dict[bool, dict[str, Any]] = {}
-    for stage in ("plain", "domain", "products"):
+    for stage in ("plain", "domain", "cells", "products"):
         products = stage != "plain"
+        if products and best is None:
+            continue
+        if products not in bases:
+            bases[products] = relaxation_base(cs, products)
         cuts = np.zeros((0, 6))
         if stage == "domain":
-            if best is None:
-                continue
+            assert best is not None
             group = symmetry_group(cs)
             order = len(group)
             if order == 1:
                 continue
             cuts = domain_walls(group, best["direction"])
-        if products not in bases:
-            bases[products] = relaxation_base(cs, products)
-        sdp = solve_relaxation(bases[products], cuts)
+        if stage == "cells":
+            assert best is not None
+            maps = symmetry_group(cs, APPROX_SYMMETRY)
+            if not order < len(maps) <= MAX_CELLS:
+                continue
+            sdp = cell_bounds(bases[True], maps, best["direction"], best["lower"])
+            if sdp is None:
+                continue
+            cells = int(sdp["cells"])
+        else:
+            sdp = solve_relaxation(bases[products], cuts)
         if sdp is None or sdp["lower"] < SDP_MIN_BOUND * sdp["scale"]:
             continue
-        sdp["cuts"], sdp["base"] = cuts, bases[products]
         upper, direction, steps = rounded_upper(cs, sdp, tol)
+        root = None if best is None else best["relaxation"]
         if best is not None:
             steps += best["steps"]
             if best["upper"] < upper:
                 upper, direction = best["upper"], best["direction"]
         lower = max(float(sdp["lower"]), -np.inf if best is None else best["lower"])
         best = {"lower": lower, "upper": upper, "direction": direction, "steps": steps}
-        best["relaxation"] = sdp if products else None
-        best["symmetries"] = order
+        if stage in ("domain", "products"):  # a cell alone is no root: it covers one cell
+            sdp["cuts"], sdp["base"] = cuts, bases[products]
+            root = sdp
+        best.update(relaxation=root, symmetries=order, cells=cells)
         if upper - lower <= tol * upper:
             break
     return best

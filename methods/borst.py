@@ -574,6 +574,7 @@ def borst_epsilon(
         "descent_steps": 0 if curved is None else int(curved["steps"]),
         "branch_relaxations": 0 if branch is None else int(branch["relaxations"]),
         "symmetries": 1 if curved is None else int(curved["symmetries"]),
+        "cells": 0 if curved is None else int(curved["cells"]),
         **({"qhull": res["qhull"]} if "qhull" in res else {}),
     }
 

@@ -235,16 +235,32 @@ def test_many_contacts_are_settled_by_the_expansion_not_the_pieces() -> None:
         assert q.force_closure == gb.evaluate(cs, "socp").force_closure
 
 
+def test_nearly_symmetric_tripod_is_settled_by_the_cells_of_its_near_copies() -> None:
+    # a contact turned by 1 mrad: only the mirror in the contacts' plane is exact; the
+    # relaxation over all directions is 2.6 % low (0.28017), over the cells of the approximate
+    # orbit of the best direction within tol (converged expansion and pieces: 0.287518)
+    cs = _turned_tripod(0.5, 1e-3)
+    q = gb.evaluate(cs, "borst")
+    e = q.extras
+    assert q.status == "optimal" and q.force_closure
+    assert e["symmetries"] == 2 and e["cells"] == 12
+    assert e["rounds"] == 0 and e["branch_relaxations"] == 0
+    assert 0.287518 * (1 - 1e-3) <= q.margin <= e["upper"] <= q.margin * (1 + 1e-3)
+    u = np.random.default_rng(6).normal(size=(5000, 6))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    assert q.margin <= contact_support(cs, u).max(axis=1).min()
+
+
 def test_max_time_bounds_a_nearly_symmetric_tripod() -> None:
-    # the tripod at mu = 0.5 with a contact turned by 1 mrad: only a mirror symmetry is exact,
-    # the relaxations are 2.6 % low (0.28017) and the expansion creeps (converged: 0.287518 to
-    # 0.287533); the pieces and the expansion raise the bound until max_time stops them
-    q = gb.evaluate(_turned_tripod(0.5, 1e-3), "borst", max_time=0.02)
+    # a contact turned by 10 mrad (too far for the cells): the relaxations are 2.2 % low
+    # (0.27963) and the expansion creeps (converged: 0.286021 to 0.286036); the pieces and the
+    # expansion raise the bound until max_time stops them
+    q = gb.evaluate(_turned_tripod(0.5, 1e-2), "borst", max_time=0.02)
     assert q.extras["timeout"] and q.status == "inaccurate" and q.extras["rounds"] < 500
     assert q.force_closure  # the lower bound's sign is certain
-    assert q.extras["symmetries"] == 2
-    assert q.extras["sdp_lower"] == pytest.approx(0.28017, rel=1e-4)
-    assert 0.2801 <= q.margin <= 0.287533 <= q.extras["upper"] + 1e-6
+    assert q.extras["symmetries"] == 2 and q.extras["cells"] == 0
+    assert q.extras["sdp_lower"] == pytest.approx(0.279634, rel=1e-4)
+    assert 0.2796 <= q.margin <= 0.286036 <= q.extras["upper"] + 1e-6
 
 
 @pytest.mark.parametrize("scale", [None, 1.0], ids=["default_scale", "unit_scale"])
