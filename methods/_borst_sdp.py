@@ -525,8 +525,11 @@ def symmetry_group(cs: ContactSet, slack: float = SYMMETRY_TOL) -> list[FloatArr
     same = np.all(np.abs(labels[:, None, :] - labels[None, :, :]) <= tol, axis=2)  # (m, m)
     js, ls = np.nonzero(same[0][:, None] & same[i2][None, :])
     w1, w2 = n[js], feats[first + ls]
-    fit = (np.abs(np.linalg.norm(w2, axis=1) - lengths[k2]) <= tol) & (
-        np.abs(np.sum(w1 * w2, axis=1) - v1 @ v2) <= tol
+    dots = np.sum(w1 * w2, axis=1)
+    fit = (
+        (np.abs(np.linalg.norm(w2, axis=1) - lengths[k2]) <= tol)
+        & (np.abs(dots - v1 @ v2) <= tol)
+        & (np.linalg.norm(w2 - dots[:, None] * w1, axis=1) >= 0.5 * off[k2])  # a frame
     )
     if not fit.any():
         return [eye]
