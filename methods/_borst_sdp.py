@@ -673,13 +673,16 @@ def curved_bounds(cs: ContactSet, tol: float) -> dict[str, Any] | None:
             sdp = solve_relaxation(bases[products], cuts)
         if sdp is None or sdp["lower"] < SDP_MIN_BOUND * sdp["scale"]:
             continue
-        upper, direction, steps = rounded_upper(cs, sdp, tol)
+        lower = max(float(sdp["lower"]), -np.inf if best is None else best["lower"])
+        if best is not None and best["upper"] - lower <= tol * best["upper"]:
+            upper, direction, steps = best["upper"], best["direction"], 0  # no rounding needed
+        else:
+            upper, direction, steps = rounded_upper(cs, sdp, tol)
         root = None if best is None else best["relaxation"]
         if best is not None:
             steps += best["steps"]
             if best["upper"] < upper:
                 upper, direction = best["upper"], best["direction"]
-        lower = max(float(sdp["lower"]), -np.inf if best is None else best["lower"])
         best = {"lower": lower, "upper": upper, "direction": direction, "steps": steps}
         if stage in ("domain", "products"):  # a cell alone is no root: it covers one cell
             sdp["cuts"], sdp["base"] = cuts, bases[products]
