@@ -16,6 +16,7 @@ import numpy as np
 
 from graspbench.methods._jit_linalg import (
     cholesky6,
+    fast_inline,
     fast_kernel,
     kernel,
     solve6,
@@ -59,7 +60,7 @@ def frame_columns_one(
                 g[3 + i, col] = gamma * frames[c, i, 2]
 
 
-@fast_kernel
+@fast_inline
 def project(
     g: np.ndarray,
     axes: np.ndarray,

@@ -15,13 +15,20 @@ import math
 import numpy as np
 
 from graspbench.methods._jit_cascade import positive, support, support_safety
-from graspbench.methods._jit_linalg import cholesky6, fast_kernel, gram6, kernel, solve6
+from graspbench.methods._jit_linalg import (
+    cholesky6,
+    fast_inline,
+    fast_kernel,
+    gram6,
+    kernel,
+    solve6,
+)
 
 #: the cone's axis coordinate within a contact's block (the frame coordinates t1, t2, n[, tau])
 AXIS = 2
 
 
-@fast_kernel
+@fast_inline
 def _cone_dot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     acc = 0.0
     for k in range(w):
@@ -29,7 +36,7 @@ def _cone_dot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     return acc
 
 
-@fast_kernel
+@fast_inline
 def _cone_jdot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     """``x^T J y`` of one cone (J: +1 on the axis, -1 elsewhere)."""
     acc = x[o + AXIS] * y[o + AXIS]
@@ -39,7 +46,7 @@ def _cone_jdot(x: np.ndarray, y: np.ndarray, o: int, w: int) -> float:
     return acc
 
 
-@fast_kernel
+@fast_inline
 def _scale(
     v: np.ndarray, beta: np.ndarray, x: np.ndarray, out: np.ndarray, m: int, w: int, inverse: bool
 ) -> None:
@@ -60,7 +67,7 @@ def _scale(
                 out[o + k] = (vx2 * vk + x[o + k]) * f
 
 
-@fast_kernel
+@fast_inline
 def _times(a: np.ndarray, z: np.ndarray, out: np.ndarray) -> None:
     """``out = A z`` (6,)."""
     for i in range(6):
@@ -70,7 +77,7 @@ def _times(a: np.ndarray, z: np.ndarray, out: np.ndarray) -> None:
         out[i] = acc
 
 
-@fast_kernel
+@fast_inline
 def _transposed(a: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
     """``out = A^T y`` (w m,)."""
     for j in range(a.shape[1]):
@@ -80,7 +87,7 @@ def _transposed(a: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
         out[j] = acc
 
 
-@fast_kernel
+@fast_inline
 def _max_step(z: np.ndarray, dz: np.ndarray, m: int, w: int) -> float:
     """The largest alpha with ``z + alpha dz`` in every cone (inf if unbounded)."""
     out = math.inf
@@ -96,7 +103,7 @@ def _max_step(z: np.ndarray, dz: np.ndarray, m: int, w: int) -> float:
     return out
 
 
-@fast_kernel
+@fast_inline
 def _circ(x: np.ndarray, y: np.ndarray, out: np.ndarray, m: int, w: int) -> None:
     """``out -= x o y``, the Jordan product per cone (axis coordinate ``x^T y``)."""
     for c in range(m):
@@ -108,7 +115,7 @@ def _circ(x: np.ndarray, y: np.ndarray, out: np.ndarray, m: int, w: int) -> None
         out[o + AXIS] -= _cone_dot(x, y, o, w)
 
 
-@fast_kernel
+@fast_inline
 def _uncirc(lam: np.ndarray, r: np.ndarray, out: np.ndarray, m: int, w: int) -> None:
     """``out``: the solution x of ``lam o x = r`` per cone (lam in the cone's interior)."""
     for c in range(m):

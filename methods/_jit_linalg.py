@@ -20,9 +20,20 @@ kernel = njit(cache=True, nogil=True, error_model="numpy")
 fast_kernel = njit(
     cache=True, nogil=True, error_model="numpy", fastmath={"contract", "reassoc", "arcp", "nsz"}
 )
+#: the small finding helpers are inlined into their callers (numba's IR inlining; the caller's
+#: compile settings then apply): a call passing a dozen arrays costs more than a 6 x 6 solve.
+#: Only for helpers that every caller may compile with fastmath; the verification kernels are
+#: never inlined into a finding kernel.
+fast_inline = njit(
+    cache=True,
+    nogil=True,
+    error_model="numpy",
+    fastmath={"contract", "reassoc", "arcp", "nsz"},
+    inline="always",
+)
 
 
-@fast_kernel
+@fast_inline
 def cholesky6(mat: np.ndarray, low: np.ndarray, rec: np.ndarray) -> bool:
     """Lower Cholesky factor of the symmetric 6 x 6 ``mat`` (its lower part) into ``low``.
 
@@ -82,7 +93,7 @@ def cholesky6(mat: np.ndarray, low: np.ndarray, rec: np.ndarray) -> bool:
     return True
 
 
-@fast_kernel
+@fast_inline
 def solve6(low: np.ndarray, rec: np.ndarray, rhs: np.ndarray, out: np.ndarray) -> None:
     """``out`` with ``L L^T out = rhs`` (the factor of :func:`cholesky6`); ``out`` may be ``rhs``.
 
@@ -109,7 +120,7 @@ def solve6(low: np.ndarray, rec: np.ndarray, rhs: np.ndarray, out: np.ndarray) -
     out[0], out[1], out[2], out[3], out[4], out[5] = z0, z1, z2, z3, z4, z5
 
 
-@fast_kernel
+@fast_inline
 def inverse_lower6(low: np.ndarray, rec: np.ndarray, inv: np.ndarray) -> None:
     """``inv = L^-1`` (lower part only) of the factor of :func:`cholesky6`."""
     for i in range(6):
@@ -121,7 +132,7 @@ def inverse_lower6(low: np.ndarray, rec: np.ndarray, inv: np.ndarray) -> None:
             inv[i, j] = -acc * rec[i]
 
 
-@fast_kernel
+@fast_inline
 def gram6(x: np.ndarray, mat: np.ndarray) -> None:
     """``mat = X X^T`` (6 x 6) of X (6, n): one pass over the columns, 21 sums in registers."""
     m00 = m01 = m02 = m03 = m04 = m05 = m11 = m12 = m13 = m14 = m15 = m22 = m23 = m24 = m25 = (
@@ -173,7 +184,7 @@ def gram6(x: np.ndarray, mat: np.ndarray) -> None:
     mat[5, 5] = m55
 
 
-@fast_kernel
+@fast_inline
 def trace_inverse_frob2(
     mat: np.ndarray, low: np.ndarray, rec: np.ndarray, inv: np.ndarray
 ) -> tuple[float, float]:
