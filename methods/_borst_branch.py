@@ -9,8 +9,11 @@ over the whole polar it can average maximisers in different directions into a "m
 direction has. Best first: the piece of the largest relaxed value is split in two by the
 hyperplane normal to the leading eigenvector of its relaxed covariance ``X - u u^T`` (the
 direction along which its moments spread the most). The lower bound is the smallest over the
-leaves (a child's bound is at least its parent's). Measured on the README's 3-contact grasp:
-within tol with 15 to 23 relaxations at mu 0.05 to 0.5 and 3 to 5 at mu 2 to 10.
+leaves (a child's bound is at least its parent's). Measured on the README's 3-contact grasp
+from the all-directions root: within tol with 15 to 23 relaxations at mu 0.05 to 0.5 and 3 to
+5 at mu 2 to 10 (one per symmetric copy of the minimiser, about); that grasp is now settled by
+one relaxation over its symmetry domain, and the pieces serve grasps that are neither
+symmetric nor nearly so and on which the expansion creeps.
 """
 
 from __future__ import annotations

@@ -17,7 +17,11 @@ lifted ``|B_i u|^2 <= l_i^2``) is a semidefinite program whose value ``tau`` is 
 which is linear in the lifted ``x_i x_j^T`` (:func:`cone_product_rows`). Measured: with the
 products the bound is within 5e-5 of epsilon on the README's 3-contact grasp at mu = 1 and
 mu >= 100, on antipodal soft fingers at both torque scales and on most seeded random grasps;
-2-3 % low on the tripod at mu <= 0.5 and 0.2-0.5 % low at mu 2 to 10, where ``borst`` refines it.
+2-3 % low on the tripod at mu <= 0.5 and 0.2-0.5 % low at mu 2 to 10: the relaxation averages
+the twelve symmetric copies of its minimiser. Over the symmetry domain of the best direction
+(:func:`symmetry_group`, :func:`domain_walls`: the maximum over the polar is the maximum over
+one domain) it is within 2e-4 at every mu from 0.05 to 1e6; a nearly symmetric grasp is
+bounded over the Voronoi cells of the direction's near-copies (:func:`cell_bounds`).
 
 Upper bounds come from directions: every unit u gives ``h(u) >= epsilon``. The projective
 descent (:func:`projective_descent`) improves a direction d by the second-order cone program
@@ -454,7 +458,9 @@ def rounded_upper(
     return projective_descent(cs, dirs[best], DESCENT_STEPS, 0.1 * tol, lower / (1.0 - tol))
 
 
-#: relative tolerance of the symmetry test (positions, normals, friction and the polar data)
+#: relative tolerance of the symmetry test (positions, normals, friction and the polar data): a
+#: map accepted at it changes h by about 1e-9 of its scale, far inside ``SDP_SAFETY``, so the
+#: domain's bound stays a bound of the whole polar
 SYMMETRY_TOL = 1e-9
 #: copies ``T p`` of the best unit direction nearer p than this give no wall (the domain grows)
 WALL_MIN = 1e-3

@@ -22,22 +22,26 @@ W and its smallest facet distance is a LOWER bound of epsilon (while the origin 
 every queried direction gives an UPPER bound ``h(u) >= min_|u|=1 h = epsilon``. For the L1 norm
 with exact cones curved certificates come first (:mod:`graspbench.methods._borst_sdp`): a
 semidefinite relaxation of ``1 / epsilon^2 = max |u|^2`` over the polar of W gives a lower bound
-without any polytope (first without, then with the products of the contacts' cones), and its
-rounding followed by a projective descent an upper bound. When they meet within ``tol`` no
-expansion round is run (``extras["rounds"] == 0``; ``extras["sdp_lower"]`` the whole polar's
-bound). Otherwise the expansion runs for ``CREEP_COST`` times the cone-product relaxation's
-own CPU time (a piece costs about one such relaxation; most grasps close in that time); a
-grasp still open then is creeping, and a
-branch and bound over pieces of directions (:mod:`graspbench.methods._borst_branch`: each piece
-a polyhedral cone, its relaxation with the products of its cuts) raises the lower bound, its
-pieces' moments giving more upper-bound directions (``extras["branch_relaxations"]`` the pieces
+without any polytope (first without the products of the contacts' cones; then with them over
+the symmetry domain of the best direction when rigid motions map the grasp to itself, over
+the Voronoi cells of that direction's near-copies when the grasp is nearly symmetric, and over
+all directions: ``extras["symmetries"]`` the group's order, ``extras["cells"]`` the cells
+solved), and its rounding followed by a projective descent an upper bound. When they meet
+within ``tol`` no expansion round is run (``extras["rounds"] == 0``; ``extras["sdp_lower"]``
+the relaxations' best bound). Otherwise the expansion runs for ``CREEP_COST`` times the
+cone-product relaxation's own CPU time (a piece costs about one such relaxation; most grasps
+close in that time); a grasp still open then is creeping, and a branch and bound over pieces
+of directions (:mod:`graspbench.methods._borst_branch`: each piece a polyhedral cone, its
+relaxation with the products of its cuts) raises the lower bound, its pieces' moments giving
+more upper-bound directions (``extras["branch_relaxations"]`` the pieces
 solved); the expansion goes on from there if they still do not meet.
 Why the expansion alone is slow on symmetric grasps: an inner polytope needs facets at angular
 spacing ~ sqrt(tol) along every direction family that comes near the minimum, and the README's
 tripod has such a family (its cones' terms of h are invariant under a one-parameter rotation of
 the directions, which only the normal-force terms break; at mu -> inf a circle of minimisers),
 as have two antipodal soft fingers (rotation about their axis); the relaxation over the whole
-polar averages such minimisers, and the cuts separate them.
+polar averages such minimisers (and the tripod's twelve symmetric copies of its minimiser),
+and the symmetry domain's walls or the pieces' cuts separate them.
 The expansion stops when ``upper - lower <= tol * upper``
 (option ``tol``), or after ``max_iter`` rounds or once ``max_time`` seconds have passed (status
 ``inaccurate``: the bounds reached are valid, and the verdict stands when their sign is certain;
