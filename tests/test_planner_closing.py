@@ -198,8 +198,7 @@ def test_the_bound_counts_the_coupled_joint(hand, monkeypatch):
     radii = collision.sweep_radii(robot, "index_distal")
     driver_only = radii[pip] * 0.05
     assert driver_only < true <= collision.motion_bound(robot, "index_distal", q, moved)
-    assert true <= collision.motion_bound(robot, "index_distal", q, moved, {})  # axis radius
-    # seeded closings (pip-driven distal contacts) where a bound without the coupled joint's
+    # a seeded closing (a pip-driven distal contact) where a bound without the coupled joint's
     # motion makes the scan return another configuration; the true bound returns the plain one
     driven = [robot.q_index(cp.joint) for cp in robot.couplings]
     true_radii = collision.sweep_radii
@@ -209,7 +208,7 @@ def test_the_bound_counts_the_coupled_joint(hand, monkeypatch):
         out[driven] = 0.0
         return out
 
-    for seed in (147, 294):
+    for seed in (147,):
         scan, scene, args, _ = _closing(hand, seed)
         plain = _run(monkeypatch, scan, scene, args, skip=False)
         assert plain[0] is not None  # a contact

@@ -195,7 +195,7 @@ class _Sweep:
         self.known = dict(known)
         self.lazy = dict(lazy or {})
         self._gap: dict[str, float] = {}
-        self._radii: dict[str, dict[int, float]] = {}
+        self._radii: dict[tuple[str, bytes], FloatArray] = {}
 
     def _lower(self, link: str, need: float) -> float:
         """A lower bound of ``link``'s distance at ``q`` (see the class), measured once."""
@@ -221,14 +221,23 @@ class _Sweep:
     def covers(self, q: FloatArray) -> bool:
         """Whether the probe at :attr:`q` proves the outcome at ``q`` (see the class)."""
         col = _collision()
-        robot, slack = self.scene.robot, col.SWEEP_SLACK
-        for link, (dist, margin) in list(self.known.items()):
-            move = col.motion_bound(robot, link, self.q, q, self._radii.setdefault(link, {}))
-            if move > 0.0 and not move < dist - margin - slack:
-                return False
-        for link, (margin, _) in list(self.lazy.items()):
-            move = col.motion_bound(robot, link, self.q, q, self._radii.setdefault(link, {}))
-            if move > 0.0 and not move < self._lower(link, move + margin + slack) - margin - slack:
+        slack = col.SWEEP_SLACK
+        dq = np.abs(q - self.q)
+        moved = np.flatnonzero(dq)
+        key, dq = moved.tobytes(), dq[moved]
+        for link in [*self.known, *self.lazy]:
+            r = self._radii.get((link, key))
+            if r is None:  # the same coordinates move at every step of a scan
+                r = self._radii[(link, key)] = col.sweep_radii(self.scene.robot, link)[moved]
+            move = float(r @ dq)
+            if move == 0.0:
+                continue  # its coordinates did not change: the probe's very poses
+            if link in self.known:
+                dist, margin = self.known[link]
+            else:
+                margin = self.lazy[link][0]
+                dist = self._lower(link, move + margin + slack)
+            if not move < dist - margin - slack:
                 return False
         return True
 

@@ -857,72 +857,20 @@ def _ancestors(model: Any, j: int) -> list[int]:
     return out
 
 
-def motion_bound(
-    robot: Any, link: str, q_a: FloatArray, q_b: FloatArray, radii: dict[int, float] | None = None
-) -> float:
+def motion_bound(robot: Any, link: str, q_a: FloatArray, q_b: FloatArray) -> float:
     """An upper bound [m] of how far any point of ``link`` moves from ``q_a`` to ``q_b``.
 
     ``sum_j r_j |q_b[j] - q_a[j]|`` with :func:`sweep_radii`: the largest displacement of a
     link point along any path on which each joint moves monotonically from one value to the
     other (the closing scans' steps), driven joints of couplings included (they are
     coordinates of ``q`` like any other). 0 if no coordinate that moves the link changed.
-
-    ``radii`` (coordinate -> radius, filled here): the changed coordinate nearest the link
-    (the deepest joint of the chain, the last in q's order) uses :func:`axis_radius` at
-    ``q_a`` instead, the link's distance from that joint's axis, which the motion of every
-    changed joint above it keeps.
     """
     dq = np.abs(np.asarray(q_b, float) - np.asarray(q_a, float))
     moved = np.flatnonzero(dq)
     if len(moved) == 0:
         return 0.0
     r = sweep_radii(robot, link)[moved]
-    if not np.any(r):
-        return 0.0
-    if radii is not None and np.all(np.isfinite(r)):
-        r = r.copy()
-        low = int(np.flatnonzero(r > 0)[-1])  # the deepest joint: pinocchio orders q by depth
-        j = int(moved[low])
-        if j not in radii:
-            radii[j] = axis_radius(robot, link, j, q_a)
-        r[low] = min(r[low], radii[j])
-    return float(r @ dq[moved])
-
-
-def _joint_of_coordinate(robot: Any, index: int) -> int:
-    model = robot.model
-    for j in range(1, model.njoints):
-        if model.joints[j].idx_q == index and model.joints[j].nq == 1:
-            return j
-    raise ModelError(f"coordinate {index} of {robot.name!r} is not a one-dof joint's")
-
-
-def axis_radius(robot: Any, link: str, index: int, q: FloatArray) -> float:
-    """The largest distance [m] at ``q`` from a joint's axis to ``link``'s geometry.
-
-    The joint is that of coordinate ``index`` (inf if it is not a revolute one); the distance is
-    to the corners of the boxes of the link's geometries, which contain them. A turn of that
-    joint, and of joints above it, keeps it.
-    """
-    model = robot.model
-    j = _joint_of_coordinate(robot, index)
-    jm = model.joints[j]
-    name = jm.shortname()
-    if name not in _REVOLUTE:
-        return float("inf")
-    axis = np.asarray(jm.extract().axis, float) if name.endswith("Unaligned") else (
-        np.eye(3)["XYZ".index(name[-1])])  # fmt: skip
-    frame = robot.fk(q).oMi[j]
-    rot, origin = np.asarray(frame.rotation), np.asarray(frame.translation)
-    a = rot @ (axis / np.linalg.norm(axis))
-    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=3)))
-    best = 0.0
-    for g in link_geometries(robot, q, [link]):
-        corners = (g.obj._center + signs * g.obj._half) @ g.pose[:3, :3].T + g.pose[:3, 3]
-        rel = corners - origin
-        perp = rel - np.outer(rel @ a, a)
-        best = max(best, float(np.sqrt((perp**2).sum(axis=1)).max()))
-    return best
+    return float(r @ dq[moved]) if np.any(r) else 0.0
 
 
 def nearest(
