@@ -96,9 +96,11 @@ def test_tolerance_is_the_relative_gap(norm: str) -> None:
         assert q.extras["upper"] - q.margin <= tol * q.extras["upper"] + 1e-8
 
 
-@pytest.mark.parametrize(("m", "edges"), [(3, 4), (4, 4), (3, 6)])
-def test_polyhedral_linf_equals_linf_hull(m: int, edges: int) -> None:
-    for seed in range(4):
+# seeds: a force-closure grasp and one without for each pair (the reference's qhull of the
+# (k+1)^m Minkowski points costs 1.2-1.8 s a grasp at m = 4, k = 4: one grasp there)
+@pytest.mark.parametrize(("m", "edges", "seeds"), [(3, 4, (0, 1)), (4, 4, (0,)), (3, 6, (1, 2))])
+def test_polyhedral_linf_equals_linf_hull(m: int, edges: int, seeds: tuple[int, ...]) -> None:
+    for seed in seeds:
         cs = _sphere_grasp(100 + seed, m, mu=0.6, tilt=0.2)
         hull = gb.evaluate(cs, "linf_hull", edges=edges)
         q = gb.evaluate(cs, "borst", norm="linf", edges=edges, tol=1e-9)
