@@ -560,19 +560,23 @@ def symmetry_group(cs: ContactSet, slack: float = SYMMETRY_TOL) -> list[FloatArr
     c, bs = polar_data(cs)
     grams = np.array([b.T @ b for b in bs])  # (m, 6, 6)
     c_gap = np.abs(np.einsum("kab,ib->kia", ts, c) - c[perms]).max(axis=(1, 2))
-    g_gap = np.abs(np.einsum("kab,ibc,kdc->kiad", ts, grams, ts) - grams[perms]).max(axis=(1, 2, 3))
+    moved = np.einsum("kab,kibd->kiad", ts, np.einsum("ibc,kdc->kibd", grams, ts))
+    g_gap = np.abs(moved - grams[perms]).max(axis=(1, 2, 3))
     ok = (c_gap <= slack * max(1.0, float(np.abs(c).max()))) & (
         g_gap <= slack * max(1.0, float(np.abs(grams).max()))
     )
     same_map = max(1e-6, 10.0 * slack)
     found = np.concatenate([eye[None], ts[ok]])
-    near = np.abs(found[:, None] - found[None]).max(axis=(2, 3)) <= same_map
+    near = np.linalg.norm((found[:, None] - found[None]).reshape(len(found), -1, 36), axis=2)
+    near = near <= same_map
     gs = found[~np.any(np.tril(near, -1), axis=1)]  # each map once, the identity first
     group = list(gs)
-    # closed under products (numerically), or no symmetry is used
-    products = np.einsum("aij,bjk->abik", gs, gs)
-    gaps = np.abs(products[:, :, None] - gs[None, None]).max(axis=(3, 4)).min(axis=2)
-    return group if gaps.max() <= same_map else [eye]
+    # closed under products (numerically, Frobenius distance), or no symmetry is used: the
+    # squared distances of every product to every map by one matrix product (|G|^2 x |G|)
+    flat = gs.reshape(len(gs), 36)
+    prods = np.einsum("aij,bjk->abik", gs, gs).reshape(-1, 36)
+    dist2 = (prods**2).sum(axis=1)[:, None] + (flat**2).sum(axis=1)[None] - 2.0 * prods @ flat.T
+    return group if np.sqrt(max(float(dist2.min(axis=1).max()), 0.0)) <= same_map else [eye]
 
 
 def domain_walls(group: list[FloatArray], direction: FloatArray) -> FloatArray:

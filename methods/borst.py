@@ -29,11 +29,12 @@ all directions: ``extras["symmetries"]`` the group's order, ``extras["cells"]`` 
 solved), and its rounding followed by a projective descent an upper bound. When they meet
 within ``tol`` no expansion round is run (``extras["rounds"] == 0``; ``extras["sdp_lower"]``
 the relaxations' best bound). Otherwise the expansion runs for ``CREEP_COST`` times the
-cone-product relaxation's own CPU time (a piece costs about one such relaxation; most grasps
-close in that time); a grasp still open then is creeping, and a branch and bound over pieces
-of directions (:mod:`graspbench.methods._borst_branch`: each piece a polyhedral cone, its
-relaxation with the products of its cuts) raises the lower bound, its pieces' moments giving
-more upper-bound directions (``extras["branch_relaxations"]`` the pieces
+cone-product relaxation's own CPU time, and at least ``CREEP_ROUNDS`` rounds (a piece costs
+about one such relaxation; most grasps close in that time); a grasp still open then is
+creeping, and a branch and bound over pieces of directions
+(:mod:`graspbench.methods._borst_branch`: each piece a polyhedral cone, its relaxation with the
+products of its cuts) raises the lower bound, its pieces' moments giving more upper-bound
+directions (``extras["branch_relaxations"]`` the pieces
 solved); the expansion goes on from there if they still do not meet.
 Why the expansion alone is slow on symmetric grasps: an inner polytope needs facets at angular
 spacing ~ sqrt(tol) along every direction family that comes near the minimum, and the README's
@@ -104,6 +105,11 @@ ABS_TOL = 1e-8
 #: expansion round costs 5-20 ms; fc_compare's three slowest grasps (7-8 contacts) close by
 #: expansion in 43-80 rounds, 0.8-1.6 s, and took 17-31 s after 40 rounds and 48-64 pieces
 CREEP_COST = 4.0
+#: but at least this many rounds (the budget before this work): symmetric grasps that no domain
+#: closes (planar 4-6 finger polygons, six fingers on the axes) need 46-64 pieces, and at 3-6
+#: contacts 4 relaxations' worth of rounds (about 26) left the octahedral grasp at mu 0.6 to 46
+#: pieces (1.9 s) that 40 rounds close (0.15 s)
+CREEP_ROUNDS = 40
 
 
 def contact_support_wrenches(
@@ -401,6 +407,7 @@ def _expand(
     deadline: float = float("inf"),
     floor: float = float("-inf"),
     cpu_deadline: float = float("inf"),
+    min_rounds: int = 0,
 ) -> dict[str, Any]:
     """Borst et al.'s expansion of the inner hull of ``pts`` towards its nearest facets.
 
@@ -408,7 +415,7 @@ def _expand(
     bound is the larger of it and the nearest facet's offset. Stops unconverged, with
     ``timeout`` set, after the round in which ``time.perf_counter()`` passed ``deadline`` (the
     bounds reached so far stay valid), or with ``creep`` set after the round in which
-    ``time.process_time()`` passed ``cpu_deadline``.
+    ``time.process_time()`` passed ``cpu_deadline`` once ``min_rounds`` rounds are done.
     """
     out: dict[str, Any] = {"converged": False, "rounds": 0}
     try:
@@ -435,7 +442,7 @@ def _expand(
             if time.perf_counter() > deadline:
                 out["timeout"] = True
                 break
-            if time.process_time() > cpu_deadline:
+            if out["rounds"] >= min_rounds and time.process_time() > cpu_deadline:
                 out["creep"] = True
                 break
             out["rounds"] += 1
@@ -512,7 +519,9 @@ def borst_epsilon(
             res = {"lower": floor, "upper": upper, "converged": True, "points": pts}
         elif curved["relaxation"] is not None:
             creep_end = time.process_time() + CREEP_COST * curved["relaxation"]["seconds"]
-            res = _expand(oracle, pts, upper, tol, max_iter, deadline, floor, creep_end)
+            res = _expand(
+                oracle, pts, upper, tol, max_iter, deadline, floor, creep_end, CREEP_ROUNDS
+            )
             rounds += res["rounds"]
             creeping = not res["converged"] and not res.get("timeout") and "qhull" not in res
             if creeping and res["upper"] > 0.0:
