@@ -27,7 +27,7 @@ from graspbench.exceptions import (
     SolverError,
 )
 from graspbench.methods._batch import ArrayBatch
-from graspbench.quality import DECIDED_STATUSES, Quality
+from graspbench.quality import DECIDED_STATUSES, OPTIMAL, Quality
 
 FAMILIES = ("exact", "polyhedral", "approximate")
 _NAN = float("nan")
@@ -272,10 +272,13 @@ def evaluate_batch(contacts: Any, method: str, **options: Any) -> BatchQuality:
         margin = np.array([q.margin for q in results], dtype=float)
         statuses = tuple(q.status for q in results)
     elapsed = (time.perf_counter_ns() - start) * 1e-9
-    fc = np.array(fc, dtype=bool)
-    margin = np.array(margin, dtype=float)
-    if not set(statuses) <= set(DECIDED_STATUSES):  # one set test, not one per grasp
+    fc = np.asarray(fc, dtype=bool)  # the batch forms return fresh arrays: no copy here
+    margin = np.asarray(margin, dtype=float)
+    # all "optimal" (the common batch) is one count; else one set test, not one per grasp
+    if statuses.count(OPTIMAL) != len(statuses) and not DECIDED_STATUSES.issuperset(statuses):
         undecided = np.array([s not in DECIDED_STATUSES for s in statuses], dtype=bool)
+        fc = np.array(fc)  # copies: the undecided get no verdict, the method's arrays stay
+        margin = np.array(margin)
         fc[undecided] = False
         margin[undecided] = _NAN
     return BatchQuality(
