@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from graspbench.contacts import ContactSet
-from graspbench.methods._borst_sdp import relaxation_base, solve_relaxation
+from graspbench.methods._borst_sdp import PIECE_SETTINGS, relaxation_base, solve_relaxation
 
 FloatArray = NDArray[np.float64]
 
@@ -66,7 +66,7 @@ def branch_bounds(
         a = _split_direction(node)
         kids = []
         for sign in (1.0, -1.0):
-            kid = solve_relaxation(base, np.vstack([cuts, sign * a]))
+            kid = solve_relaxation(base, np.vstack([cuts, sign * a]), PIECE_SETTINGS)
             solved += 1
             if kid is None:
                 stuck = True

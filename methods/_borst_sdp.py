@@ -45,6 +45,9 @@ FloatArray = NDArray[np.float64]
 
 #: Clarabel settings of the relaxation and of the descent steps
 _SETTINGS = settings(1e-7, 1e-7, 1e-7, presolve=False)
+#: the branch and bound's pieces at the tighter 1e-9 (measured: at 1e-7 a planar four-finger
+#: grasp at mu 0.3 took 64 pieces and 68 rounds, 4.2 s cpu; at 1e-9 62 pieces and 40, 2.1 s)
+PIECE_SETTINGS = settings(1e-9, 1e-9, 1e-9, presolve=False)
 #: relative safety margin added to the relaxation's value before it becomes a bound (Clarabel
 #: mostly stops at its reduced accuracy here, "AlmostSolved"; measured: where the relaxation is
 #: exact, its epsilon exceeded a support value by up to 1.2e-5 of itself on 24 seeded grasps,
@@ -279,8 +282,13 @@ def relaxation_base(cs: ContactSet, products: bool = True) -> dict[str, Any]:
     return {"scale": scale, "lifts": lifts, "blocks": blocks, "rhs": rhs, "cones": cones}
 
 
-def solve_relaxation(base: dict[str, Any], cuts: FloatArray | None = None) -> dict[str, Any] | None:
-    """:func:`sdp_lower_bound` from :func:`relaxation_base`'s rows, with ``cuts`` (k, 6)."""
+def solve_relaxation(
+    base: dict[str, Any], cuts: FloatArray | None = None, solver: Any = None
+) -> dict[str, Any] | None:
+    """:func:`sdp_lower_bound` from :func:`relaxation_base`'s rows, with ``cuts`` (k, 6).
+
+    ``solver``: Clarabel settings (default the relaxations' ``_SETTINGS``).
+    """
     scale = base["scale"]
     blocks, rhs, cones = list(base["blocks"]), list(base["rhs"]), list(base["cones"])
     if cuts is not None and len(cuts):
@@ -291,7 +299,8 @@ def solve_relaxation(base: dict[str, Any], cuts: FloatArray | None = None) -> di
     start = time.process_time()
     a_mat = np.vstack(blocks)
     b_vec = np.concatenate(rhs).tolist()
-    sol = solve(Csc.zeros(a_mat.shape[1]), _MAX_TRACE, dense_csc(a_mat), b_vec, cones, _SETTINGS)
+    opts = _SETTINGS if solver is None else solver
+    sol = solve(Csc.zeros(a_mat.shape[1]), _MAX_TRACE, dense_csc(a_mat), b_vec, cones, opts)
     seconds = time.process_time() - start  # this process's CPU time, not the machine's load
     tau = certified_value(sol)
     if tau is None:
