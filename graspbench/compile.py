@@ -15,8 +15,10 @@ call compiles. With a warm cache it only loads them.
 from __future__ import annotations
 
 import argparse
+import json
 import multiprocessing
 import os
+import sys
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
@@ -114,15 +116,40 @@ def _is_current(index: Path, lines: list[str]) -> bool:
     return k < len(lines) and lines[k].lstrip().startswith(f"def {name}(")
 
 
+#: written beside the cache by :func:`compile_kernels`: the kernel sources it compiled
+STAMP = "graspbench-kernels.json"
+
+
+def _sources_state(sources: list[Path]) -> dict[str, object]:
+    """What a compile depends on: each source's (mtime_ns, size), Python's and numba's versions."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        numba_version = version("numba")
+    except PackageNotFoundError:  # pragma: no cover - numba is a dependency
+        numba_version = ""
+    files = {p.name: [p.stat().st_mtime_ns, p.stat().st_size] for p in sources}
+    return {"python": list(sys.version_info[:2]), "numba": numba_version, "sources": files}
+
+
 def kernels_cached() -> bool:
-    """True when every kernel module has numba cache files newer than its source.
+    """True when the kernels were compiled after the last edit of any kernel source.
 
     A cheap test (no import of numba): numba itself decides whether a cache entry is valid.
-    Only the indexes of the kernels the source defines now count (the others are left behind
-    by edits); a module none of whose indexes matches its source falls back to all of them.
+    First the stamp that :func:`compile_kernels` leaves; without a current stamp, every kernel
+    module must have numba cache files newer than its source. Only the indexes of the kernels
+    the source defines now count (the others are left behind by edits); a module none of whose
+    indexes matches its source falls back to all of them. (A module whose kernels are only
+    called from other kernels, or inlined into them, has no index of its own: only the stamp
+    can count it as warm.)
     """
     sources = sorted(KERNEL_DIR.glob("_jit_*.py"))
     cache = KERNEL_DIR / "__pycache__"
+    try:
+        if sources and json.loads((cache / STAMP).read_text()) == _sources_state(sources):
+            return True
+    except (OSError, ValueError):
+        pass
     for source in sources:
         index = list(cache.glob(f"{source.stem}.*.nbi"))
         lines = source.read_text().splitlines()
@@ -138,12 +165,22 @@ def compile_kernels(workers: int | None = None) -> list[tuple[str, float]]:
     ``workers`` defaults to the CPU count (at most the number of tasks); returns ``(task,
     seconds)`` per task, in :data:`TASKS` order.
     """
+    sources = sorted(KERNEL_DIR.glob("_jit_*.py"))
+    state = _sources_state(sources)  # before: a source edited meanwhile leaves no stamp
     count = min(len(TASKS), workers or os.cpu_count() or 1)
     if count <= 1:
-        return [_run(name) for name in TASKS]
-    context = multiprocessing.get_context("spawn")  # fresh interpreters: nothing inherited
-    with ProcessPoolExecutor(count, mp_context=context) as pool:
-        return list(pool.map(_run, TASKS))
+        out = [_run(name) for name in TASKS]
+    else:
+        context = multiprocessing.get_context("spawn")  # fresh interpreters: nothing inherited
+        with ProcessPoolExecutor(count, mp_context=context) as pool:
+            out = list(pool.map(_run, TASKS))
+    cache = KERNEL_DIR / "__pycache__"
+    if sources and cache.is_dir() and _sources_state(sources) == state:
+        try:
+            (cache / STAMP).write_text(json.dumps(state))
+        except OSError:  # a read-only install: the index test alone then says warm or not
+            pass
+    return out
 
 
 def _command(args: argparse.Namespace) -> int:
