@@ -217,3 +217,22 @@ def test_the_bound_counts_the_coupled_joint(hand, monkeypatch):
         monkeypatch.setattr(collision, "sweep_radii", true_radii)
         assert naive[0] is not None and naive[0][0] != plain[0][0]
         assert _run(monkeypatch, scan, scene, args, skip=True)[:2] == plain[:2]
+
+
+def test_a_link_wholly_inside_the_object_is_a_penetration_not_a_contact(hand):
+    # fcl's mesh collision tests surfaces, so a link inside a larger object does not "collide";
+    # its signed distance is negative, and the scans must read it as penetrating (the opening
+    # loop then opens the finger further) rather than as a contact below the threshold
+    robot, _, _, cfg = hand
+    q = robot.q0.copy()
+    link = robot.links["index"][-1]
+    centre = robot.frame_pose(q, link)[:3, 3]
+    pose = np.eye(4)
+    pose[:3, 3] = centre
+    inside = collision.from_mesh(trimesh.creation.box([0.12, 0.12, 0.12]), pose, name="object")
+    scene = algorithm.Scene(robot, inside, pose, [], cfg, np.random.default_rng(0))
+    (geometry,) = collision.link_geometries(robot, q, [link])
+    assert not collision.collide(geometry.obj, inside)  # surfaces apart ...
+    assert collision.distance(geometry.obj, inside).distance < 0.0  # ... but inside
+    blocked, nearest, _ = algorithm._probe(scene, q, [link], [])
+    assert nearest is None and not blocked

@@ -156,6 +156,9 @@ def _probe_links(
             hit = True
             continue
         d = col.distance(g.obj, scene.target)
+        if d.distance <= 0.0:  # wholly inside the object: fcl's surfaces do not meet
+            hit = True
+            continue
         each[g.link] = min(each.get(g.link, np.inf), d.distance)
         if best is None or d.distance < best.distance:
             best, which = d, g.link
