@@ -92,6 +92,14 @@ def test_unknown_method_and_option() -> None:
     assert "methods[0].tol" in msg and "empty" in msg
 
 
+def test_figures_by_name_and_an_unknown_name() -> None:
+    out = validate_config(_base(output={"figures": ["fp_vs_fn", "accuracy_vs_time", "fp_vs_fn"]}))
+    assert out.output.figures == ["fp_vs_fn", "accuracy_vs_time"]
+    assert validate_config(_base(output={"figures": False})).output.figures is False
+    msg = _error(_base(output={"figures": ["accuracy_vs_time", "speed"]}))
+    assert "output.figures" in msg and "'speed'" in msg and "margin_vs_exact" in msg
+
+
 def test_missing_required_keys() -> None:
     msg = _error({"name": "t"})
     assert msg.endswith("dataset: required key is missing")  # output is optional

@@ -46,7 +46,9 @@ def _config(tmp_path: Path) -> Path:
         "methods": methods,
         "timing": {"repeats": 1},
         "ground_truth": {"exact_epsilon": False},
-        "output": {"dir": str(tmp_path / "out"), "checkpoint_rows": 7},
+        # two of the figures (each script is drawn on the committed results in test_readme.py)
+        "output": {"dir": str(tmp_path / "out"), "checkpoint_rows": 7,
+                   "figures": ["accuracy_vs_time", "margin_vs_exact"]},
     }  # fmt: skip
     path = tmp_path / "tiny.yaml"
     path.write_text(yaml.safe_dump(config))
@@ -102,6 +104,9 @@ def test_report_sections_and_figures(finished: tuple[Path, Path, pd.DataFrame]) 
     assert row is not None and 60 < float(row[1]) < 100 and float(row[2]) > 1
     assert (out / "figures" / "accuracy_vs_time.png").stat().st_size > 10_000
     assert (out / "figures" / "margin_vs_exact.png").exists() == ("l1_hull" in available_methods())
+    assert not (out / "figures" / "ellipsoid_sum.png").exists()  # not asked for
+    assert "![accuracy_vs_time](figures/accuracy_vs_time.png)" in report
+    assert "ellipsoid_sum" not in report
     config = yaml.safe_load((out / "config.yaml").read_text())
     assert config["timing"]["repeats"] == 1
     assert [m["name"] for m in config["methods"]][:2] == ["socp", "socp"]

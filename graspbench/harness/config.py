@@ -221,14 +221,31 @@ class OutputConfig(_Strict):
     checkpoint_seconds : [s] the table is rewritten at least this often during a run.
     checkpoint_rows : ... or after this many new rows.
     parquet : also write results.parquet.
-    figures : draw the figures at the end of the run.
+    figures : draw the figures at the end of the run: ``true`` (every ``paper_figs/fig_*.py``),
+        ``false``, or a list of figure names (``accuracy_vs_time`` draws
+        ``paper_figs/fig_accuracy_vs_time.py``).
     """
 
     dir: str | None = None
     checkpoint_seconds: float = Field(default=5.0, gt=0.0)
     checkpoint_rows: int = Field(default=200, ge=1)
     parquet: bool = True
-    figures: bool = True
+    figures: bool | list[str] = True
+
+    @field_validator("figures")
+    @classmethod
+    def _figure_names(cls, value: bool | list[str]) -> bool | list[str]:
+        if isinstance(value, bool):
+            return value
+        from graspbench.harness.report import figure_names
+
+        known = figure_names()
+        unknown = [name for name in value if name not in known]
+        if unknown and known:  # (without the figure scripts the run says so when it draws)
+            raise ValueError(
+                f"unknown figure {unknown[0]!r} (figures: {', '.join(known)}, or true / false)"
+            )
+        return list(dict.fromkeys(value))
 
 
 class ExperimentConfig(_Strict):

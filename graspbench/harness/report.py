@@ -502,8 +502,18 @@ def build_report(frame: pd.DataFrame, timing: TimingConfig, name: str,
     return "\n".join(parts)
 
 
-def draw_figures(directory: Path, console: Any = None) -> list[Path]:
-    """Run every ``paper_figs/fig_*.py`` script on a results folder; the PNGs written."""
+def figure_names() -> list[str]:
+    """The figures a run can draw: ``name`` for each ``paper_figs/fig_<name>.py`` (sorted)."""
+    return sorted(p.stem[len("fig_") :] for p in FIGURE_DIR.glob("fig_*.py"))
+
+
+def draw_figures(
+    directory: Path, console: Any = None, names: Sequence[str] | None = None
+) -> list[Path]:
+    """Run the ``paper_figs/fig_*.py`` scripts on a results folder; the PNGs written.
+
+    ``names``: only the scripts ``fig_<name>.py`` of these names (default: every script).
+    """
     written: list[Path] = []
     if not FIGURE_DIR.is_dir():
         if console is not None:
@@ -512,7 +522,10 @@ def draw_figures(directory: Path, console: Any = None) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
-    for script in sorted(FIGURE_DIR.glob("fig_*.py")):
+    scripts = sorted(FIGURE_DIR.glob("fig_*.py"))
+    if names is not None:
+        scripts = [s for s in scripts if s.stem[len("fig_") :] in set(names)]
+    for script in scripts:
         name = f"paper_figs_{script.stem}"
         spec = importlib.util.spec_from_file_location(name, script)
         assert spec is not None and spec.loader is not None
@@ -534,12 +547,21 @@ def draw_figures(directory: Path, console: Any = None) -> list[Path]:
     return written
 
 
-def write_report(directory: str | Path, console: Any = None, figures: bool = True) -> Path:
-    """(Re)write ``report.md`` (and the figures) of a results folder from its table."""
+def write_report(
+    directory: str | Path, console: Any = None, figures: bool | Sequence[str] = True
+) -> Path:
+    """(Re)write ``report.md`` (and the figures) of a results folder from its table.
+
+    ``figures``: draw every figure (True), none (False: the report shows the PNGs already in
+    ``figures/``), or those of these names (:func:`figure_names`).
+    """
     d = Path(directory)
     frame = read_results(d)
     timing, name = read_timing(d)
-    pngs = draw_figures(d, console) if figures else sorted((d / "figures").glob("*.png"))
+    if figures is True or (not isinstance(figures, bool) and figures):
+        pngs = draw_figures(d, console, None if figures is True else list(figures))
+    else:
+        pngs = sorted((d / "figures").glob("*.png"))
     path = d / "report.md"
     path.write_text(build_report(frame, timing, name, [str(p) for p in pngs]))
     return path
@@ -574,6 +596,7 @@ __all__ = [
     "breakdown",
     "build_report",
     "draw_figures",
+    "figure_names",
     "group_metrics",
     "markdown_table",
     "print_summary",
