@@ -524,7 +524,8 @@ def draw_figures(
     matplotlib.use("Agg")
     scripts = sorted(FIGURE_DIR.glob("fig_*.py"))
     if names is not None:
-        scripts = [s for s in scripts if s.stem[len("fig_") :] in set(names)]
+        wanted = set(names)
+        scripts = [s for s in scripts if s.stem[len("fig_") :] in wanted]
     for script in scripts:
         name = f"paper_figs_{script.stem}"
         spec = importlib.util.spec_from_file_location(name, script)
