@@ -75,7 +75,7 @@ def add_labels(frame: pd.DataFrame) -> pd.DataFrame:
     labels: dict[tuple[str, str], str] = {}
     for method, group in frame.groupby("method", sort=True):
         settings = sorted(set(group["settings"]))
-        parsed = {s: json.loads(s) if s else {} for s in settings}
+        parsed: dict[str, dict[str, Any]] = {s: json.loads(s) if s else {} for s in settings}
         keys = sorted({k for opts in parsed.values() for k in opts})
         defaults = _defaults(str(method))
         dumped = {s: {k: json.dumps(p.get(k)) for k in keys} for s, p in parsed.items()}
