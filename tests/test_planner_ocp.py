@@ -9,7 +9,7 @@ import trimesh
 import graspbench.objects as objects
 from graspbench.exceptions import ConfigError, ModelError
 from graspbench.planner.ocp import OCP, mark_touching, ocp_from_mesh, ocp_from_points, split_regions
-from graspbench.planner.selection import match, select_styles, sort_desc
+from graspbench.planner.selection import match, other_kinds, select_styles, sort_desc
 from graspbench.planner.styles import GRC, KINDS, SEED_KINDS, SIZES, load_styles
 
 
@@ -162,6 +162,15 @@ def test_three_finger_envelope_only_where_no_seed_style_fits():
     assert {m.style.kind for m in select_styles(styles, [can, pebble], 0.35)} == {"envelope4"}
     # eq. (4) for the new kind: 1.07 kg is too heavy for it (strict), as 1.5 kg for envelope4
     assert match(three, pebble, 1.07) is None and match(three, pebble, 1.0) is not None
+    # the planner's second round: the other kinds a first round of the seed's kinds left out,
+    # ranked by eq. (3); none when the first round already held them
+    first = select_styles(styles, [can, pebble], 0.35)
+    second = other_kinds(styles, [can, pebble], 0.35, first)
+    assert second and {m.style.kind for m in second} == {"envelope3"}
+    assert {id(m.ocp) for m in second} == {id(can), id(pebble)}
+    assert [m.cost for m in second] == sorted(m.cost for m in second)
+    assert other_kinds(styles, [pebble], 0.3, got) == []
+    assert other_kinds(styles, [can], 1.2, select_styles(styles, [can], 1.2)) == []  # eq. (4)
 
 
 def test_match_rejects_boundary_cases_strictly():

@@ -19,12 +19,11 @@ from graspbench.robots import collision
 #: 0.6 kg only the envelope styles may hold it, and the seed's envelope contact links (thumb
 #: distal, each finger's proximal and distal links at once) do not all reach its waist: the
 #: palm must stay clear of the flares above and below, and from there a finger's distal link
-#: meets the surface before its proximal link at every (mcp, pip) on a 0.05 rad grid (best
-#: 2-5 mm short). A known failure, strict: it fails the suite once the planner plans the vase.
-_VASE = pytest.param(
-    "vase", marks=pytest.mark.xfail(strict=True, reason="envelope links cannot all reach the waist")
-)
-SCENARIOS = ["can_breast", "can_waist", "can_heavy", "fridge_bottle", _VASE]
+#: meets the surface before its proximal link. After the seed's styles found no grasp at any
+#: level, the planner's second round (selection.other_kinds) grasps its flared top with
+#: envelope3 (thumb distal, index and middle proximal and distal: 42 mm of fingers' spread on a
+#: top 50 mm tall, where envelope4's three fingers need 74 mm).
+SCENARIOS = ["can_breast", "can_waist", "can_heavy", "fridge_bottle", "vase"]
 
 
 def path(name: str) -> str:
@@ -91,6 +90,9 @@ def test_contacts_on_the_seed_links(results, name):
         assert r.contacts_on == ["thumb_distal", "index_proximal", "index_distal",
                                  "middle_proximal", "middle_distal", "third_proximal",
                                  "third_distal"]  # fmt: skip
+    elif r.kind == "envelope3":  # the same links on the index and middle fingers only
+        assert r.contacts_on == ["thumb_distal", "index_proximal", "index_distal",
+                                 "middle_proximal", "middle_distal"]  # fmt: skip
     else:
         assert r.contacts_on and all(lk.endswith("_distal") for lk in r.contacts_on)
 
@@ -264,3 +266,18 @@ def test_soft_finger_contacts_from_the_scenario():
     assert r.success and r.contacts.model == "soft"
     np.testing.assert_allclose(r.contacts.torsional_friction, 0.005)
     assert gb.evaluate(r.contacts, method="socp").force_closure
+
+
+def test_a_style_of_another_kind_only_after_the_seeds_styles_found_none(results):
+    # the vase: every candidate of the seed's styles at every level failed first (their
+    # attempts counted), then envelope3 planned; the seed scenes plan in the first round
+    r = results["vase"]
+    seed_candidates = [c for c in r.candidates if "envelope3" not in c]
+    assert r.kind == "envelope3" and r.candidates[: len(seed_candidates)] == seed_candidates
+    assert {c.split(":")[0] for c in seed_candidates} == {"arm", "waist", "squat"}
+    tried = int(r.message.split("found none (")[1].split(" attempts")[0])
+    assert r.message.startswith("grasp found with a style of another kind (envelope3-")
+    assert 0 < tried < r.attempts
+    for name in ("can_breast", "can_waist", "can_heavy", "fridge_bottle"):
+        assert results[name].message == "grasp found"
+        assert all("envelope3" not in c for c in results[name].candidates)

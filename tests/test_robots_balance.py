@@ -106,7 +106,7 @@ def test_whole_body_ik_balances_a_heavy_payload(talos):
     assert balance.center_of_mass(talos, light.q)[0] > balance.center_of_mass(talos, res.q)[0]
 
 
-# the vase plans nowhere with the seed's envelope contact links (the planner tests xfail it)
+# the vase plans at the arm level (envelope3 on its top): no whole-body level to check there
 @pytest.mark.parametrize("name", ["can_heavy", "fridge_bottle", "can_table040"])
 def test_whole_body_plans_stand_balanced(name):
     r = plan(f"experiments/scenarios/{name}.yaml")

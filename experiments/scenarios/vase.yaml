@@ -9,4 +9,6 @@ method: ellipsoid
 # authors' code); a grasp is accepted only if the exact socp test agrees
 options: {ellipsoid: {variant: one, threshold: 0.01}}
 planner: {accept: exact}
-expect: {regions: 3}
+# the seed's styles find no grasp (envelope4's three fingers do not all reach the waist, nor fit
+# on the 50 mm top); the planner's second round takes envelope3 (docs/planner.md)
+expect: {regions: 3, style: envelope3, fallback: arm}

@@ -23,7 +23,7 @@ from graspbench.planner.palm import palm_candidates
 from graspbench.planner.refine import refine_grasp
 from graspbench.planner.result import PlanResult
 from graspbench.planner.scenario import load_scenario, method_options
-from graspbench.planner.selection import select_styles
+from graspbench.planner.selection import StyleMatch, other_kinds, select_styles
 from graspbench.planner.styles import load_styles
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
@@ -125,6 +125,7 @@ def plan(
     t0 = time.perf_counter()
     boxes, world_boxes = object_boxes(cfg, world)
     result.regions = len(world_boxes)
+    world["world_boxes"] = world_boxes
     timings["ocp_s"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     hand = _HANDS.get(cfg["robot"])
@@ -146,6 +147,62 @@ def plan(
         result.message = "no grasp style fits the object (eq. 1-5)"
         return _finish(result, scene, timings, t_start)
     q_start = robot.q0.copy()
+    # the seed's styles first, at every fallback level; a style of another kind only after they
+    # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs
+    rounds, seed_attempts = [matches], 0
+    others = other_kinds(styles, boxes, world["mass"], matches)
+    if others:
+        rounds.append(others)
+    for k, round_matches in enumerate(rounds):
+        outcome = _search(result, scene, cfg, world, round_matches, q_start, timings)
+        if outcome == "found":
+            if k > 0:
+                result.message += (
+                    f" with a style of another kind ({result.style}) after the seed's styles"
+                    f" found none ({seed_attempts} attempts)"
+                )
+            return _finish(result, scene, timings, t_start)
+        if outcome == "timeout":
+            result.message = f"gave up after planner.max_time = {p['max_time']} s"
+            return _finish(result, scene, timings, t_start)
+        seed_attempts = result.attempts
+    tried = ", ".join(sorted({c.split(":")[0] for c in result.candidates})) or "none"
+    result.message = (
+        f"no grasp found: {len(result.candidates)} palm candidates (levels with IK: {tried}),"
+        f" {result.attempts} attempts of Algorithm 1"
+    )
+    stopped = attempts_stopped_by(scene.counts, result.attempts)
+    if stopped:
+        result.message += f"; the attempts stopped at: {stopped}"
+    levels = levels_for(robot, p["fallbacks"])
+    if levels and not any(c.startswith(f"{levels[-1]}:") for c in result.candidates):
+        # the body reached no palm pose at its last level: which limit stopped it, measured
+        payload = payload_of(cfg, world["object_pose"])
+        why = unreached(robot, levels[-1], q_start, matches, world_boxes, payload,
+                        environment=world["env_objects"])  # fmt: skip
+        if why:
+            result.message += f"; {why}"
+    return _finish(result, scene, timings, t_start)
+
+
+def _search(
+    result: PlanResult,
+    scene: Scene,
+    cfg: dict[str, Any],
+    world: dict[str, Any],
+    matches: list[StyleMatch],
+    q_start: np.ndarray,
+    timings: dict[str, float],
+) -> str:
+    """Algorithm 1 on the palm candidates of ``matches`` at each fallback level in turn.
+
+    Fills ``result`` with the first grasp found and returns ``"found"``; ``"timeout"`` once
+    ``planner.max_time`` has passed; ``"none"`` when every candidate at every level failed
+    (``result``'s candidates and attempts count them).
+    """
+    p = cfg["planner"]
+    robot = scene.robot
+    world_boxes = world["world_boxes"]
     for level in levels_for(robot, p["fallbacks"]):
         t0 = time.perf_counter()
         cands = palm_candidates(
@@ -201,27 +258,10 @@ def plan(
                 scene, grasp.q, result.contacts_on
             )
             timings["clearance_s"] = time.perf_counter() - t1
-            return _finish(result, scene, timings, t_start)
+            return "found"
         if time.perf_counter() > scene.deadline:
-            result.message = f"gave up after planner.max_time = {p['max_time']} s"
-            return _finish(result, scene, timings, t_start)
-    tried = ", ".join(sorted({c.split(":")[0] for c in result.candidates})) or "none"
-    result.message = (
-        f"no grasp found: {len(result.candidates)} palm candidates (levels with IK: {tried}),"
-        f" {result.attempts} attempts of Algorithm 1"
-    )
-    stopped = attempts_stopped_by(scene.counts, result.attempts)
-    if stopped:
-        result.message += f"; the attempts stopped at: {stopped}"
-    levels = levels_for(robot, p["fallbacks"])
-    if levels and not any(c.startswith(f"{levels[-1]}:") for c in result.candidates):
-        # the body reached no palm pose at its last level: which limit stopped it, measured
-        payload = payload_of(cfg, world["object_pose"])
-        why = unreached(robot, levels[-1], q_start, matches, world_boxes, payload,
-                        environment=world["env_objects"])  # fmt: skip
-        if why:
-            result.message += f"; {why}"
-    return _finish(result, scene, timings, t_start)
+            return "timeout"
+    return "none"
 
 
 #: Algorithm 1's rejection counters and what each says stopped an attempt

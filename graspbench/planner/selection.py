@@ -5,8 +5,10 @@ exceed those of GRCmin (eq. 1-2, elementwise, strictly) and the object mass lies
 range (eq. 4-5). Candidates are ranked by ``l_ij = |sort(e_des,i) - sort(e_o,j)|`` (eq. 3).
 
 The seed's three kinds (:data:`~graspbench.planner.styles.SEED_KINDS`) come first: a style of
-another kind (``envelope3``) is offered only for an object that no style of the seed's kinds
-fits on any of its boxes, so it never takes a scene that the seed's styles could take.
+another kind (``envelope3``) is offered by :func:`select_styles` only for an object that no
+style of the seed's kinds fits on any of its boxes, and by :func:`other_kinds` to the planner
+after the seed's styles found no grasp at any fallback level; so it never takes a scene that the
+seed's styles could take.
 """
 
 from __future__ import annotations
@@ -86,3 +88,22 @@ def select_styles(
     found = seed or found
     found.sort(key=lambda t: (t[0], t[1], t[2]))
     return [t[3] for t in found]
+
+
+def other_kinds(
+    styles: Sequence[GraspStyle],
+    boxes: Sequence[OCP],
+    mass: float,
+    offered: Sequence[StyleMatch],
+) -> list[StyleMatch]:
+    """The matches of the styles not of the seed's kinds that ``offered`` left out, ranked.
+
+    The planner's second round: after the seed's styles (``offered``, from
+    :func:`select_styles`) found no grasp at any fallback level, the other kinds that pass
+    eq. (1), (2), (4), (5) are tried, smallest eq. (3) cost first. Empty when ``offered``
+    already holds them (no style of the seed's kinds fitted) or none fits.
+    """
+    if any(m.style.kind not in SEED_KINDS for m in offered):
+        return []
+    rest = [s for s in styles if s.kind not in SEED_KINDS]
+    return select_styles(rest, boxes, mass)
