@@ -17,6 +17,7 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout/planner_heldout.yaml",
     "experiments/scenarios/heldout2/planner_heldout2.yaml",
     "experiments/scenarios/heldout3/planner_heldout3.yaml",
+    "experiments/scenarios/heldout4/planner_heldout4.yaml",
 ]
 
 
@@ -43,11 +44,12 @@ def test_general_experiment_uses_every_check_and_the_exact_acceptance():
     cfg = load_experiment("experiments/planner_general.yaml")
     assert cfg["methods"] == "all"
     assert cfg["dataset"]["set"]["planner"]["accept"] == "exact"
-    general = {s["name"] for s in _scenarios("experiments/planner_general.yaml")}
-    held = {s["name"] for s in _scenarios(EXPERIMENTS[1])}
-    held2 = {s["name"] for s in _scenarios(EXPERIMENTS[2])}
-    assert not general & held  # the held-out scenes are not among those developed on
-    assert not (general | held) & held2  # nor the second held-out set among either
+    # no held-out scene is among those developed on, nor among an earlier held-out set's
+    seen: set[str] = set()
+    for path in EXPERIMENTS:
+        names = {s["name"] for s in _scenarios(path)}
+        assert not seen & names, path
+        seen |= names
 
 
 def test_a_can_on_a_coffee_table_is_grasped_by_squatting():
