@@ -139,9 +139,26 @@ def get_spec(method: str) -> MethodSpec:
         ) from None
 
 
+#: method -> (its spec, a copy of its defaults, the defaults as check_options left them)
+_checked_defaults: dict[str, tuple[MethodSpec, dict[str, Any], dict[str, Any]]] = {}
+
+
 def resolve_options(method: str, options: Mapping[str, Any]) -> dict[str, Any]:
-    """Defaults merged with ``options``; unknown names raise :class:`OptionError`."""
+    """Defaults merged with ``options`` (a new dict); unknown names raise :class:`OptionError`.
+
+    The defaults alone (no options: the common call) are validated once per method and copied
+    from then on, for as long as the spec and its defaults are those validated.
+    """
     spec = get_spec(method)
+    if not options:
+        hit = _checked_defaults.get(method)
+        if hit is not None and hit[0] is spec and hit[1] == spec.options:
+            return dict(hit[2])
+        merged = dict(spec.options)
+        if spec.check_options is not None:
+            spec.check_options(merged)
+        _checked_defaults[method] = (spec, dict(spec.options), dict(merged))
+        return merged
     unknown = sorted(set(options).difference(spec.options)) if options else []
     if unknown:
         raise OptionError(
@@ -196,17 +213,28 @@ def evaluate(contacts: ContactSet, method: str, **options: Any) -> Quality:
     except Exception as error:  # a library failed: translate, keep the cause
         raise SolverError(f"method {method!r} failed: {type(error).__name__}: {error}") from error
     elapsed = (time.perf_counter_ns() - start) * 1e-9
+    fields = {"method": method, "options": opts, "solve_time": elapsed, "contacts": cs}
     if q.status not in DECIDED_STATUSES:
-        return replace(
-            q,
-            force_closure=False,
-            margin=_NAN,
-            method=method,
-            options=opts,
-            solve_time=elapsed,
-            contacts=cs,
-        )
-    return replace(q, method=method, options=opts, solve_time=elapsed, contacts=cs)
+        fields.update(force_closure=False, margin=_NAN)
+    return _filled(q, fields)
+
+
+def _filled(q: Quality, fields: dict[str, Any]) -> Quality:
+    """A copy of ``q`` with ``fields`` replaced: what ``dataclasses.replace`` returns.
+
+    A plain :class:`Quality` is copied through its instance dict (a few microseconds less than
+    ``replace``, which builds it again through ``__init__``); its checks are not run again:
+    they passed when ``q`` was built, and the fields set here cannot break them (method,
+    options, solve_time and contacts are not checked; ``force_closure=False`` with
+    ``margin=nan`` is consistent). ``q`` itself is left as it is: a check may hand out a
+    Quality it keeps. Anything else (a subclass) goes through ``dataclasses.replace``.
+    """
+    if type(q) is not Quality:
+        return replace(q, **fields)
+    out = object.__new__(Quality)
+    out.__dict__.update(q.__dict__)
+    out.__dict__.update(fields)
+    return out
 
 
 def as_batch(contacts: Any) -> ContactBatch | ArrayBatch | list[ContactSet]:

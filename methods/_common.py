@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lapack
+from scipy.linalg import blas, lapack
 
 from graspbench.exceptions import OptionError
 from graspbench.wrench import RANK_TOL
@@ -76,26 +76,59 @@ def decided(margin: float, tol: float = DECISION_TOL) -> tuple[bool, float]:
     return False, min(margin, 0.0)
 
 
-#: rank 6 is certified without an SVD when the eigenvalues of G G^T, widened by
-#: ``EIG_SAFETY trace`` for rounding, put sigma_min / sigma_max above ``RANK_CERTIFY``
+#: rank 6 is certified without an SVD when a Cholesky factorisation shows
+#: ``sigma_min^2 > (RANK_CERTIFY^2 + EIG_SAFETY) |G|_F^2`` (see :func:`rank6_certified`)
 EIG_SAFETY = 1e-12
 RANK_CERTIFY = 1e3 * RANK_TOL
+_SHIFT = RANK_CERTIFY * RANK_CERTIFY + EIG_SAFETY
+_TWO_U = 2.0**-52  # twice the unit roundoff u = 2^-53
+_EYE6 = np.eye(6)
+_EYE6.setflags(write=False)
 
 
 def rank6_certified(g: NDArray[np.float64]) -> bool:
     """True if G (6, n) certainly has numerical rank 6 as an SVD with ``RANK_TOL`` counts it.
 
-    From the eigenvalues of the 6 x 6 ``G G^T`` (LAPACK dsyev, cheaper than the SVD of G):
-    ``lam_min - EIG_SAFETY trace > RANK_CERTIFY^2 (lam_max + EIG_SAFETY trace)`` puts
-    sigma_min / sigma_max of G a thousand times clear of ``RANK_TOL`` even after the rounding
-    of forming and solving ``G G^T`` (backward errors of order 1e-15 trace). False means
-    "not certified" (ill-conditioned or rank deficient): the caller decides by the SVD.
+    The test: LAPACK's Cholesky factorisation (dpotrf) succeeds on ``C = G G^T - sigma I``,
+    formed by one BLAS dsyrk, with ``sigma = (RANK_CERTIFY^2 + EIG_SAFETY + (n + 8) 2u) t``, ``t``
+    the computed ``|G|_F^2 = trace(G G^T)`` and u = 2^-53. It is tried only for n <= 10^6 and
+    ``1e-150 < t < 1e150`` (no product overflows, and underflow costs at most ``(n + 2) 2^-1074``
+    an entry, far below ``u t``). False means "not certified" (ill-conditioned, rank deficient
+    or badly scaled): the caller decides by the SVD.
+
+    Why a success proves ``sigma_min(G) / sigma_max(G) > RANK_CERTIFY = 1e3 RANK_TOL`` (Higham,
+    *Accuracy and Stability of Numerical Algorithms*, 2nd ed., 2002, with gamma_k = k u / (1 -
+    k u) and t now the exact ``|G|_F^2``):
+
+    - the computed t (a sum of nonnegative products) is within ``gamma_{6n} t`` of the exact one,
+      and forming sigma rounds once more, so ``sigma >= K t (1 - gamma_{6n}) (1 - u)`` with ``K =
+      RANK_CERTIFY^2 + EIG_SAFETY + (n + 8) 2u``;
+    - dsyrk returns ``C = G G^T - sigma I + E1``, ``|E1| <= gamma_{n+1} (|G| |G|^T + sigma I)``
+      entrywise (inner products of length n + 1, in any order), so ``|E1|_2 <= |E1|_F <=
+      gamma_{n+1} (t + sqrt(6) sigma)``;
+    - a Cholesky factorisation that runs to completion (every pivot > 0: dpotrf's info is 0)
+      gives ``R^T R = C + E2`` with ``|E2| <= gamma_7 |R|^T |R|`` entrywise (Thm 10.3, any order
+      of the inner products; blocked and recursive variants over conventional BLAS obey the
+      same bound), so ``|E2|_2 <= gamma_7 |R|_F^2 = gamma_7 trace(C + E2) <= gamma_7 (1 +
+      gamma_{n+1}) t / (1 - gamma_7) < 7.1 u t``, and ``C + E2 = R^T R`` is positive definite:
+      ``lambda_min(C) > -|E2|_2``;
+    - so ``sigma_min(G)^2 = lambda_min(G G^T) > sigma - |E1|_2 - |E2|_2 >= (RANK_CERTIFY^2 +
+      EIG_SAFETY + (0.9999 n + 7.9) u - K (8.5 n + 3.5) u) t``, and with ``K < 1e-9`` (n <=
+      10^6) that is more than ``(RANK_CERTIFY^2 + EIG_SAFETY) sigma_max(G)^2``, as
+      ``sigma_max^2 <= |G|_F^2 = t``.
+
+    So sigma_min / sigma_max exceeds 1e3 RANK_TOL, and an SVD (backward stable: singular values
+    within a modest multiple of ``u sigma_max``) counts six singular values above ``RANK_TOL
+    sigma_max``. Against the eigenvalues of ``G G^T`` (dsyev, the test this replaces) it
+    certifies slightly less often, as it bounds ``sigma_max^2`` by ``|G|_F^2`` (at most six
+    times larger), at under half the cost; an uncertified G costs an SVD, never another rank.
     """
-    if g.shape[0] != 6:
+    if g.shape[0] != 6 or g.shape[1] > 10**6:
         return False
-    lam, _, info = lapack.dsyev(g @ g.T, compute_v=0)
-    if info != 0:
+    t = float(np.vdot(g, g))
+    if not 1e-150 < t < 1e150:
         return False
-    pad = EIG_SAFETY * float(lam.sum())
-    low = float(lam[0]) - pad
-    return low > 0 and low > RANK_CERTIFY * RANK_CERTIFY * (float(lam[-1]) + pad)
+    shift = (_SHIFT + (g.shape[1] + 8) * _TWO_U) * t
+    # G G^T - shift I in the upper triangle (G^T is (n, 6) in Fortran order: no copy)
+    c = blas.dsyrk(1.0, g.T, beta=-shift, c=_EYE6, trans=1)
+    return int(lapack.dpotrf(c, overwrite_a=1, clean=0)[1]) == 0

@@ -13,10 +13,12 @@ s* > 10 tol (a smaller s* is the boundary within the solver's tolerance, reporte
 0); the margin is s* [N of normal force per contact, with the mean normal force 1 N].
 
 Hot path: the constraint matrix's sparsity pattern is cached per pattern of contact kinds (only
-G, mu and mu_t change between grasps); G and A's values in that CSC order are written with an
-index precomputed per structure, rank 6 is certified from the eigenvalues of G G^T (the SVD when
-that does not hold), and the values go to a reused Clarabel solver through its data update,
-with cached settings and iterative refinement off (see :func:`_settings`). No compiled kernel:
+G, mu and mu_t change between grasps); one buffer holds the grasp's distinct numbers (frames,
+their cross products with the arms, -mu, ...) and G and A's values in that CSC order are two
+gathers from it by index maps precomputed per structure; rank 6 is certified by a shifted
+Cholesky factorisation of G G^T (the SVD decides when that does not hold), and the values go to
+a reused Clarabel solver through its data update, with cached settings and iterative refinement
+off (see :func:`_settings`). No compiled kernel:
 the ground truth needs no JIT (a fresh process would pay about a second for numba's import
 before its first answer). Measured figures, and Clarabel's own floor, are in
 ``docs/benchmarks.md``.
@@ -157,11 +159,6 @@ class _Structure:
         src2d[:, 6] = 7 * n
         src2d[:, 7] = 6 * n + np.arange(n)
         self.source = np.concatenate((src2d[self.keep], np.full(len(s_rows), 7 * n)))
-        # the same values for one grasp from [G (6 x n) flattened row by row, coefficients]
-        g_entry = self.source < 6 * n
-        self.source_one = np.where(
-            g_entry, (self.source % 6) * n + self.source // 6, self.source
-        ).astype(np.intp)
         self.fric_idx = np.array(self.fric_cols, dtype=np.intp)
         self.fric_contact_idx = np.array(self.fric_contacts, dtype=np.intp)
         indptr = [0, *np.cumsum(7 + is_fn.astype(np.int64)).tolist()]
@@ -173,11 +170,67 @@ class _Structure:
         self.q = [0.0] * n + [-1.0]
         self.b = [0.0] * row
         self.b[6] = float(m)
+        # G and A's values of one grasp as two gathers from one buffer (see _buffer_maps)
+        self.g_src, self.v_src = _buffer_maps(self, width)
+
+
+#: the constant entries of G and A, last in the buffer of :func:`_buffer`
+_CONSTANTS = np.array([0.0, -1.0, 1.0])
+_CONSTANTS.setflags(write=False)
+
+
+def _buffer_maps(st: _Structure, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """Where each entry of G (6, n) and of A's values sits in the buffer of :func:`_buffer`.
+
+    The buffer holds, flattened: the frames (m, 3, 3), the arms' cross products with them
+    (m, 3, 3), -mu (m,), for soft fingers gamma n_i (m, 3) and the torsion coefficients (one per
+    torsion column), then :data:`_CONSTANTS`. Candidate column ``c`` of contact ``i`` (t1, t2,
+    n, tau_n) is ``frames[i][:, c]`` over ``bottom[i][:, c]`` (tau_n: zeros over gamma n_i).
+    """
+    m = st.m
+    bottom0, mu0 = 9 * m, 18 * m
+    tau0 = 19 * m
+    tq0 = tau0 + 3 * m if st.soft else tau0
+    const0 = tq0 + st.tors_cols.size
+    contact, col = np.divmod(st.order, width)  # (n,) each
+    rows = np.arange(3)[:, None]
+    top = 9 * contact + 3 * rows + col  # frames[i, r, c]
+    bottom = bottom0 + top
+    tau = col == 3
+    top[:, tau] = const0  # 0.0
+    bottom[:, tau] = tau0 + 3 * contact[tau] + rows
+    g_src = np.concatenate((top, bottom)).astype(np.intp)
+    # the coefficient of each column (then the constant 1.0), as the entries of coef_base
+    coef = const0 + np.where(st.coef_base == 0.0, 0, np.where(st.coef_base == -1.0, 1, 2))
+    coef[st.fric_idx] = mu0 + st.fric_contact_idx
+    coef[st.tors_cols] = tq0 + np.arange(st.tors_cols.size)
+    # st.source indexes [G^T flattened (n x 6), coefficients]
+    v_src = np.concatenate((g_src.T.ravel(), coef))[st.source].astype(np.intp)
+    g_src.setflags(write=False)
+    v_src.setflags(write=False)
+    return g_src, v_src
 
 
 @lru_cache(maxsize=256)
 def _structure(soft: bool, kinds: tuple[tuple[bool, bool], ...]) -> _Structure:
     return _Structure(soft, kinds)
+
+
+@lru_cache(maxsize=64)
+def _point_kinds(m: int) -> tuple[tuple[bool, bool], ...]:
+    return ((True, False),) * m
+
+
+def _structure_of(cs: ContactSet) -> _Structure:
+    """The cached structure of ``cs``'s pattern of contact kinds, :func:`_kinds`'s.
+
+    Point contacts that all have friction (the common grasp) skip building the pattern.
+    """
+    if cs.torsional_friction is None:
+        mus = cs.friction.tolist()
+        if min(mus) > 0.0:
+            return _structure(False, _point_kinds(len(mus)))
+    return _structure(*_kinds(cs))
 
 
 def _columns(
@@ -248,6 +301,7 @@ def build_socp(cs: ContactSet, gm: GraspMatrix | None = None) -> tuple[Any, ...]
     return p.scipy(), np.array(q), a.scipy(), np.array(b), list(cones), st.n
 
 
+@lru_cache(maxsize=32)
 def _settings(tol: float, max_iter: int, equilibrate: bool = False) -> Any:
     # Iterative refinement off: 25 us less per solve, and on 1,500 varied grasps (rank-deficient,
     # frictionless, soft) the same verdicts, s* within 1e-8, and infeasibility found in 5-6
@@ -327,29 +381,37 @@ def single_problem(cs: ContactSet) -> tuple[Any, np.ndarray, np.ndarray, bool]:
     (:func:`svd_rank`). For checks that work with G first and may then need
     :func:`answer_values` (``cascade``).
     """
-    st = _structure(*_kinds(cs))
+    st = _structure_of(cs)
+    buf = _buffer(cs, st)
+    g = buf[st.g_src]
+    return st, g, buf[st.v_src], rank6_certified(g)
+
+
+def _buffer(cs: ContactSet, st: _Structure) -> np.ndarray:
+    """Every distinct entry of G and of A's values for one grasp, flattened (see _buffer_maps).
+
+    The arithmetic is that of :func:`_columns` and :func:`_values` (the same products and
+    quotients, so the same bits); only the gathering differs: two index maps of ``st``.
+    """
     frames = cs.frames
     arms = (cs.positions - cs.center) * cs.torque_scale
-    bottom = (arms @ _SKEW).reshape(cs.m, 3, 3) @ frames
-    if st.soft:
-        cand = np.zeros((cs.m, 6, 4))
-        cand[:, :3, :3] = frames
-        cand[:, 3:, :3] = bottom
-        cand[:, 3:, 3] = frames[:, :, 2] * cs.torque_scale
-    else:
-        cand = np.concatenate((frames, bottom), axis=1)
-    # the columns of :func:`_columns` for this one grasp
-    g = np.ascontiguousarray(cand.transpose(1, 0, 2).reshape(6, -1)[:, st.order])
-    coef = st.coef_base.copy()
-    if st.fric_idx.size:
-        coef[st.fric_idx] = -cs.friction[st.fric_contact_idx]
-    if st.tors_cols.size:
-        tors = cs.torsional_friction
-        assert tors is not None
-        k = st.tors_contacts
-        coef[st.tors_cols] = -np.where(st.tors_scale, cs.friction[k], 1.0) / tors[k]
-    values = np.concatenate((g.ravel(), coef))[st.source_one]
-    return st, g, values, rank6_certified(g)
+    bottom = (arms @ _SKEW).reshape(st.m, 3, 3) @ frames
+    if not st.soft:
+        return np.concatenate((frames, bottom, -cs.friction, _CONSTANTS), axis=None)
+    tors = cs.torsional_friction
+    assert tors is not None
+    k = st.tors_contacts
+    return np.concatenate(
+        (
+            frames,
+            bottom,
+            -cs.friction,
+            frames[:, :, 2] * cs.torque_scale,
+            -np.where(st.tors_scale, cs.friction[k], 1.0) / tors[k],
+            _CONSTANTS,
+        ),
+        axis=None,
+    )
 
 
 def answer_values(

@@ -292,3 +292,145 @@ def test_single_problem_g_and_rank_agree_with_grasp_rank_near_degenerate_grasps(
             assert not ok or rank == 6, (eps, model)
             assert gb.evaluate(cs, "socp").extras["rank"] == rank, (eps, model)
     assert 2 <= certified < 16, certified
+
+
+def varied_grasps(count, seed):
+    """Seeded grasps of 1-8 contacts: point or soft, some frictionless or without torsion,
+    some nearly collinear (rank deficient), a centre off the origin."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(count):
+        m = int(rng.integers(1, 9))
+        p = rng.normal(size=(m, 3)) * 0.05
+        if k % 5 == 4:
+            p[:, 1:] *= 10.0 ** -float(rng.integers(0, 14))
+        n = -p + 0.3 * rng.normal(size=(m, 3))
+        mu = rng.uniform(0.0, 1.0, m)
+        mu[rng.random(m) < 0.3] = 0.0
+        kw = {"center": rng.normal(size=3) * 0.01}
+        if k % 3 == 0:
+            mut = rng.uniform(0.0, 0.02, m)
+            mut[rng.random(m) < 0.3] = 0.0
+            kw.update(model="soft", torsional_friction=mut)
+        out.append(gb.ContactSet(p, n, mu, **kw))
+    return out
+
+
+def test_single_problem_is_the_batch_arithmetic_bit_for_bit():
+    # single_problem gathers G and A's values from one buffer; the batch path (_columns,
+    # _values: concatenation, column order, CSC source index) is the computation it replaced:
+    # the same bits, signed zeros included, so Clarabel gets the same data
+    from graspbench.bench import sphere_grasps
+
+    grasps = varied_grasps(300, 11) + sphere_grasps(4, 50, 2)
+    for cs in grasps:
+        st, g, values, _ = socp.single_problem(cs)
+        tors = None if cs.torsional_friction is None else cs.torsional_friction[None]
+        gamma = np.array([cs.torque_scale])
+        g_ref = socp._columns(cs.positions[None], cs.frames[None], cs.center[None], gamma, st)
+        v_ref = socp._values(g_ref, cs.friction[None], tors, st)[0]
+        assert g.shape == (6, st.n) and values.shape == (st.nnz,)
+        assert g.tobytes() == g_ref[0].tobytes(), cs
+        assert values.tobytes() == v_ref.tobytes(), cs
+    # all-friction point contacts skip building the pattern: the same cached structure
+    cs = grasps[-1]
+    assert socp._structure_of(cs) is socp._structure(*socp._kinds(cs))
+
+
+def test_rank_certificate_proves_its_ratio_at_every_scale_and_width():
+    # certified => sigma_min / sigma_max > RANK_CERTIFY (what the docstring proves), checked by
+    # numpy's SVD on ratios swept densely across the threshold, at scales 1e-60..1e60, widths
+    # n = 6..600; matrices outside the guarded range of |G|_F^2 are never certified
+    from graspbench.methods._common import RANK_CERTIFY, rank6_certified
+
+    rng = np.random.default_rng(5)
+    certified = refused = 0
+    for k in range(600):
+        n = (6, 12, 28, 600)[k % 4]
+        g = rng.normal(size=(6, n))
+        u, s, vt = np.linalg.svd(g, full_matrices=False)
+        s[-1] = s[0] * RANK_CERTIFY * 10.0 ** (2.0 * k / 600 - 0.5)  # 0.3x .. 30x the bound
+        scale = 10.0 ** float(rng.uniform(-60, 60))
+        g = ((u * s) @ vt) * scale
+        sv = np.linalg.svd(g, compute_uv=False)
+        ok = rank6_certified(g)
+        certified += ok
+        refused += not ok
+        if ok:
+            assert sv[-1] > RANK_CERTIFY * sv[0], (k, sv[-1] / sv[0])
+        if sv[-1] < RANK_CERTIFY * sv[0]:
+            assert not ok, k
+    assert certified > 150 and refused > 150, (certified, refused)
+    g = rng.normal(size=(6, 12))
+    assert rank6_certified(g)
+    assert not rank6_certified(g * 1e-80)  # |G|_F^2 below 1e-150: left to the SVD
+    assert not rank6_certified(g * 1e80)
+    assert not rank6_certified(g[:5])  # not 6 rows
+    assert socp.rank(g * 1e-80) == socp.rank(g * 1e80) == 6  # the SVD still answers
+
+
+def test_evaluate_copies_the_checks_quality_as_replace_would(monkeypatch):
+    import dataclasses
+
+    from graspbench import methods
+
+    kept = gb.Quality(True, 0.25, status="optimal", extras={"s_star": 0.25})
+    spec = methods.get_spec("socp")
+    monkeypatch.setitem(
+        methods._registry, "socp", dataclasses.replace(spec, run=lambda cs, **o: kept)
+    )
+    cs = ring(3)
+    q = gb.evaluate(cs, "socp")
+    ref = dataclasses.replace(
+        kept,
+        method="socp",
+        options={"tol": 1e-8, "max_iter": 100},
+        solve_time=q.solve_time,
+        contacts=cs,
+    )
+    assert q == ref and q is not kept
+    assert (kept.method, kept.options, kept.solve_time, kept.contacts) == ("", {}, 0.0, None)
+    # an undecided status gets no verdict, whatever the check returned
+    late = gb.Quality(True, 0.3, status="timeout")
+    monkeypatch.setitem(
+        methods._registry, "socp", dataclasses.replace(spec, run=lambda cs, **o: late)
+    )
+    q = gb.evaluate(cs, "socp")
+    assert (q.force_closure, np.isnan(q.margin), q.status) == (False, True, "timeout")
+    assert (late.force_closure, late.margin) == (True, 0.3)
+
+    class Tagged(gb.Quality):
+        pass
+
+    tagged = Tagged(False, 0.0, status="solver_failed")
+    monkeypatch.setitem(
+        methods._registry, "socp", dataclasses.replace(spec, run=lambda cs, **o: tagged)
+    )
+    q = gb.evaluate(cs, "socp")
+    assert type(q) is Tagged and q.status == "solver_failed"
+    assert (q.force_closure, np.isnan(q.margin), q.method) == (False, True, "socp")
+
+
+def test_default_options_are_validated_once_and_handed_out_as_new_dicts(monkeypatch):
+    import dataclasses
+
+    from graspbench import methods
+
+    first = methods.resolve_options("socp", {})
+    first["tol"] = 5.0  # the caller's copy: the next call still gets the defaults
+    assert methods.resolve_options("socp", {}) == {"tol": 1e-8, "max_iter": 100}
+    checked = []
+    spec = dataclasses.replace(
+        methods.get_spec("socp"),
+        options={"tol": 1e-6, "max_iter": 7},
+        check_options=lambda o: checked.append(dict(o)),
+    )
+    monkeypatch.setitem(methods._registry, "socp", spec)
+    assert methods.resolve_options("socp", {}) == {"tol": 1e-6, "max_iter": 7}
+    assert methods.resolve_options("socp", {}) == {"tol": 1e-6, "max_iter": 7}
+    assert len(checked) == 1  # a new spec is checked once, then its checked defaults copied
+    spec.options["max_iter"] = 9  # defaults changed in place: checked again
+    assert methods.resolve_options("socp", {})["max_iter"] == 9
+    assert len(checked) == 2
+    monkeypatch.undo()
+    assert methods.resolve_options("socp", {}) == {"tol": 1e-8, "max_iter": 100}
