@@ -222,8 +222,8 @@ def evaluate(contacts: ContactSet, method: str, **options: Any) -> Quality:
 def _filled(q: Quality, fields: dict[str, Any]) -> Quality:
     """A copy of ``q`` with ``fields`` replaced: what ``dataclasses.replace`` returns.
 
-    A plain :class:`Quality` is copied through its instance dict (a few microseconds less than
-    ``replace``, which builds it again through ``__init__``); its checks are not run again:
+    A plain :class:`Quality` is copied through its instance dict (cheaper than ``replace``,
+    which builds it again through ``__init__``); its checks are not run again:
     they passed when ``q`` was built, and the fields set here cannot break them (method,
     options, solve_time and contacts are not checked; ``force_closure=False`` with
     ``margin=nan`` is consistent). ``q`` itself is left as it is: a check may hand out a

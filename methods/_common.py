@@ -119,9 +119,10 @@ def rank6_certified(g: NDArray[np.float64]) -> bool:
 
     So sigma_min / sigma_max exceeds 1e3 RANK_TOL, and an SVD (backward stable: singular values
     within a modest multiple of ``u sigma_max``) counts six singular values above ``RANK_TOL
-    sigma_max``. Against the eigenvalues of ``G G^T`` (dsyev, the test this replaces) it
-    certifies slightly less often, as it bounds ``sigma_max^2`` by ``|G|_F^2`` (at most six
-    times larger), at under half the cost; an uncertified G costs an SVD, never another rank.
+    sigma_max``. Compared with a test on the eigenvalues of ``G G^T`` (dsyev) it certifies
+    slightly less often, as it bounds ``sigma_max^2`` by ``|G|_F^2`` (at most six times larger),
+    and it is cheaper (figures in docs/benchmarks.md); an uncertified G costs an SVD, never
+    another rank.
     """
     if g.shape[0] != 6 or g.shape[1] > 10**6:
         return False
