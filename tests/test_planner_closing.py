@@ -35,7 +35,9 @@ def hand():
         objects.load("can_200ml").mesh,
     ]
     cfg = load_scenario({"object": {"name": "can_200ml"}})
-    return robot, load_styles("hdh"), shapes, cfg
+    # the twelve styles the SEEDS below were drawn among (a later kind would shift the draws)
+    kinds = ("fingertip3", "fingertip4", "envelope4", "envelope3")
+    return robot, [s for s in load_styles("hdh") if s.kind in kinds], shapes, cfg
 
 
 def _closing(hand: Any, seed: int) -> tuple[Any, Any, tuple[Any, ...], Any]:

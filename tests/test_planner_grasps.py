@@ -93,7 +93,7 @@ def test_reference_postures_are_free_of_self_collision(name):
     assert algorithm._self_collision(robot, q) is None
     # and the contact links are those of the seed, sec. 4.1
     links = [c.link for c in style.contacts]
-    if style.kind.startswith("fingertip"):
+    if style.kind.startswith(("fingertip", "pinch")):  # the pinch: the distal links too
         assert all(lk.endswith("_distal") for lk in links)
     else:  # the thumb's distal link, each other finger's proximal and distal links
         seed = ["thumb_distal", "index_proximal", "index_distal", "middle_proximal",

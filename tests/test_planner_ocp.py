@@ -104,16 +104,19 @@ def test_bad_inputs_raise_model_error():
         split_regions(objects.load("can_200ml").mesh, max_regions=0)
 
 
-def test_twelve_styles_with_ordered_grcs():
+def test_fifteen_styles_with_ordered_grcs():
     styles = load_styles("hdh")
-    assert len(styles) == 12
+    assert len(styles) == 15
     assert sorted(s.name for s in styles) == sorted(f"{k}-{s}" for k in KINDS for s in SIZES)
     for s in styles:
         assert np.all(s.grc_min.edges < s.grc_des.edges + 1e-9), s.name
         assert np.all(s.grc_des.edges < s.grc_max.edges), s.name
         fingers = int(s.kind[-1])
-        # envelope: the thumb's distal link and each finger's proximal and distal links
+        # envelope: the thumb's distal link and each finger's proximal and distal links;
+        # fingertip and pinch: the distal links
         assert len(s.contacts) == (2 * fingers - 1 if s.kind.startswith("envelope") else fingers)
+        if not s.kind.startswith("envelope"):
+            assert all(c.link.endswith("_distal") for c in s.contacts), s.name
         assert len(s.fingers) == fingers
         assert s.fingers[0] == "thumb"
         np.testing.assert_allclose(s.approach, [0, 0, 1])
@@ -151,7 +154,7 @@ def test_three_finger_envelope_only_where_no_seed_style_fits():
     pebble = OCP(np.zeros(3), np.eye(3), np.array([0.070, 0.064, 0.047]))
     assert all(match(s, pebble, 0.3) is None for s in styles if s.kind in SEED_KINDS)
     got = select_styles(styles, [pebble], 0.3)
-    assert got and {m.style.kind for m in got} == {"envelope3"}
+    assert got and {m.style.kind for m in got} == {"envelope3"}  # four fingers span 74 mm
     assert [m.cost for m in got] == sorted(m.cost for m in got)
     # where a seed style fits, the extra kind is not offered: a 0.35 kg can (seed Fig. 14)
     can = OCP(np.zeros(3), np.eye(3), np.array([0.094, 0.053, 0.053]))
@@ -166,7 +169,8 @@ def test_three_finger_envelope_only_where_no_seed_style_fits():
     # ranked by eq. (3); none when the first round already held them
     first = select_styles(styles, [can, pebble], 0.35)
     second = other_kinds(styles, [can, pebble], 0.35, first)
-    assert second and {m.style.kind for m in second} == {"envelope3"}
+    # (pinch4 fits the can, 0.35 kg under its 0.40-0.50 kg limits)
+    assert second and {m.style.kind for m in second} == {"envelope3", "pinch4"}
     assert {id(m.ocp) for m in second} == {id(can), id(pebble)}
     assert [m.cost for m in second] == sorted(m.cost for m in second)
     assert other_kinds(styles, [pebble], 0.3, got) == []
@@ -242,3 +246,21 @@ def test_the_turned_fridge_bottle_is_planned():
     over = {"object": {"xy": [0.5734, -0.1166], "yaw": 1.8907}, "planner": {"seed": 1}}
     r = plan("experiments/scenarios/fridge_bottle.yaml", over, method="socp")
     assert r.success and r.fallback == "squat" and r.exact_force_closure
+
+
+def test_pinch_mass_limit_is_the_weight_its_reference_contacts_hold():
+    from graspbench.planner.styles import max_held_mass, pinch_contacts
+    from graspbench.robots import load
+
+    robot = load("hdh")
+    pinches = [s for s in load_styles("hdh") if s.kind == "pinch4"]
+    assert [s.size for s in pinches] == list(SIZES)
+    for s in pinches:
+        points, normals = pinch_contacts(robot, s.posture, s.fingers)
+        # the thumb on one face, the fingers on the other, the diameter apart (within 6 mm),
+        # and all at one depth below the palm (within 10 mm)
+        assert np.mean(points[1:, 0]) - points[0, 0] == pytest.approx(s.diameter, abs=0.006)
+        assert np.ptp(points[:, 2]) < 0.010, s.name
+        held = max_held_mass(points, normals, s.grc_des.center, np.array([0.0, 0.0, 1.0]))
+        assert s.mass_max == pytest.approx(np.floor(held * 100) / 100), s.name
+        assert s.mass_min == 0.0 and 0.3 < s.mass_max < 0.51, s.name

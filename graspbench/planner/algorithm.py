@@ -11,7 +11,9 @@ For one palm candidate (style, OCP face, rotation) at one fallback level::
                 of the environment
             if not found: next attempt
         build the ContactSet; break if the chosen check (graspbench.evaluate by name) passes
-        (with ``planner.accept: exact`` the exact ``socp`` test must pass too)
+        (with ``planner.accept: exact`` the exact ``socp`` test must pass too; a style of
+        :data:`~graspbench.planner.styles.WEIGHT_CHECKED_KINDS`, the pinch, must also hold the
+        object's weight at the scenario's friction and fmax: :func:`holds_weight`)
 
 Every offset is drawn from its uniform box, the first one included, so the budget is the
 number of attempts (never the clock: ``planner.max_time`` is only a safety limit) and another
@@ -19,7 +21,9 @@ seed gives another grasp wherever there is more than one.
 
 Contacts. Each contact link of the style (fingertip styles: the distal links; the envelope: the
 thumb's distal link and the proximal and distal links of the other fingers, all at once, seed
-sec. 4.1) closes onto the object; no other link may touch it first. A contact is the nearest
+sec. 4.1; the pinch: the distal links, each starting from the reference posture, + dp_i, as an
+envelope finger does, and backing off ``precontact`` along its closing arc as a fingertip does)
+closes onto the object; no other link may touch it first. A contact is the nearest
 pair of points between its link and the object (python-fcl through
 :mod:`graspbench.robots.collision`), at most ``threshold`` apart and not penetrating. Its normal
 is the one physics gives (:func:`physical_contact`): the inward face normal when the object's
@@ -49,7 +53,7 @@ from graspbench.contacts import ContactSet
 from graspbench.planner.palm import PalmCandidate
 from graspbench.planner.result import Contact
 from graspbench.planner.scenario import method_options
-from graspbench.planner.styles import GraspStyle, StyleContact
+from graspbench.planner.styles import WEIGHT_CHECKED_KINDS, GraspStyle, StyleContact, max_held_mass
 from graspbench.planner.wholebody import payload_of, reach
 
 FloatArray = NDArray[np.float64]
@@ -664,7 +668,11 @@ def _place_finger(
     robot = scene.robot
     mine = [c for c in style.contacts if c.finger == finger]
     tip = robot.tips[finger]
-    fingertip = not style.kind.startswith("envelope")
+    envelope = style.kind.startswith("envelope")
+    # fingertip styles: finger IK onto the surface; a pinch (pinch4): its reference posture
+    # already lays the distal link beside the face, so it starts there (+ dp_i) as an envelope
+    # does, and opens along its closing arc as a fingertip does
+    fingertip = style.kind.startswith("fingertip")
     open_by = float(p["open"])
     for _ in range(int(p["finger_samples"])):
         scene.count("finger_samples")
@@ -684,7 +692,7 @@ def _place_finger(
             if not (r.success or r.position_error < float(p["finger_ik_tol"])):
                 continue  # the closing below makes up for a miss within finger_ik_tol
             qf = robot.apply_couplings(np.asarray(r.q))
-        if fingertip:
+        if not envelope:
             k = robot.q_index(mine[0].joint)
             dq = qf.copy()
             dq[k] += 1e-3
@@ -700,7 +708,7 @@ def _place_finger(
             skip = {c.link, later.link if later else ""}
             guard = [lk for lk in robot.links[finger] if lk not in skip]
             out = _close_contact(scene, qf, c, guard, later, open_by)
-            if out is None and not fingertip and len(mine) == 1:
+            if out is None and envelope and len(mine) == 1:
                 out = _hook(scene, qf, c, guard, open_by)  # the envelope's thumb
             if out is None:
                 break
@@ -763,6 +771,21 @@ def _accepts(scene: Scene, cs: ContactSet) -> tuple[bool, Any, Any, bool]:
         exact = quality if scene.cfg["method"] == "socp" else exact_check(scene, cs)
         ok = bool(exact.force_closure)
     return ok, quality, exact, untested
+
+
+def holds_weight(scene: Scene, cs: ContactSet) -> bool:
+    """Whether the contacts hold the object's weight, each normal force at most ``cs.fmax``.
+
+    Gravity is the world's ``-z`` at the object's centre of mass (its frame's origin); exact
+    point-contact cones of ``cs.friction`` (:func:`~graspbench.planner.styles.max_held_mass`;
+    a soft finger's torsional friction is not counted). Timed as ``weight_s``.
+    """
+    start = time.perf_counter()
+    mass, _ = payload_of(scene.cfg, scene.object_pose)
+    down = scene.object_pose[:3, :3].T @ np.array([0.0, 0.0, -1.0])
+    held = max_held_mass(cs.positions, cs.normals, np.zeros(3), down, cs.friction, cs.fmax)
+    scene.add_time("weight_s", time.perf_counter() - start)
+    return held >= mass
 
 
 def exact_check(scene: Scene, cs: ContactSet) -> Any:
@@ -853,6 +876,9 @@ def algorithm1(
         found = [contact_from(scene, c, link_object(scene, q, c.link)) for c, _ in pairs]
         cs = contact_set(scene, found)
         accepted, quality, exact, untested = _accepts(scene, cs)
+        if accepted and style.kind in WEIGHT_CHECKED_KINDS and not holds_weight(scene, cs):
+            scene.count("rejected_weight_not_held")  # force closure, not this weight
+            continue
         if accepted:
             return Grasp(q, palm_pose, cs, found, quality, r.squat, exact, untested), attempts
         scene.count("rejected_check" if exact is None else "rejected_exact")

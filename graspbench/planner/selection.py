@@ -5,10 +5,10 @@ exceed those of GRCmin (eq. 1-2, elementwise, strictly) and the object mass lies
 range (eq. 4-5). Candidates are ranked by ``l_ij = |sort(e_des,i) - sort(e_o,j)|`` (eq. 3).
 
 The seed's three kinds (:data:`~graspbench.planner.styles.SEED_KINDS`) come first: a style of
-another kind (``envelope3``) is offered by :func:`select_styles` only for an object that no
-style of the seed's kinds fits on any of its boxes, and by :func:`other_kinds` to the planner
-after the seed's styles found no grasp at any fallback level; so it never takes a scene that the
-seed's styles could take.
+another kind (``envelope3``, ``pinch4``) is offered by :func:`select_styles` only for an object
+that no style of the seed's kinds fits on any of its boxes, and by :func:`other_kinds` to the
+planner after the seed's styles found no grasp at any fallback level; so it never takes a scene
+that the seed's styles could take.
 """
 
 from __future__ import annotations

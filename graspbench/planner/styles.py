@@ -1,7 +1,7 @@
 """Grasp styles: reference postures with their grasping rectangular convexes (seed sec. 3.1).
 
-A style (``fingertip3``, ``fingertip4``, ``envelope4`` or ``envelope3``, each ``-small``,
-``-mid`` or ``-large``) is a reference posture of the hand with
+A style (``fingertip3``, ``fingertip4``, ``envelope4``, ``envelope3`` or ``pinch4``, each
+``-small``, ``-mid`` or ``-large``) is a reference posture of the hand with
 
 - the finger links that touch the object, each with the joint assigned to it (closed by small
   steps until the link touches, sec. 3.5) and the sign of the closing motion;
@@ -23,6 +23,16 @@ measured by forward kinematics:
   finger must find the object), ``max`` is :data:`OPEN_SIDE` (nothing limits it);
 - ``z`` (along the approach): ``des = D``; ``min`` 1 cm; ``max`` from the palm surface out to
   :data:`OPEN_SIDE` (the box is open on the side away from the palm).
+
+``pinch4`` (our kind, :func:`_derive_pinch`) is the flat pinch this hand makes on a box too
+heavy for its fingertip styles: its reference shape is a box, not a cylinder. The thumb's
+distal link presses one flat face and the three fingers' distal links the opposite face, all at
+one depth below the palm, the fingers reaching over the near face's edge (their first links are
+15 mm behind the palm surface and 50 mm long, so a finger laid along a face would meet it with
+its middle link first). Its mass limit is measured, not set: the weight its reference contacts
+hold along the approach at the seed's friction and fmax (:func:`max_held_mass`); and because a
+pinch holds by friction alone, Algorithm 1 accepts a pinch grasp only where the contacts it
+found hold the object's weight (:data:`WEIGHT_CHECKED_KINDS`).
 """
 
 from __future__ import annotations
@@ -42,7 +52,7 @@ from graspbench.exceptions import ConfigError
 FloatArray = NDArray[np.float64]
 
 DATA = Path(__file__).parent / "data"
-KINDS = ("fingertip3", "fingertip4", "envelope4", "envelope3")
+KINDS = ("fingertip3", "fingertip4", "envelope4", "envelope3", "pinch4")
 #: the seed's three kinds (sec. 3.1); the others are offered only where none of these fits
 SEED_KINDS = ("fingertip3", "fingertip4", "envelope4")
 SIZES = ("small", "mid", "large")
@@ -122,7 +132,8 @@ class GraspStyle:
     grc_max, grc_min, grc_des : the three GRCs.
     approach : (3,) approach vector in the palm frame (unit).
     mass_min, mass_max : admissible object mass [kg].
-    diameter : diameter of the reference cylinder the posture was solved for [m].
+    diameter : diameter of the reference cylinder the posture was solved for [m] (a pinch:
+        the separation of its reference box's two faces).
     """
 
     name: str
@@ -274,7 +285,25 @@ MASS_BASIS = {
     "envelope3": "0.20-1.07 kg: from 0.2 kg as envelope4 (lighter objects take the fingertip"
     " styles); up to envelope4's 1.5 kg scaled by the contact links that carry the load at the"
     " same fmax each, 5 of 7",
+    "pinch4": "0 up to the weight its reference contacts hold along the approach (the object"
+    " hanging below the palm) at friction 0.5 and fmax 5 N, measured by max_held_mass for each"
+    " size: one thumb contact caps the squeeze at fmax, so friction on the two faces carries at"
+    " most 2 mu fmax = 5 N (0.51 kg), less where the thumb and fingers touch at unequal depths;"
+    " Algorithm 1 also checks the weight at each grasp found (WEIGHT_CHECKED_KINDS)",
 }
+
+
+def _segment_box_gaps(points: FloatArray, centre: FloatArray, half: FloatArray) -> FloatArray:
+    """Signed distances [m] from the segments between consecutive ``points`` to a box.
+
+    ``points`` (n, 3), the box axis-aligned (centre, half extents, all in one frame); each
+    segment is sampled at 11 points; (n - 1,) distances, negative inside.
+    """
+    along = np.linspace(0.0, 1.0, 11)[None, :, None]
+    a, b = points[:-1, None, :], points[1:, None, :]
+    e = np.abs(a + along * (b - a) - centre) - half
+    sdf = np.sqrt((np.maximum(e, 0.0) ** 2).sum(axis=2)) + np.minimum(e.max(axis=2), 0.0)
+    return np.asarray(sdf.min(axis=1))
 
 
 def _derive_one(
@@ -340,14 +369,9 @@ def _derive_one(
     palm_half = 0.5 * np.asarray(PALM_EXTENTS)
     palm_centre = np.array([palm_half[0], 0.0, 0.0]) - np.asarray(PALM_ORIGIN)  # palm frame
 
-    along = np.linspace(0.0, 1.0, 11)[None, :, None]
-
     def palm_gaps(points: FloatArray) -> FloatArray:
         """Signed distances [m] to the palm box of the segments between consecutive ``points``."""
-        a, b = points[:-1, None, :], points[1:, None, :]
-        e = np.abs(a + along * (b - a) - palm_centre) - palm_half
-        sdf = np.sqrt((np.maximum(e, 0.0) ** 2).sum(axis=2)) + np.minimum(e.max(axis=2), 0.0)
-        return sdf.min(axis=1)
+        return _segment_box_gaps(points, palm_centre, palm_half)
 
     def segs(points: FloatArray, c: FloatArray) -> FloatArray:
         """Distances (palm x-z plane) from the segments of ``points`` to the axis through c.
@@ -576,13 +600,250 @@ def _derive_one(
     )
 
 
+#: size -> (face separation D [m], x of the thumb's face [m], depth z of the contacts [m], depth
+#: z of the box's near face [m]), all in the palm frame, for the ``pinch4`` styles
+_PINCH_SPECS: dict[str, tuple[float, float, float, float]] = {
+    "small": (0.045, 0.015, 0.07, 0.05),
+    "mid": (0.060, 0.015, 0.07, 0.05),
+    "large": (0.070, 0.015, 0.07, 0.05),
+}
+#: the contact model at which a pinch's mass limit is measured (the seed's: friction, fmax [N])
+PINCH_LOAD = (0.5, 5.0)
+#: gravity [m/s^2]
+GRAVITY = 9.81
+#: kinds that hold their object by friction on two faces alone: their mass limit is measured
+#: for one direction of gravity, so Algorithm 1 accepts their grasps only where the contacts
+#: found hold the object's weight (:func:`max_held_mass`, the scenario's friction and fmax)
+WEIGHT_CHECKED_KINDS = ("pinch4",)
+
+
+def max_held_mass(
+    points: FloatArray,
+    normals: FloatArray,
+    center: FloatArray,
+    gravity: FloatArray,
+    friction: float | FloatArray = PINCH_LOAD[0],
+    fmax: float = PINCH_LOAD[1],
+) -> float:
+    """The largest mass [kg] whose weight point contacts hold, exact friction cones.
+
+    Maximises ``m`` over contact forces ``f_i`` with ``sum f_i = -m g``, ``sum (p_i - center)
+    x f_i = 0``, ``|f_i - (f_i.n_i) n_i| <= friction f_i.n_i`` and ``f_i.n_i <= fmax`` (an SOCP,
+    solved by cvxpy). ``points``, ``normals`` (m, 3) (normals inward, unit), ``center`` (3,) the
+    centre of mass and ``gravity`` (3,) the direction of gravity, all in one frame; friction
+    mu (scalar or (m,)), fmax [N]. 0 when the contacts hold no weight in that direction.
+    """
+    import cvxpy as cp
+
+    p = np.asarray(points, dtype=float) - np.asarray(center, dtype=float)
+    n = np.asarray(normals, dtype=float)
+    g = GRAVITY * np.asarray(gravity, dtype=float) / np.linalg.norm(gravity)
+    mu = np.broadcast_to(np.asarray(friction, dtype=float), (len(p),))
+    mass = cp.Variable()
+    force = cp.Variable((len(p), 3))
+    normal = cp.sum(cp.multiply(force, n), axis=1)
+    cons = [cp.sum(force, axis=0) + mass * g == 0]
+    cons += [
+        sum(cp.hstack([pi[1] * force[i, 2] - pi[2] * force[i, 1],
+                       pi[2] * force[i, 0] - pi[0] * force[i, 2],
+                       pi[0] * force[i, 1] - pi[1] * force[i, 0]]) for i, pi in enumerate(p))
+        == 0
+    ]  # fmt: skip
+    cons += [cp.norm(force[i] - normal[i] * n[i]) <= mu[i] * normal[i] for i in range(len(p))]
+    cons += [normal <= fmax, mass >= 0]
+    problem = cp.Problem(cp.Maximize(mass), cons)
+    problem.solve()
+    if problem.status not in ("optimal", "optimal_inaccurate") or mass.value is None:
+        return 0.0
+    return max(float(mass.value), 0.0)
+
+
+def _finger_points(robot: Any, q: FloatArray, finger: str) -> FloatArray:
+    """Palm-frame origins at ``q``: the palm (row 0), ``finger``'s links and its tip (n, 3)."""
+    import pinocchio as pin
+
+    pin.framesForwardKinematics(robot.model, robot.data, robot.apply_couplings(q))
+    frames = (robot.palm_frame, *robot.links[finger], robot.tips[finger])
+    ids = [robot.frame_id(f) for f in frames]
+    origins = np.array([robot.data.oMf[i].translation for i in ids])
+    return np.asarray((origins - origins[0]) @ robot.data.oMf[ids[0]].rotation)
+
+
+def _pad(points: FloatArray, radius: float) -> FloatArray:
+    """Centre of the distal capsule's end sphere: ``radius`` back from the tip along the link."""
+    tip, base = points[-1], points[-2]
+    return np.asarray(tip - radius * (tip - base) / np.linalg.norm(tip - base))
+
+
+def pinch_contacts(
+    robot: Any, posture: dict[str, float], fingers: tuple[str, ...]
+) -> tuple[FloatArray, FloatArray]:
+    """A pinch posture's contacts in the palm frame: points (m, 3) [m] and inward normals (m, 3).
+
+    Each finger's point is its distal end sphere's side facing the other face: ``+x`` of the
+    sphere's centre for the thumb (which pushes along ``+x``), ``-x`` for the other fingers.
+    """
+    from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
+
+    q = robot.q0.copy()
+    q[robot.q_indices(list(posture))] = list(posture.values())
+    q = robot.apply_couplings(q)
+    inward = np.array([[1.0 if f == "thumb" else -1.0, 0.0, 0.0] for f in fingers])
+    centres = np.array([_pad(_finger_points(robot, q, f), r) for f in fingers])
+    return centres + r * inward, inward
+
+
+def _derive_pinch(
+    robot: Any, size: str, solved: dict[bytes, FloatArray] | None = None
+) -> GraspStyle:  # pragma: no cover - offline
+    """A ``pinch4`` style: thumb and fingers on two parallel flat faces, at one depth.
+
+    The reference shape is a box (not a cylinder): two faces ``D`` apart, normal to the palm's
+    ``x`` (the thumb's at ``x_a``, the fingers' at ``x_a + D``), its near face ``z_near`` below
+    the palm. Each finger's posture is solved by least squares so that its distal link touches
+    its face with the side of its end sphere at depth ``z_c`` (the thumb opposite the fingers'
+    centroid, y = 0), every other link of it :data:`WRAP_GAP` off the box and
+    :data:`PALM_GAP` off the palm (the fingers reach over the near face's edge). The assigned
+    joint is the one that moves the end sphere most squarely onto its face; its sign closes.
+    GRCs as for the fingertip styles (``x`` by opening and closing the assigned joints), with
+    GRCdes ``2 (z_c - z_near)`` deep so that the palm stands ``z_near`` off the near face. The
+    mass range is ``[0, m]``, ``m`` the weight the reference contacts hold along the approach
+    (the object hanging below the palm, its centre of mass on the GRCdes centre line) at the
+    seed's contact model (:data:`PINCH_LOAD`), by :func:`max_held_mass`, rounded down to 10 g.
+    ``solved`` memoises each finger's solution by its problem (the thumb's is the same in every
+    size: it sees only its own face, a half-space).
+    """
+    from scipy.optimize import least_squares
+
+    from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
+    from graspbench.robots.hdh_urdf import PALM_EXTENTS, PALM_ORIGIN
+
+    d_ref, x_a, z_c, z_near = _PINCH_SPECS[size]
+    x_b = x_a + d_ref
+    palm_half = 0.5 * np.asarray(PALM_EXTENTS)
+    palm_centre = np.array([palm_half[0], 0.0, 0.0]) - np.asarray(PALM_ORIGIN)
+    far = 10.0  # [m] the box seen by one side's links: a half-space beyond its face, below z_near
+    fingers = tuple(robot.fingers)
+    lo, hi = robot.joint_limits
+    q = robot.q0.copy()
+    solved = {} if solved is None else solved
+    pads: dict[str, FloatArray] = {}
+    contacts: list[StyleContact] = []
+    for finger in fingers:
+        joints = [j for j in robot.fingers[finger] if j in robot.actuated_joints]
+        idx = robot.q_indices(joints)
+        thumb = finger == "thumb"
+        inward = 1.0 if thumb else -1.0  # the direction the link pushes its face
+        face = x_a if thumb else x_b
+        y = 0.0 if thumb else _FINGER_Y[finger]
+        target = np.array([face - inward * r, y, z_c])
+        slab_x = face + inward * far / 2
+        box_centre = np.array([slab_x, 0.0, z_near + far / 2])
+        box_half = np.full(3, far / 2)
+        base = q.copy()
+
+        def res(x: FloatArray, base: FloatArray = base, idx: Any = idx, finger: str = finger,
+                target: FloatArray = target, centre: FloatArray = box_centre,
+                half: FloatArray = box_half) -> FloatArray:  # fmt: skip
+            qq = base.copy()
+            qq[idx] = x
+            points = _finger_points(robot, qq, finger)[1:]
+            pad = _pad(points, r)
+            gaps = _segment_box_gaps(np.vstack([points[:-1], pad]), centre, half)
+            keep = np.maximum(0.0, r + WRAP_GAP - gaps[:-1])  # every link but the distal
+            touch = np.maximum(0.0, r - gaps[-1:])  # the distal link outside its face
+            off_palm = np.maximum(
+                0.0, r + PALM_GAP - _segment_box_gaps(points[1:], palm_centre, palm_half)
+            )
+            return np.concatenate(
+                (pad - target, 3.0 * keep, 3.0 * touch, 3.0 * off_palm, 0.003 * x)
+            )
+
+        if thumb:
+            starts = [np.array(x) for x in product([0.0, 0.8, 1.6], [-0.3, 0.3, 0.8],
+                                                     [0.0, 0.6], [0.2, 1.0])]  # fmt: skip
+        else:
+            starts = [np.full(len(idx), 0.5), np.array([0.0, 0.3, 1.0]), np.array([0.0, 0.8, 0.6])]
+        key = repr(("pinch", finger, base.tobytes(), target.tobytes(), box_centre.tobytes()))
+        if key.encode() not in solved:
+            solved[key.encode()] = min(
+                (least_squares(res, np.clip(x0, lo[idx], hi[idx]), bounds=(lo[idx], hi[idx]))
+                 for x0 in starts),
+                key=lambda o: float(o.cost),
+            ).x  # fmt: skip
+        q[idx] = solved[key.encode()]
+        q = robot.apply_couplings(q)
+        pads[finger] = _pad(_finger_points(robot, q, finger), r)
+        # the joint that moves the end sphere most squarely onto the face, and its closing sign
+        options = joints if thumb else joints[1:3]
+        moves = {}
+        for j in options:
+            dq = q.copy()
+            dq[robot.q_index(j)] += 1e-3
+            v = _pad(_finger_points(robot, dq, finger), r) - pads[finger]
+            moves[j] = float(v[0] * inward) / max(float(np.linalg.norm(v)), 1e-12)
+        joint = max(options, key=lambda j: abs(moves[j]))
+        contacts.append(StyleContact(finger, robot.links[finger][-1], joint,
+                                     1.0 if moves[joint] > 0 else -1.0))  # fmt: skip
+
+    def moved(delta: float) -> FloatArray:
+        qq = q.copy()
+        for c in contacts:
+            i = robot.q_index(c.joint)
+            qq[i] = np.clip(q[i] + c.direction * delta, lo[i], hi[i])
+        return robot.apply_couplings(qq)
+
+    def opposition(qq: FloatArray) -> float:
+        x = [float(_pad(_finger_points(robot, qq, f), r)[0]) for f in fingers]
+        return float(np.mean(x[1:]) - x[0] - 2 * r)
+
+    ref = opposition(q)
+    ex_max = d_ref + opposition(moved(-OPEN)) - ref
+    ex_min = max(d_ref + opposition(moved(CLOSE)) - ref, 0.005)
+    finger_y = [_FINGER_Y[f] for f in fingers if f != "thumb"]
+    spread = max(finger_y) - min(finger_y)
+    cx = 0.5 * (x_a + x_b)
+    des = GRC(
+        np.array([cx, float(np.mean(finger_y)), z_c]),
+        np.eye(3),
+        np.array([d_ref, spread + 2 * r, 2 * (z_c - z_near)]),
+    )
+    grc_max = GRC(np.array([cx, 0.0, PALM_CLEARANCE + OPEN_SIDE / 2]), np.eye(3),
+                  np.array([ex_max, OPEN_SIDE, OPEN_SIDE]))  # fmt: skip
+    grc_min = GRC(np.array([cx, des.center[1], z_c]), np.eye(3),
+                  np.array([ex_min, spread + r, 0.01]))  # fmt: skip
+    posture = {j: float(q[robot.q_index(j)]) for j in robot.hand_joints}
+    points, normals = pinch_contacts(robot, posture, fingers)
+    held = max_held_mass(points, normals, des.center, np.array([0.0, 0.0, 1.0]))
+    return GraspStyle(
+        name=f"pinch4-{size}",
+        kind="pinch4",
+        size=size,
+        hand=robot.name,
+        fingers=fingers,
+        contacts=tuple(contacts),
+        posture=posture,
+        grc_max=grc_max,
+        grc_min=grc_min,
+        grc_des=des,
+        approach=np.array([0.0, 0.0, 1.0]),
+        mass_min=0.0,
+        mass_max=float(np.floor(held * 100.0) / 100.0),
+        diameter=d_ref,
+    )
+
+
 def derive_styles(hand: str = "hdh") -> list[GraspStyle]:  # pragma: no cover - offline
     """The reference styles of a hand (every kind x size), solved from its geometry."""
     from graspbench.robots import load
 
     robot = load(hand)
     solved: dict[bytes, FloatArray] = {}
-    return [_derive_one(robot, k, s, solved) for k in KINDS for s in SIZES]
+    return [
+        _derive_pinch(robot, s, solved) if k == "pinch4" else _derive_one(robot, k, s, solved)
+        for k in KINDS
+        for s in SIZES
+    ]
 
 
 def write_styles(hand: str = "hdh") -> Path:  # pragma: no cover - offline

@@ -6,6 +6,11 @@ mass_basis:
   envelope4: '0.20-1.5 kg: the seed''s setting (its 0.35 kg can and 0.5 kg bottle plan it)'
   envelope3: '0.20-1.07 kg: from 0.2 kg as envelope4 (lighter objects take the fingertip styles); up to
     envelope4''s 1.5 kg scaled by the contact links that carry the load at the same fmax each, 5 of 7'
+  pinch4: '0 up to the weight its reference contacts hold along the approach (the object hanging below
+    the palm) at friction 0.5 and fmax 5 N, measured by max_held_mass for each size: one thumb contact
+    caps the squeeze at fmax, so friction on the two faces carries at most 2 mu fmax = 5 N (0.51 kg),
+    less where the thumb and fingers touch at unequal depths; Algorithm 1 also checks the weight at each
+    grasp found (WEIGHT_CHECKED_KINDS)'
 styles:
   fingertip3-small:
     kind: fingertip3
@@ -985,3 +990,240 @@ styles:
     mass:
     - 0.2
     - 1.07
+  pinch4-small:
+    kind: pinch4
+    size: small
+    fingers:
+    - thumb
+    - index
+    - middle
+    - third
+    diameter: 0.045
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_mcp
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_mcp
+      direction: 1.0
+    - finger: third
+      link: third_distal
+      joint: third_mcp
+      direction: 1.0
+    posture:
+      thumb_rot: 1.06058
+      thumb_abd: -0.49494
+      thumb_mcp: 1.2
+      thumb_ip: 0.28196
+      thumb_dip: 0.28196
+      index_abd: 0.0
+      index_mcp: 0.97588
+      index_pip: 0.57656
+      index_dip: 0.57656
+      middle_abd: -0.0
+      middle_mcp: 0.85524
+      middle_pip: 0.83602
+      middle_dip: 0.83602
+      third_abd: 0.0
+      third_mcp: 0.94151
+      third_pip: 0.59305
+      third_dip: 0.59305
+    grc:
+      max:
+        center:
+        - 0.0375
+        - 0.0
+        - 0.155
+        edges:
+        - 0.0768
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.0375
+        - 0.0
+        - 0.07
+        edges:
+        - 0.005
+        - 0.074
+        - 0.01
+      des:
+        center:
+        - 0.0375
+        - 0.0
+        - 0.07
+        edges:
+        - 0.045
+        - 0.084
+        - 0.04
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.0
+    - 0.48
+  pinch4-mid:
+    kind: pinch4
+    size: mid
+    fingers:
+    - thumb
+    - index
+    - middle
+    - third
+    diameter: 0.06
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    - finger: third
+      link: third_distal
+      joint: third_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.06058
+      thumb_abd: -0.49494
+      thumb_mcp: 1.2
+      thumb_ip: 0.28196
+      thumb_dip: 0.28196
+      index_abd: 0.0
+      index_mcp: 0.86175
+      index_pip: 0.47025
+      index_dip: 0.47025
+      middle_abd: 0.0
+      middle_mcp: 0.75127
+      middle_pip: 0.72968
+      middle_dip: 0.72968
+      third_abd: -0.0
+      third_mcp: 0.82947
+      third_pip: 0.48382
+      third_dip: 0.48382
+    grc:
+      max:
+        center:
+        - 0.045
+        - 0.0
+        - 0.155
+        edges:
+        - 0.08435
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.045
+        - 0.0
+        - 0.07
+        edges:
+        - 0.02751
+        - 0.074
+        - 0.01
+      des:
+        center:
+        - 0.045
+        - 0.0
+        - 0.07
+        edges:
+        - 0.06
+        - 0.084
+        - 0.04
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.0
+    - 0.5
+  pinch4-large:
+    kind: pinch4
+    size: large
+    fingers:
+    - thumb
+    - index
+    - middle
+    - third
+    diameter: 0.07
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    - finger: third
+      link: third_distal
+      joint: third_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.06058
+      thumb_abd: -0.49494
+      thumb_mcp: 1.2
+      thumb_ip: 0.28196
+      thumb_dip: 0.28196
+      index_abd: 0.0
+      index_mcp: 0.74455
+      index_pip: 0.4452
+      index_dip: 0.4452
+      middle_abd: 0.0
+      middle_mcp: 0.71783
+      middle_pip: 0.61654
+      middle_dip: 0.61654
+      third_abd: 0.0
+      third_mcp: 0.717
+      third_pip: 0.45359
+      third_dip: 0.45359
+    grc:
+      max:
+        center:
+        - 0.05
+        - 0.0
+        - 0.155
+        edges:
+        - 0.09331
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.05
+        - 0.0
+        - 0.07
+        edges:
+        - 0.03658
+        - 0.074
+        - 0.01
+      des:
+        center:
+        - 0.05
+        - 0.0
+        - 0.07
+        edges:
+        - 0.07
+        - 0.084
+        - 0.04
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.0
+    - 0.5
