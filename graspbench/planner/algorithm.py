@@ -773,19 +773,24 @@ def _accepts(scene: Scene, cs: ContactSet) -> tuple[bool, Any, Any, bool]:
     return ok, quality, exact, untested
 
 
-def holds_weight(scene: Scene, cs: ContactSet) -> bool:
-    """Whether the contacts hold the object's weight, each normal force at most ``cs.fmax``.
+def held_mass(scene: Scene, cs: ContactSet) -> float:
+    """The largest mass [kg] whose weight the contacts hold, each normal force <= ``cs.fmax``.
 
     Gravity is the world's ``-z`` at the object's centre of mass (its frame's origin); exact
     point-contact cones of ``cs.friction`` (:func:`~graspbench.planner.styles.max_held_mass`;
     a soft finger's torsional friction is not counted). Timed as ``weight_s``.
     """
     start = time.perf_counter()
-    mass, _ = payload_of(scene.cfg, scene.object_pose)
     down = scene.object_pose[:3, :3].T @ np.array([0.0, 0.0, -1.0])
     held = max_held_mass(cs.positions, cs.normals, np.zeros(3), down, cs.friction, cs.fmax)
     scene.add_time("weight_s", time.perf_counter() - start)
-    return held >= mass
+    return held
+
+
+def holds_weight(scene: Scene, cs: ContactSet) -> bool:
+    """Whether the contacts hold the object's weight (:func:`held_mass` >= its mass)."""
+    mass, _ = payload_of(scene.cfg, scene.object_pose)
+    return held_mass(scene, cs) >= mass
 
 
 def exact_check(scene: Scene, cs: ContactSet) -> Any:

@@ -61,6 +61,12 @@ def _run(args: argparse.Namespace) -> int:
     print(line)
     if result.exact_rejected:  # never "success" alone for a grasp the exact test rejects
         print(f"  accepted by {result.method}, rejected by the exact test")
+    if result.held_mass is not None and result.mass is not None:  # what the contacts hold
+        verdict = "holds" if result.held_mass >= result.mass else "does NOT hold"
+        print(
+            f"  the grasp {verdict} the object's {result.mass:.3g} kg within fmax: its contacts"
+            f" hold up to {result.held_mass:.3g} kg"
+        )
     if not result.success or result.accepted_untested:
         print(f"  {result.message}")
     if args.json:

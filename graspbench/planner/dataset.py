@@ -208,6 +208,8 @@ def plan_row(task: PlanTask) -> dict[str, Any]:
         "checks": 0 if r is None else r.counts.get("checks", 0),
         "exact_force_closure": None if r is None else r.exact_force_closure,
         "clearance_mm": np.nan if r is None or r.clearance is None else 1e3 * r.clearance,
+        "mass_kg": np.nan if r is None or r.mass is None else r.mass,
+        "held_mass_kg": np.nan if r is None or r.held_mass is None else r.held_mass,
         **_refinement_columns(r),
         "message": "" if r is None or r.success else r.message,
         "error": err,
@@ -218,7 +220,8 @@ def _crashed_plan(task: PlanTask, why: str) -> dict[str, Any]:
     scen, name, scenario, k = task
     return {"method": name, "scenario": scenario, "pose": k, "success": False, "style": None,
             "fallback": None, "total_s": np.nan, "force_closure_s": np.nan, "checks": 0,
-            "exact_force_closure": None, "clearance_mm": np.nan, **_refinement_columns(None),
+            "exact_force_closure": None, "clearance_mm": np.nan, "mass_kg": np.nan,
+            "held_mass_kg": np.nan, **_refinement_columns(None),
             "message": "", "error": f"crashed: {why}"}  # fmt: skip
 
 
@@ -328,6 +331,8 @@ def run_experiment(
     summary.insert(3, "success_95ci", rate_column(df["success"]))
     verified = df["success"] & df["exact_force_closure"].eq(True)
     summary.insert(4, "exact_verified_95ci", rate_column(verified))
+    held = df["success"] & (df["held_mass_kg"] >= df["mass_kg"])
+    summary.insert(5, "holds_weight_95ci", rate_column(held))
     clearance = ok.groupby("method")["clearance_mm"].median()
     summary["median_clearance_mm"] = summary["method"].map(clearance)
     false_accept = ok.assign(bad=ok["exact_force_closure"].eq(False)).groupby("method")["bad"].sum()
@@ -347,6 +352,8 @@ def run_experiment(
         f"{len(p['scenarios'])} scenarios x {p['poses']} seeded poses x {len(names)} checks,"
         f" seed {cfg['seed']}; executor {executor.kind}; run time {elapsed:.0f} s."
         " `exact_verified`: plans whose grasp the exact socp test also accepts;"
+        " `holds_weight`: plans whose contacts hold the object's weight with every normal"
+        " force <= fmax (exact friction cones; force closure alone bounds no force);"
         " `median_clearance_mm`: over the plans that succeeded;"
         " `accepted_but_not_fc`: grasps the check accepted that the exact socp test rejects.\n\n"
         + _markdown(summary)

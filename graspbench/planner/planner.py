@@ -17,7 +17,7 @@ import numpy as np
 
 import graspbench.methods as methods
 from graspbench.exceptions import GraspbenchError, PlanningError
-from graspbench.planner.algorithm import Scene, algorithm1, clearance, exact_check
+from graspbench.planner.algorithm import Scene, algorithm1, clearance, exact_check, held_mass
 from graspbench.planner.ocp import OCP, mark_touching, split_regions
 from graspbench.planner.palm import palm_candidates
 from graspbench.planner.refine import refine_grasp
@@ -253,6 +253,8 @@ def _search(
                 exact = exact if exact is not None else exact_check(scene, grasp.contacts)
             result.exact_force_closure = bool(exact.force_closure)
             result.exact_margin = float(exact.margin)
+            result.mass = float(world["mass"])
+            result.held_mass = held_mass(scene, grasp.contacts)
             t1 = time.perf_counter()
             result.clearance, result.clearance_between = clearance(
                 scene, grasp.q, result.contacts_on

@@ -75,6 +75,13 @@ class PlanResult:
     clearance : [m] the smallest distance between a non-contact hand link and the object, any
         robot link and the environment, or two non-adjacent hand links (None on failure).
     clearance_between : the two things at that distance.
+    mass : the object's mass [kg] (None on failure).
+    held_mass : the largest mass [kg] whose weight (world ``-z`` at the object's centre of
+        mass) the accepted contacts hold with every normal force at most the contact set's
+        ``fmax`` and exact point-contact friction cones
+        (:func:`graspbench.planner.styles.max_held_mass`; None on failure). Force closure says
+        the grasp resists every wrench with forces large enough; ``held_mass >= mass`` says
+        it holds this object's weight within the scenario's force limit.
     edge_contacts : how many contacts lie on a sharp edge or vertex of the object.
     attempts : outer iterations of Algorithm 1 over all candidates and levels.
     counts : IK calls, finger samples, checks run, candidates tried.
@@ -109,6 +116,8 @@ class PlanResult:
     accepted_untested: bool = False
     clearance: float | None = None
     clearance_between: list[str] = field(default_factory=list)
+    mass: float | None = None
+    held_mass: float | None = None
     attempts: int = 0
     counts: dict[str, int] = field(default_factory=dict)
     timings: dict[str, float] = field(default_factory=dict)
@@ -125,6 +134,13 @@ class PlanResult:
     def edge_contacts(self) -> int:
         """How many contacts lie on a sharp edge or vertex of the object."""
         return sum(1 for c in self.found if c.edge)
+
+    @property
+    def holds_weight(self) -> bool | None:
+        """Whether the grasp holds the object's weight within ``fmax`` (None on failure)."""
+        if self.held_mass is None or self.mass is None:
+            return None
+        return self.held_mass >= self.mass
 
     @property
     def exact_rejected(self) -> bool:
@@ -188,6 +204,8 @@ class PlanResult:
             "edge_contacts": self.edge_contacts,
             "clearance": self.clearance,
             "clearance_between": list(self.clearance_between),
+            "mass": self.mass,
+            "held_mass": self.held_mass,
             "attempts": self.attempts,
             "counts": dict(self.counts),
             "timings": {k: float(v) for k, v in self.timings.items()},

@@ -628,34 +628,60 @@ def max_held_mass(
     """The largest mass [kg] whose weight point contacts hold, exact friction cones.
 
     Maximises ``m`` over contact forces ``f_i`` with ``sum f_i = -m g``, ``sum (p_i - center)
-    x f_i = 0``, ``|f_i - (f_i.n_i) n_i| <= friction f_i.n_i`` and ``f_i.n_i <= fmax`` (an SOCP,
-    solved by cvxpy). ``points``, ``normals`` (m, 3) (normals inward, unit), ``center`` (3,) the
-    centre of mass and ``gravity`` (3,) the direction of gravity, all in one frame; friction
-    mu (scalar or (m,)), fmax [N]. 0 when the contacts hold no weight in that direction.
+    x f_i = 0``, ``|f_i - (f_i.n_i) n_i| <= friction f_i.n_i`` and ``f_i.n_i <= fmax``: an SOCP,
+    solved with Clarabel's own API (variables ``[m, f_1, ..., f_k]``; 6 equalities, one
+    second-order cone ``(mu f.n, f.u, f.v)`` per contact in its tangent frame ``u, v``, and
+    ``fmax - f.n >= 0``, ``m >= 0``). ``points``, ``normals`` (k, 3) (normals inward, unit),
+    ``center`` (3,) the centre of mass and ``gravity`` (3,) the direction of gravity, all in one
+    frame; friction mu (scalar or (k,)), fmax [N]. 0 when the contacts hold no weight in that
+    direction (or the solver gives no answer).
     """
-    import cvxpy as cp
+    import clarabel
+    from scipy import sparse
+
+    from graspbench.contacts import tangent_basis
+    from graspbench.methods._clarabel import settings as clarabel_settings
+    from graspbench.wrench import skew
 
     p = np.asarray(points, dtype=float) - np.asarray(center, dtype=float)
     n = np.asarray(normals, dtype=float)
+    n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    k = len(p)
     g = GRAVITY * np.asarray(gravity, dtype=float) / np.linalg.norm(gravity)
-    mu = np.broadcast_to(np.asarray(friction, dtype=float), (len(p),))
-    mass = cp.Variable()
-    force = cp.Variable((len(p), 3))
-    normal = cp.sum(cp.multiply(force, n), axis=1)
-    cons = [cp.sum(force, axis=0) + mass * g == 0]
-    cons += [
-        sum(cp.hstack([pi[1] * force[i, 2] - pi[2] * force[i, 1],
-                       pi[2] * force[i, 0] - pi[0] * force[i, 2],
-                       pi[0] * force[i, 1] - pi[1] * force[i, 0]]) for i, pi in enumerate(p))
-        == 0
-    ]  # fmt: skip
-    cons += [cp.norm(force[i] - normal[i] * n[i]) <= mu[i] * normal[i] for i in range(len(p))]
-    cons += [normal <= fmax, mass >= 0]
-    problem = cp.Problem(cp.Maximize(mass), cons)
-    problem.solve()
-    if problem.status not in ("optimal", "optimal_inaccurate") or mass.value is None:
+    mu = np.broadcast_to(np.asarray(friction, dtype=float), (k,))
+    t1, t2 = tangent_basis(n)
+    nv = 1 + 3 * k
+    rows = [np.concatenate((g[:, None], np.tile(np.eye(3), (1, k))), axis=1)]  # sum f + m g = 0
+    moment = np.zeros((3, nv))
+    for i, arm in enumerate(p):
+        moment[:, 1 + 3 * i : 4 + 3 * i] = skew(arm)  # sum arm x f = 0
+    rows.append(moment)
+    cone = np.zeros((3 * k, nv))
+    cap = np.zeros((k, nv))
+    for i in range(k):
+        u, v, w = t1[i], t2[i], n[i]
+        cols = slice(1 + 3 * i, 4 + 3 * i)
+        cone[3 * i, cols] = -mu[i] * w  # s = (mu f.n, f.u, f.v) in the cone
+        cone[3 * i + 1, cols] = -u
+        cone[3 * i + 2, cols] = -v
+        cap[i, cols] = w  # s = fmax - f.n >= 0
+    nonneg_m = np.zeros((1, nv))
+    nonneg_m[0, 0] = -1.0  # s = m >= 0
+    a = np.vstack([*rows, cone, cap, nonneg_m])
+    b = np.concatenate([np.zeros(6 + 3 * k), np.full(k, float(fmax)), [0.0]])
+    q = np.zeros(nv)
+    q[0] = -1.0
+    cones = [clarabel.ZeroConeT(6)]
+    cones += [clarabel.SecondOrderConeT(3) for _ in range(k)]
+    cones.append(clarabel.NonnegativeConeT(k + 1))
+    solver = clarabel.DefaultSolver(
+        sparse.csc_matrix((nv, nv)), q, sparse.csc_matrix(a), b, cones,
+        clarabel_settings(1e-9, 1e-9, 1e-9),
+    )  # fmt: skip
+    sol = solver.solve()
+    if sol.status not in (clarabel.SolverStatus.Solved, clarabel.SolverStatus.AlmostSolved):
         return 0.0
-    return max(float(mass.value), 0.0)
+    return max(float(sol.x[0]), 0.0)
 
 
 def _finger_points(robot: Any, q: FloatArray, finger: str) -> FloatArray:
