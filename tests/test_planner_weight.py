@@ -77,3 +77,22 @@ def test_a_plan_records_the_mass_and_the_weight_its_grasp_holds():
     assert r.holds_weight is (r.held_mass >= 0.15)
     d = r.to_dict()
     assert d["held_mass"] == r.held_mass and d["mass"] == r.mass
+
+
+def test_hold_weight_makes_the_planner_require_the_weight():
+    # the seed's rule (force closure) takes a rim grasp of can_waist that holds 0.02 kg of its
+    # 0.15 kg at 5 N; with planner.hold_weight the search goes on to one that holds the can
+    seed_rule = plan("experiments/scenarios/can_waist.yaml")
+    assert seed_rule.success and seed_rule.holds_weight is False
+    held = plan("experiments/scenarios/can_waist.yaml", {"planner": {"hold_weight": True}})
+    assert held.success and held.holds_weight is True and held.held_mass >= 0.15
+    assert held.attempts > seed_rule.attempts
+    assert held.counts.get("rejected_weight_not_held", 0) > 0
+
+
+def test_hold_weight_must_be_a_boolean():
+    from graspbench.exceptions import ConfigError
+    from graspbench.planner.scenario import load_scenario
+
+    with pytest.raises(ConfigError, match="planner.hold_weight must be true or false, got 1"):
+        load_scenario("experiments/scenarios/can_waist.yaml", ["planner.hold_weight=1"])

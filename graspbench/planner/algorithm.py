@@ -12,8 +12,9 @@ For one palm candidate (style, OCP face, rotation) at one fallback level::
             if not found: next attempt
         build the ContactSet; break if the chosen check (graspbench.evaluate by name) passes
         (with ``planner.accept: exact`` the exact ``socp`` test must pass too; a style of
-        :data:`~graspbench.planner.styles.WEIGHT_CHECKED_KINDS`, the pinch, must also hold the
-        object's weight at the scenario's friction and fmax: :func:`holds_weight`)
+        :data:`~graspbench.planner.styles.WEIGHT_CHECKED_KINDS`, the pinch, and with
+        ``planner.hold_weight: true`` every style, must also hold the object's weight at the
+        scenario's friction and fmax: :func:`holds_weight`)
 
 Every offset is drawn from its uniform box, the first one included, so the budget is the
 number of attempts (never the clock: ``planner.max_time`` is only a safety limit) and another
@@ -881,7 +882,8 @@ def algorithm1(
         found = [contact_from(scene, c, link_object(scene, q, c.link)) for c, _ in pairs]
         cs = contact_set(scene, found)
         accepted, quality, exact, untested = _accepts(scene, cs)
-        if accepted and style.kind in WEIGHT_CHECKED_KINDS and not holds_weight(scene, cs):
+        weighed = bool(p["hold_weight"]) or style.kind in WEIGHT_CHECKED_KINDS
+        if accepted and weighed and not holds_weight(scene, cs):
             scene.count("rejected_weight_not_held")  # force closure, not this weight
             continue
         if accepted:

@@ -84,6 +84,10 @@ DEFAULTS: dict[str, Any] = {
         # grasps of fewer contacts are accepted untested (the plugin's gripper shortcut: 3)
         "min_contacts_tested": 0,
         "max_time": 300.0,  # [s] safety limit only: the budget is `attempts`
+        # true: a grasp must also hold the object's weight with every normal force <= fmax
+        # (algorithm.holds_weight); the seed's rule is force closure alone (false). Grasps of
+        # the kinds in styles.WEIGHT_CHECKED_KINDS (pinch4) are always checked
+        "hold_weight": False,
         "refine": False,  # maximise the ellipsoid margin of the accepted grasp (refine.py)
         "refine_radius": 0.005,  # [m] trust region of each contact on its tangent plane
         "refine_iterations": 50,  # Ipopt iterations of the refinement
@@ -192,6 +196,7 @@ _NUMBER_RULES: dict[str, tuple[Any, str]] = {
     "planner.accept": (lambda v: v in ("check", "exact"), "check or exact"),
     "planner.min_contacts_tested": (lambda v: _is_int(v) and v >= 0, "an integer >= 0"),
     "planner.refine": (lambda v: isinstance(v, bool), "true or false"),
+    "planner.hold_weight": (lambda v: isinstance(v, bool), "true or false"),
 }
 for _key in ("candidates", "per_style", "attempts", "arm_samples", "finger_samples"):
     _NUMBER_RULES[f"planner.{_key}"] = (lambda v: _is_int(v) and v >= 1, "an integer >= 1")
