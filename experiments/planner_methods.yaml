@@ -13,8 +13,9 @@ dataset:
     - scenarios/can_waist.yaml
     - scenarios/can_heavy.yaml
     - scenarios/fridge_bottle.yaml
-    # scenarios/vase.yaml plans nowhere with the seed's envelope contact links (216 failed
-    # attempts per plan, about a minute each): left out until the planner plans it
+    # the vase plans in the second round of styles (envelope3), after the seed's styles' failed
+    # attempts (about 220 attempts, 5 s a plan on an idle machine)
+    - scenarios/vase.yaml
   poses: 5
   jitter_xy: 0.03
   jitter_yaw: 3.14159
