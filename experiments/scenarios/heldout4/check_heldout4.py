@@ -72,13 +72,18 @@ def problems(cfg: dict, world: dict) -> list[str]:
     return found
 
 
-def main() -> int:
-    """Check every scene at every pose; print one line each; 0 if all pass, else 1."""
-    cfg = load_experiment(str(EXPERIMENT))
+def main(experiment: Path = EXPERIMENT) -> int:
+    """Check every scene at every pose; print one line each; 0 if all pass, else 1.
+
+    ``experiment``: the set's experiment file (default this set's; pass another set's, such
+    as ``experiments/scenarios/heldout5/planner_heldout5.yaml``, as the script's argument).
+    """
+    cfg = load_experiment(str(experiment))
+    here = Path(experiment).resolve().parent
     p = cfg["dataset"]
     failed = 0
     for name in p["scenarios"]:
-        file = scenario_path(name, HERE)
+        file = scenario_path(name, here)
         base = load_scenario(file)
         for k in range(int(p["poses"])):
             scen = load_scenario(file, pose_overrides(base, k, int(cfg["seed"]), p))
@@ -102,4 +107,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(Path(sys.argv[1]) if len(sys.argv) > 1 else EXPERIMENT))

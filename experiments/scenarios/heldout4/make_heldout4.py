@@ -60,8 +60,11 @@ plans each scene at 2 poses (the scene's own and one seeded pose moved by up to 
 turned by up to pi).
 
 Run from the repository root; it rewrites the scenes, ``meshes/`` and the experiment file:
-``python experiments/scenarios/heldout4/make_heldout4.py``. Check the result with
-``python experiments/scenarios/heldout4/check_heldout4.py`` (loads every scene; plans none).
+``python experiments/scenarios/heldout4/make_heldout4.py``. Another set from the same
+distributions: ``--seed 5 --set heldout5 --ordinal fifth`` writes
+``experiments/scenarios/heldout5/`` (its scenes, meshes and ``planner_heldout5.yaml``). Check
+the result with ``python experiments/scenarios/heldout4/check_heldout4.py`` (loads every scene;
+plans none).
 """
 
 from __future__ import annotations
@@ -74,20 +77,30 @@ import numpy as np
 import trimesh
 
 HERE = Path(__file__).resolve().parent
-MESHES = HERE / "meshes"
 #: how the scenario files name their meshes (paths from the repository root, as heldout3's)
 MESH_PREFIX = "experiments/scenarios/heldout4/meshes"
 SEED = 4
+#: the set this script writes by default; ``--seed 5 --set heldout5 --ordinal fifth`` draws
+#: another set from the same distributions into experiments/scenarios/heldout5/
+SET, ORDINAL = "heldout4", "fourth"
 COUNT = 40
 FAMILIES = ("can", "box", "revolved", "ellipsoid", "capsule", "prism", "roll", "ring")
 TABLE_SIZE = (0.6, 1.0)  # the scenario default (depth along x, width along y) [m]
 FRIDGE_DEPTH, FRIDGE_WIDTH = 0.45, 0.6
 JITTER_XY, JITTER_YAW, POSES = 0.03, 3.14159, 2
 SPARE = 0.01 + JITTER_XY  # [m] kept free between the object's disc and any edge or wall
-HEADER = (
-    "# Held out (fourth set): written before any result of it was seen; judged on, never tuned"
-    " on.\n# Drawn by make_heldout4.py (seed 4) from the distributions stated in its docstring.\n"
-)
+
+
+def header(seed: int = SEED, ordinal: str = ORDINAL) -> str:
+    """The comment every scenario file of the set starts with."""
+    return (
+        f"# Held out ({ordinal} set): written before any result of it was seen; judged on, never"
+        f" tuned on.\n# Drawn by make_heldout4.py (seed {seed}) from the distributions stated in"
+        " its docstring.\n"
+    )
+
+
+HEADER = header()
 
 
 @dataclass
@@ -186,9 +199,9 @@ def fits(env: dict[str, float | str], xy: tuple[float, float], radius: float) ->
     return x0 + reach <= xy[0] <= x1 - reach and y0 + reach <= xy[1] <= y1 - reach
 
 
-def draw_scene(i: int) -> Scene:
-    """Scene ``i``: steps 1-5 of the module docstring with ``default_rng([SEED, i])``."""
-    rng = np.random.default_rng([SEED, i])
+def draw_scene(i: int, seed: int = SEED) -> Scene:
+    """Scene ``i``: steps 1-5 of the module docstring with ``default_rng([seed, i])``."""
+    rng = np.random.default_rng([seed, i])
     label, mesh, max_regions = draw_object(rng)
     if not mesh.is_watertight or mesh.volume <= 0:  # pragma: no cover - a builder's bug
         raise RuntimeError(f"scene {i}: the {label} mesh is not a closed solid")
@@ -229,52 +242,65 @@ def _number(value: float | str) -> str:
     return value if isinstance(value, str) else f"{value:g}"
 
 
-def scenario_text(scene: Scene) -> str:
-    """The scenario YAML of ``scene`` (the held-out comment first)."""
-    mesh = f"{MESH_PREFIX}/{scene.name.split('_', 1)[0]}_{scene.label}{scene.suffix}"
+def scenario_text(scene: Scene, prefix: str = MESH_PREFIX, head: str = HEADER) -> str:
+    """The scenario YAML of ``scene`` (the held-out comment ``head`` first)."""
+    mesh = f"{prefix}/{scene.name.split('_', 1)[0]}_{scene.label}{scene.suffix}"
     obj = (
         f"{{name: {mesh}, mass: {scene.mass:g}, xy: [{scene.xy[0]:g}, {scene.xy[1]:g}],"
         f" yaw: {scene.yaw:g}, max_regions: {scene.max_regions}}}"
     )
     env = ", ".join(f"{k}: {_number(v)}" for k, v in scene.environment.items())
     return (
-        f"{HEADER}name: {scene.name}\nrobot: talos_hdh\nobject: {obj}\n"
+        f"{head}name: {scene.name}\nrobot: talos_hdh\nobject: {obj}\n"
         f"environment: {{{env}}}\nmethod: ellipsoid\n"
     )
 
 
-def experiment_text(scenes: list[Scene]) -> str:
-    """``planner_heldout4.yaml``: every scene with ``socp`` at POSES seeded poses."""
+def experiment_text(
+    scenes: list[Scene], seed: int = SEED, name: str = SET, ordinal: str = ORDINAL
+) -> str:
+    """``planner_<name>.yaml``: every scene with ``socp`` at POSES seeded poses."""
     lines = "".join(f"    - {s.name}.yaml\n" for s in scenes)
     return (
-        f"# The fourth held-out set: {len(scenes)} scenes drawn at random by make_heldout4.py"
-        " (seed 4) from the\n# distributions stated in its docstring (eight families of"
+        f"# The {ordinal} held-out set: {len(scenes)} scenes drawn at random by make_heldout4.py"
+        f" (seed {seed}) from the\n# distributions stated in its docstring (eight families of"
         " everyday one-hand objects made\n# from trimesh primitives, tables and fridge"
         " shelves) and committed before any of them was\n# planned. Each is planned with the"
         f" exact check at {POSES} seeded poses (the scenario's own, then the\n# object moved by"
         " up to 3 cm and turned about the vertical). Run once, at the end:\n"
-        "# graspbench plan --experiment experiments/scenarios/heldout4/planner_heldout4.yaml\n"
-        "name: planner_heldout4\nseed: 0\nmethods: [socp]\ndataset:\n  scenarios:\n"
+        f"# graspbench plan --experiment experiments/scenarios/{name}/planner_{name}.yaml\n"
+        f"name: planner_{name}\nseed: 0\nmethods: [socp]\ndataset:\n  scenarios:\n"
         f"{lines}  poses: {POSES}\n  jitter_xy: {JITTER_XY}\n  jitter_yaw: {JITTER_YAW}\n"
-        "out: results/planner/planner_heldout4\n"
+        f"out: results/planner/planner_{name}\n"
     )
 
 
-def write(scenes: list[Scene]) -> None:
-    """Write each scene's mesh and YAML and the experiment file."""
-    MESHES.mkdir(exist_ok=True)
+def write(scenes: list[Scene], seed: int = SEED, name: str = SET, ordinal: str = ORDINAL) -> None:
+    """Write each scene's mesh and YAML and the experiment file into the set's folder."""
+    folder = HERE.parent / name
+    meshes = folder / "meshes"
+    meshes.mkdir(parents=True, exist_ok=True)
+    prefix, head = f"experiments/scenarios/{name}/meshes", header(seed, ordinal)
     for scene in scenes:
         mesh = scene.mesh.copy()
         if scene.millimetres:
             mesh.apply_scale(1000.0)
-        mesh.export(MESHES / f"{scene.name.split('_', 1)[0]}_{scene.label}{scene.suffix}")
-        (HERE / f"{scene.name}.yaml").write_text(scenario_text(scene))
-    (HERE / "planner_heldout4.yaml").write_text(experiment_text(scenes))
+        mesh.export(meshes / f"{scene.name.split('_', 1)[0]}_{scene.label}{scene.suffix}")
+        (folder / f"{scene.name}.yaml").write_text(scenario_text(scene, prefix, head))
+    (folder / f"planner_{name}.yaml").write_text(experiment_text(scenes, seed, name, ordinal))
 
 
-def main() -> None:
-    """Draw the COUNT scenes and write them beside this script."""
-    write([draw_scene(i) for i in range(COUNT)])
+def main(argv: list[str] | None = None) -> None:
+    """Draw the COUNT scenes of a set (default: this one, seed 4) and write them."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    parser.add_argument("--seed", type=int, default=SEED, help="the set's seed (default 4)")
+    parser.add_argument("--set", default=SET, help="folder under experiments/scenarios/")
+    parser.add_argument("--ordinal", default=ORDINAL, help="its comment's word: fourth, fifth")
+    args = parser.parse_args(argv)
+    scenes = [draw_scene(i, args.seed) for i in range(COUNT)]
+    write(scenes, args.seed, args.set, args.ordinal)
 
 
 if __name__ == "__main__":
