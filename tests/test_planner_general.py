@@ -18,6 +18,7 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout2/planner_heldout2.yaml",
     "experiments/scenarios/heldout3/planner_heldout3.yaml",
     "experiments/scenarios/heldout4/planner_heldout4.yaml",
+    "experiments/scenarios/heldout5/planner_heldout5.yaml",
 ]
 
 
