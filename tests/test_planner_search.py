@@ -191,3 +191,47 @@ def test_the_hand_box_prefilter_never_changes_the_hand_screening(cube_world):
             assert palm.hand_in_environment(robot, style, pose, env) == want
             touching += want is not None
     assert 20 < touching < 160  # both answers are exercised
+
+
+def test_a_squat_answer_in_the_fridge_ceiling_is_solved_again_clear_of_it():
+    """A box on a 0.49 m shelf (heldout4 12_box_shelf049, its pose 1), approached from above.
+
+    The free whole-body answer squats 0.13 m and lifts the upper arm into the fridge's ceiling;
+    solved again with the environment as a constraint of the IK, the body squats deeper and
+    reaches the same palm pose with no moving body link in the fridge.
+    """
+    over = {"object": {"xy": [0.5364, -0.1376], "yaw": 4.1237}}
+    cfg = load_scenario("experiments/scenarios/heldout4/12_box_shelf049.yaml", over)
+    world = build_world(cfg)
+    robot, env = world["robot"], world["env_objects"]
+    boxes, world_boxes = object_boxes(cfg, world)
+    match = next(m for m in select_styles(load_styles("hdh"), boxes, world["mass"])
+                 if m.style.name == "envelope4-large")  # fmt: skip
+    top = next(c for c in palm.nominal_poses(match, world_boxes[0])
+               if c.face == 4 and c.rotation == 1)  # fmt: skip
+    assert top.grc_pose[2, 2] == pytest.approx(-1.0)  # the approach points down
+    free = palm.reach(robot, "squat", robot.q0, top.palm_pose, restarts=1, max_iterations=60)
+    assert free.success
+    assert collision.touching(robot, free.q, list(env))[1] == "fridge/ceiling"
+    assert palm._body_in_environment(robot, free.q, "squat", env)
+    clear = palm._reach_clear(robot, "squat", robot.q0, top.palm_pose, env, 1)
+    assert clear is not None and clear.success
+    assert not palm._body_in_environment(robot, clear.q, "squat", env)
+    assert clear.squat > free.squat + 0.03
+    # the arm level has no such constraint: nothing to solve again
+    assert palm._reach_clear(robot, "arm", robot.q0, top.palm_pose, env, 1) is None
+    # every free squatting answer of this pose touches the fridge: without the second solve
+    # the level had no candidate (measured 2026-12-23); now its empty slots are filled so
+    cands = palm.palm_candidates(
+        robot,
+        [match],
+        world_boxes,
+        robot.q0,
+        "squat",
+        limit=8,
+        per_style=2,
+        environment=env,
+        palm_offset=[0.006, 0.02, 0.003],
+    )
+    assert len(cands) >= 1 and all(c.avoid for c in cands)
+    assert all(not palm._body_in_environment(robot, c.reach.q, "squat", env) for c in cands)

@@ -805,7 +805,12 @@ def exact_check(scene: Scene, cs: ContactSet) -> Any:
 def algorithm1(
     scene: Scene, cand: PalmCandidate, level: str, q_start: FloatArray
 ) -> tuple[Grasp | None, int]:
-    """Run Algorithm 1 on one palm candidate; returns (grasp or None, outer iterations used)."""
+    """Run Algorithm 1 on one palm candidate; returns (grasp or None, outer iterations used).
+
+    A candidate the body reaches only with the environment as a constraint of the whole-body
+    IK (``cand.avoid``, :func:`graspbench.planner.palm.palm_candidates`) has every dp_p sample
+    solved so too (without it the IK's answers near that pose go back through the fridge).
+    """
     p = scene.cfg["planner"]
     robot = scene.robot
     style = cand.match.style
@@ -890,3 +895,4 @@ def algorithm1(
             return Grasp(q, palm_pose, cs, found, quality, r.squat, exact, untested), attempts
         scene.count("rejected_check" if exact is None else "rejected_exact")
     return None, attempts
+                environment=scene.environment if cand.avoid else (),

@@ -14,9 +14,13 @@ to any face centre of Algorithm 1's dp_p box, is dropped before any IK
 (:func:`hand_in_environment`): Algorithm 1 could only reject it on every attempt, and it would
 take the place of an approach the environment leaves free (from above). The IK is solved at the
 rest; an answer where a link the fallback level moves, other than the hand's, touches the
-environment (the forearm through a fridge's side wall) is dropped for the same reason; the
-candidates are ranked by wrist-joint norm plus ``cost_weight`` times (eq. (3)'s ``l_ij`` plus the
-oriented fit of the box in the GRC, see :class:`PalmCandidate`).
+environment (the forearm through a fridge's side wall) is dropped for the same reason, unless
+the style has fewer candidates than its slots without it: then the whole-body IK is solved
+again with the environment as a constraint (:func:`_reach_clear`: at a low fridge shelf the
+body reaches the pose squatting deeper, the elbow under the ceiling), and Algorithm 1 solves
+its IK for that candidate so too; the candidates are ranked by wrist-joint norm plus
+``cost_weight`` times (eq. (3)'s ``l_ij`` plus the oriented fit of the box in the GRC, see
+:class:`PalmCandidate`).
 """
 
 from __future__ import annotations
@@ -53,6 +57,8 @@ class PalmCandidate:
     reach : the IK answer at the nominal pose (None before the IK is solved).
     wrist : wrist-joint norm of that IK answer [rad].
     score : ranking key (smaller first).
+    avoid : whether the body reaches the pose only with the environment as a constraint of
+        the whole-body IK (:func:`_reach_clear`); Algorithm 1 then solves its IK so too.
     """
 
     match: StyleMatch
@@ -64,6 +70,7 @@ class PalmCandidate:
     reach: ReachResult | None = None
     wrist: float = 0.0
     score: float = 0.0
+    avoid: bool = False
 
     @property
     def name(self) -> str:
@@ -233,6 +240,35 @@ def _body_in_environment(robot: Any, q: FloatArray, level: str, environment: Seq
     return links_in_environment(robot, np.asarray(q), body, list(environment)) is not None
 
 
+def _reach_clear(
+    robot: Any,
+    level: str,
+    q_init: FloatArray,
+    palm_pose: FloatArray,
+    environment: Sequence[Any],
+    restarts: int,
+) -> ReachResult | None:
+    """The whole-body IK of ``palm_pose`` with the body kept off the environment, or None.
+
+    For a nominal pose whose free IK answer puts a body link in the environment: the whole
+    body can often reach the same palm pose another way (at a low fridge shelf the free answer
+    squats little and lifts the elbow into the ceiling, or swings the forearm through the side
+    wall, where a deeper squat or a turn of the pelvis leaves the links inside the compartment).
+    The IK is solved again from ``q_init`` with the environment as a constraint of every step
+    (:func:`graspbench.planner.wholebody.reach` with ``environment``: each body link the level
+    moves may approach an environment object only down to a clearance), and kept if it
+    reaches the pose with no moving body link touching the environment. None at the arm level
+    (the arm's IK has no such constraint) or when it does not.
+    """
+    if level == "arm" or not environment:
+        return None
+    r = reach(robot, level, q_init, palm_pose, restarts=restarts, max_iterations=60,
+              environment=environment)  # fmt: skip
+    if not r.success or _body_in_environment(robot, r.q, level, environment):
+        return None
+    return r
+
+
 _REACH: dict[str, tuple[str, float]] = {}
 
 
@@ -271,6 +307,7 @@ def palm_candidates(
     group_miss: float = 0.05,
     environment: Sequence[Any] = (),
     palm_offset: Sequence[float] = (0.0, 0.0, 0.0),
+    deferred: list[PalmCandidate] | None = None,
 ) -> list[PalmCandidate]:
     """Nominal palm poses where the IK at ``level`` solves, best first.
 
@@ -295,7 +332,12 @@ def palm_candidates(
         hand in the style's posture touches one of them is dropped before its IK
         (:func:`hand_in_environment`) unless it is clear at one of the face centres of the
         ``palm_offset`` box (Algorithm 1's dp_p half-widths [m]), and so is an IK answer where a
-        link the level moves touches the environment.
+        link the level moves touches the environment, unless a style's slots (``per_style``,
+        ``limit``) stay empty without it: then, in eq. (3) order, such a pose is solved again
+        with the environment as a constraint of the whole-body IK (:func:`cleared_candidates`;
+        such a candidate has ``avoid`` set).
+    deferred : a list to receive those poses instead (the free candidates alone are returned):
+        the planner tries the free ones first and :func:`cleared_candidates` only after them.
     """
     nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
     nominal = [c for c in nominal if _hand_clear(robot, c, environment, palm_offset)]
@@ -314,7 +356,8 @@ def palm_candidates(
     # than `group_miss` [m] is skipped
     groups: dict[tuple[int, int, int], ReachResult | None] = {}
     effort = 0 if level == "arm" else 1  # the whole body has more joints to start from
-    found = []
+    found: list[PalmCandidate] = []
+    blocked: list[PalmCandidate] = []
     solved = 0
     for cand in nominal:
         if reach_check is not None:
@@ -337,22 +380,84 @@ def palm_candidates(
         if not r.success:
             continue
         if _body_in_environment(robot, r.q, level, environment):
+            blocked.append(cand)
             continue
-        w = wrist_norm(robot, r.q)
-        found.append(
-            PalmCandidate(
-                cand.match, cand.face, cand.rotation, cand.grc_pose, cand.palm_pose, cand.fit,
-                r, w, w + cost_weight * (cand.match.cost + cand.fit),
-            )
-        )  # fmt: skip
-    found.sort(key=lambda c: c.score)
+        found.append(_ranked(cand, r, robot, cost_weight))
+    kept = _best(found, per_style, limit)
+    if deferred is not None:
+        deferred.extend(blocked)
+        return kept
+    more = cleared_candidates(
+        robot, blocked, kept, level, q_init, cost_weight=cost_weight, limit=limit,
+        per_style=per_style, environment=environment,
+    )  # fmt: skip
+    return _best(kept + more, per_style, limit)
+
+
+def cleared_candidates(
+    robot: Any,
+    blocked: Sequence[PalmCandidate],
+    kept: Sequence[PalmCandidate],
+    level: str,
+    q_init: FloatArray,
+    *,
+    cost_weight: float = 10.0,
+    limit: int | None = None,
+    per_style: int | None = None,
+    environment: Sequence[Any] = (),
+) -> list[PalmCandidate]:
+    """Blocked nominal poses reached again clear of the environment, for the slots left empty.
+
+    ``blocked``: poses (in eq. (3) order) whose free IK answer at ``level`` puts a moving body
+    link in the environment (:func:`palm_candidates` with ``deferred``); ``kept``: the level's
+    candidates. Each blocked pose of a style with fewer than ``per_style`` candidates, while
+    there are fewer than ``limit`` in all, is solved again with the environment as a constraint
+    of the whole-body IK (:func:`_reach_clear`), once per (region, face, rotation) group whose
+    solve fails (a group's poses differ by a few cm). A scene with enough free approaches is
+    planned as without it. Returned: the new candidates (``avoid`` set), best first.
+    """
+    effort = 0 if level == "arm" else 1
+    found = list(kept)
+    now = _best(found, per_style, limit)
+    missed: set[tuple[int, int, int]] = set()
+    for cand in blocked:
+        style = cand.match.style.name
+        full = per_style is not None and sum(c.match.style.name == style for c in now) >= per_style
+        key = (cand.match.ocp.region, cand.face, cand.rotation)
+        if full or key in missed or (limit is not None and len(now) >= limit):
+            continue
+        r = _reach_clear(robot, level, q_init, cand.palm_pose, environment, effort)
+        if r is None:
+            missed.add(key)
+        else:
+            found.append(_ranked(cand, r, robot, cost_weight, avoid=True))
+            now = _best(found, per_style, limit)
+    return [c for c in now if c.avoid]
+
+
+def _ranked(
+    cand: PalmCandidate, r: ReachResult, robot: Any, cost_weight: float, avoid: bool = False
+) -> PalmCandidate:
+    """``cand`` with its IK answer, wrist norm and ranking score (:func:`palm_candidates`)."""
+    w = wrist_norm(robot, r.q)
+    return PalmCandidate(
+        cand.match, cand.face, cand.rotation, cand.grc_pose, cand.palm_pose, cand.fit,
+        r, w, w + cost_weight * (cand.match.cost + cand.fit), avoid,
+    )  # fmt: skip
+
+
+def _best(
+    found: Sequence[PalmCandidate], per_style: int | None, limit: int | None
+) -> list[PalmCandidate]:
+    """The best-scored candidates, at most ``per_style`` of each style and ``limit`` in all."""
+    ordered = sorted(found, key=lambda c: c.score)
     if per_style is not None:
         seen: dict[str, int] = {}
         kept = []
-        for c in found:
+        for c in ordered:
             n = seen.get(c.match.style.name, 0)
             if n < per_style:
                 kept.append(c)
                 seen[c.match.style.name] = n + 1
-        found = kept
-    return found if limit is None else found[:limit]
+        ordered = kept
+    return ordered if limit is None else ordered[:limit]

@@ -9,7 +9,7 @@ next fallback level (arm, waist, squat) -> the accepted grasp, also checked by t
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -19,7 +19,7 @@ import graspbench.methods as methods
 from graspbench.exceptions import GraspbenchError, PlanningError
 from graspbench.planner.algorithm import Scene, algorithm1, clearance, exact_check, held_mass
 from graspbench.planner.ocp import OCP, mark_touching, split_regions
-from graspbench.planner.palm import palm_candidates
+from graspbench.planner.palm import PalmCandidate, cleared_candidates, palm_candidates
 from graspbench.planner.refine import refine_grasp
 from graspbench.planner.result import PlanResult
 from graspbench.planner.scenario import load_scenario, method_options
@@ -202,17 +202,8 @@ def _search(
     """
     p = cfg["planner"]
     robot = scene.robot
-    world_boxes = world["world_boxes"]
     for level in levels_for(robot, p["fallbacks"]):
-        t0 = time.perf_counter()
-        cands = palm_candidates(
-            robot, matches, world_boxes, q_start, level,
-            cost_weight=float(p["cost_weight"]), limit=int(p["candidates"]),
-            per_style=int(p["per_style"]), environment=world["env_objects"],
-            palm_offset=p["palm_offset"],
-        )  # fmt: skip
-        scene.add_time("palm_s", time.perf_counter() - t0)
-        for cand in cands:
+        for cand in _level_candidates(scene, world, matches, q_start, level):
             result.candidates.append(f"{level}:{cand.name}")
             scene.count("candidates")
             grasp, used = algorithm1(scene, cand, level, q_start)
@@ -264,6 +255,33 @@ def _search(
         if time.perf_counter() > scene.deadline:
             return "timeout"
     return "none"
+
+
+def _level_candidates(
+    scene: Scene, world: dict[str, Any], matches: list[StyleMatch], q_start: np.ndarray, level: str
+) -> Iterator[PalmCandidate]:
+    """The palm candidates of one fallback level, in the order Algorithm 1 tries them.
+
+    First those whose free IK answer is clear of the environment (best first); only after
+    them, for the candidate slots they left empty, the poses reached again with the
+    environment as a constraint of the whole-body IK (:func:`palm.cleared_candidates`), so that
+    a level with enough free approaches pays nothing for them. Timed as ``palm_s``.
+    """
+    p, robot = scene.cfg["planner"], scene.robot
+    rank = {"cost_weight": float(p["cost_weight"]), "limit": int(p["candidates"]),
+            "per_style": int(p["per_style"]), "environment": world["env_objects"]}  # fmt: skip
+    blocked: list[PalmCandidate] = []
+    t0 = time.perf_counter()
+    cands = palm_candidates(robot, matches, world["world_boxes"], q_start, level, **rank,
+                            palm_offset=p["palm_offset"], deferred=blocked)  # fmt: skip
+    scene.add_time("palm_s", time.perf_counter() - t0)
+    yield from cands
+    if not blocked:
+        return
+    t0 = time.perf_counter()
+    more = cleared_candidates(robot, blocked, cands, level, q_start, **rank)
+    scene.add_time("palm_s", time.perf_counter() - t0)
+    yield from more
 
 
 #: Algorithm 1's rejection counters and what each says stopped an attempt
