@@ -841,6 +841,7 @@ def algorithm1(
                 restarts=2,
                 seed=seed,
                 payload=payload_of(scene.cfg, scene.object_pose),
+                environment=scene.environment if cand.avoid else (),
             )
             scene.add_time("ik_s", time.perf_counter() - t0)
             if r.success:
@@ -895,4 +896,3 @@ def algorithm1(
             return Grasp(q, palm_pose, cs, found, quality, r.squat, exact, untested), attempts
         scene.count("rejected_check" if exact is None else "rejected_exact")
     return None, attempts
-                environment=scene.environment if cand.avoid else (),
