@@ -142,7 +142,10 @@ def test_a_finger_that_starts_in_the_object_opens_to_its_joint_limit():
     assert scene.counts["closing_touch_when_open"] == 1
 
 
-def test_a_finger_closed_into_the_table_fails_its_sample_not_the_attempt():
+def test_a_finger_closed_into_the_table_fails_its_sample_not_the_attempt(monkeypatch):
+    # the fingertip's target ignores the environment here (fingertip_target steers it off the
+    # block: tests/test_planner_fingertip_target.py); what is pinned is the sample's accounting
+    monkeypatch.setattr(algorithm, "_balls_clear", lambda s, p, n, r: np.ones(len(p), bool))
     robot = load("floating_hdh")
     style = next(s for s in load_styles("hdh") if s.name == "fingertip3-mid")
     q = robot.q0.copy()

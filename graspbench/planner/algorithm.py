@@ -654,6 +654,101 @@ def _hook(
     return out[0], (out[1], joint, sign)
 
 
+_TIP_RADIUS: dict[tuple[str, str], float] = {}
+
+
+def tip_radius(robot: Any, link: str) -> float:
+    """The radius [m] of a contact link's tip: half the smallest extent of its geometry.
+
+    Each geometry's extents in its own frame (a capsule along its axis: its length and twice
+    its radius twice; a sphere: its diameter); the smallest over the link's geometries.
+    """
+    key = (robot.name, link)
+    if key not in _TIP_RADIUS:
+        geoms = _collision().link_geometries(robot, robot.q0, [link])
+        _TIP_RADIUS[key] = min(0.5 * float(np.min(g.mesh.extents)) for g in geoms)
+    return _TIP_RADIUS[key]
+
+
+def _balls_clear(
+    scene: Scene, points: FloatArray, outward: FloatArray, radius: float
+) -> NDArray[np.bool_]:
+    """Whether fingertip balls of ``radius`` [m] touching the object at ``points`` are clear.
+
+    ``points``, ``outward``: (n, 3) surface points and their outward normals. Each ball is
+    centred ``radius`` off the surface along the normal; clear: it touches no environment
+    object (a ball whose box misses an object's box misses it; a box is tested exactly by the
+    distance from the ball's centre, any other object by python-fcl).
+    """
+    centres = np.asarray(points, dtype=float) + radius * np.asarray(outward, dtype=float)
+    clear = np.ones(len(centres), dtype=bool)
+    col = _collision()
+    ball = None
+    for e in scene.environment:
+        lo, hi = e.world_bounds()
+        meets = (centres + radius >= lo) & (centres - radius <= hi)
+        near = np.flatnonzero(clear & np.all(meets, axis=1))
+        if len(near) == 0:
+            continue
+        if e.kind == "box":  # exact: the distance from each centre to the box, in its frame
+            local = (centres[near] - e.pose[:3, 3]) @ e.pose[:3, :3]
+            half = 0.5 * np.asarray(e.params["extents"], dtype=float)
+            gap = np.linalg.norm(local - np.clip(local, -half, half), axis=1)
+            clear[near[gap <= radius]] = False
+            continue
+        ball = col.sphere(radius) if ball is None else ball
+        for k in near:
+            pose = np.eye(4)
+            pose[:3, 3] = centres[k]
+            clear[k] = not col.collide(ball.set_pose(pose, check=False), e)
+    return clear
+
+
+def fingertip_target(
+    scene: Scene, ref: FloatArray, closing: FloatArray, radius: float
+) -> FloatArray:
+    """The surface point [m, world] a fingertip aims at from its reference position ``ref``.
+
+    A point a fingertip can touch: the tip, moving along its closing direction ``closing``
+    (its velocity under the assigned joint), moves into the face there (outward normal .
+    closing < 0), and a fingertip ball of ``radius`` touching there stands clear of the
+    environment (:func:`_balls_clear`). Tried in turn, the first such point wins:
+
+    1. the surface point nearest to ``ref`` (the rule before, kept wherever the tip can touch
+       it);
+    2. a reference inside the object (a style's posture narrower than the object, or a ring's
+       tube): where the ray from ``ref`` against ``closing`` leaves the object, the point that
+       the tip closing from outside meets first;
+    3. the mesh's face centre nearest to ``ref`` among those that are such points.
+
+    The nearest surface point when none is (or the tip does not move).
+    """
+    point, outward = scene.surface_near(ref)
+    speed = float(np.linalg.norm(closing))
+    if speed < 1e-12:
+        return point
+    v = np.asarray(closing, dtype=float) / speed
+    if outward @ v < 0.0 and _balls_clear(scene, point[None], outward[None], radius)[0]:
+        return point
+    mesh = scene._mesh
+    if bool(mesh.contains(np.asarray(ref, dtype=float)[None])[0]):
+        hits, _, tri = mesh.ray.intersects_location(np.asarray(ref)[None], -v[None])
+        if len(hits):
+            k = int(np.argmin(np.linalg.norm(hits - ref, axis=1)))
+            first, normal = np.asarray(hits[k]), np.asarray(mesh.face_normals[tri[k]])
+            if normal @ v < 0.0 and _balls_clear(scene, first[None], normal[None], radius)[0]:
+                scene.count("fingertip_target_moved")
+                return first
+    centres = np.asarray(mesh.triangles_center)
+    normals = np.asarray(mesh.face_normals)
+    ok = np.flatnonzero(normals @ v < 0.0)
+    ok = ok[_balls_clear(scene, centres[ok], normals[ok], radius)]
+    if len(ok) == 0:
+        return point
+    scene.count("fingertip_target_moved")
+    return np.asarray(centres[ok[np.argmin(np.linalg.norm(centres[ok] - ref, axis=1))]])
+
+
 def _finger_ik(scene: Scene, q: FloatArray, finger: str, link: str, target: FloatArray) -> Any:
     from graspbench.robots import ik
 
@@ -681,10 +776,14 @@ def _place_finger(
         dp = scene.rng.uniform(-1.0, 1.0, 3) * float(p["finger_offset"])
         ref = robot.frame_pose(q, tip)[:3, 3]
         if fingertip:
-            # finger IK puts the tip on the object's surface point nearest to its reference
-            # position (+ dp_i); the assigned joint is then opened so that the tip backs off
-            # `precontact` [m] along its own closing arc, and closes from there
-            point, _ = scene.surface_near(ref)
+            # finger IK puts the tip on a surface point it can touch near its reference
+            # position (+ dp_i, fingertip_target); the assigned joint is then opened so that
+            # the tip backs off `precontact` [m] along its own closing arc, and closes from there
+            k = robot.q_index(mine[0].joint)
+            dq = q.copy()
+            dq[k] += 1e-3 * mine[0].direction
+            closing = robot.frame_pose(robot.apply_couplings(dq), tip)[:3, 3] - ref
+            point = fingertip_target(scene, ref, closing, tip_radius(robot, mine[0].link))
             target = point + palm_pose[:3, :3] @ dp
         else:
             target = ref + palm_pose[:3, :3] @ dp
