@@ -120,6 +120,7 @@ class Grasp:
     squat: float
     exact: Any = None
     accepted_untested: bool = False
+    held: float | None = None  # held_mass of ``contacts`` when Algorithm 1 weighed them
 
 
 # --- geometry helpers ----------------------------------------------------------------------
@@ -988,10 +989,12 @@ def algorithm1(
         cs = contact_set(scene, found)
         accepted, quality, exact, untested = _accepts(scene, cs)
         weighed = bool(p["hold_weight"]) or style.kind in WEIGHT_CHECKED_KINDS
-        if accepted and weighed and not holds_weight(scene, cs):
+        held = held_mass(scene, cs) if accepted and weighed else None
+        if held is not None and held < payload_of(scene.cfg, scene.object_pose)[0]:
             scene.count("rejected_weight_not_held")  # force closure, not this weight
             continue
         if accepted:
-            return Grasp(q, palm_pose, cs, found, quality, r.squat, exact, untested), attempts
+            grasp = Grasp(q, palm_pose, cs, found, quality, r.squat, exact, untested, held)
+            return grasp, attempts
         scene.count("rejected_check" if exact is None else "rejected_exact")
     return None, attempts

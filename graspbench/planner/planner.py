@@ -245,7 +245,8 @@ def _search(
             result.exact_force_closure = bool(exact.force_closure)
             result.exact_margin = float(exact.margin)
             result.mass = float(world["mass"])
-            result.held_mass = held_mass(scene, grasp.contacts)
+            held = grasp.held  # weighed by Algorithm 1 (None after a refinement)
+            result.held_mass = held if held is not None else held_mass(scene, grasp.contacts)
             t1 = time.perf_counter()
             result.clearance, result.clearance_between = clearance(
                 scene, grasp.q, result.contacts_on
