@@ -19,6 +19,7 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout3/planner_heldout3.yaml",
     "experiments/scenarios/heldout4/planner_heldout4.yaml",
     "experiments/scenarios/heldout5/planner_heldout5.yaml",
+    "experiments/scenarios/heldout6/planner_heldout6.yaml",
 ]
 
 
