@@ -1,8 +1,9 @@
-"""``graspbench compile``: build the compiled (numba) kernels of the checks once, ahead of use.
+"""``graspbench compile``: build the compiled (numba) kernels once, ahead of use.
 
 The hot loops of ``ellipsoid``'s batch form, ``lp``, ``cascade`` (single and batch, with its
-batched interior-point method) and the raw-array batches' unit normals, torque scales and frames
-are numba kernels (``methods/_jit_*.py``), compiled on a machine's first call and cached on disk
+batched interior-point method), the raw-array batches' unit normals, torque scales and frames,
+and the planner's finger IK (:func:`graspbench.robots.ik.finger_ik`, ``method="dls"``) are numba
+kernels (``methods/_jit_*.py``), compiled on a machine's first call and cached on disk
 (``cache=True``, in ``methods/__pycache__``). A cold compile takes tens of seconds of CPU; every
 later process loads the cache in about a second.
 This command pays the compile up front, spread over worker processes, so that a first
@@ -82,6 +83,17 @@ def _raw_arrays() -> None:
         evaluate_batch(arrays, method)
 
 
+def _finger_ik() -> None:
+    import numpy as np
+
+    from graspbench.robots import ik
+    from graspbench.robots.model import load
+
+    robot = load("hdh")
+    target = robot.frame_pose(robot.q0, robot.tips["index"])[:3, 3] + np.array([0.0, 0.0, 0.01])
+    ik.finger_ik(robot, robot.q0, "index", None, target, method="dls")
+
+
 #: name -> task, the longest first (they are handed to the workers in this order)
 TASKS: dict[str, Callable[[], None]] = {
     "cascade batch (certificates, interior point)": _cascade_batch,
@@ -89,6 +101,7 @@ TASKS: dict[str, Callable[[], None]] = {
     "ellipsoid batch (variants one and two)": _ellipsoid_batch,
     "lp": _lp,
     "raw-array batches (unit normals, torque scales, frames)": _raw_arrays,
+    "finger IK (planner)": _finger_ik,
 }
 
 
@@ -197,7 +210,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add ``graspbench compile``."""
     parser = sub.add_parser(
         "compile",
-        help="compile the numba kernels of the checks once (cached on disk)",
+        help="compile the numba kernels (the checks, the finger IK) once (cached on disk)",
         description=__doc__.split("\n\n")[0],
     )
     parser.add_argument(

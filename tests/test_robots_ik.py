@@ -176,3 +176,37 @@ def test_finger_dls_restarts_when_stalled_at_a_limit():
     assert not stalled.success and stalled.position_error > 1e-3
     res = ik.finger_ik(r, r.q0, "thumb", None, target, method="dls")
     assert res.success and res.extras["attempts"] > 1 and r.within_limits(res.q)
+
+
+@pytest.mark.parametrize("name", ["hdh", "allegro", "talos_hdh", "floating_hdh"])
+def test_compiled_finger_loop_repeats_the_pinocchio_loop(name):
+    """The compiled DLS loop takes the pinocchio loop's iterations, to rounding.
+
+    Reachable targets (a point of a link at a random finger posture), from random starts and
+    random hand poses, on every link of every finger: where the pinocchio loop converges within
+    50 iterations, the same iteration count and the same joints to 1e-9 rad. (A slower path
+    passes near a singularity, where rounding alone shifts it; those are not compared.)
+    """
+    r = robots.load(name)
+    rng = np.random.default_rng(7)
+    compared = 0
+    for finger in r.fingers:
+        joints, lo, hi = ik._finger_variables(r, finger)
+        for link in [*r.links[finger], r.tips[finger]]:
+            assert ik._finger_chain(r, link, tuple(joints)) is not None
+            for _ in range(4):
+                q = r.random_configuration(rng)
+                posed = q.copy()
+                posed[r.q_indices(joints)] = rng.uniform(lo, hi)
+                pose = r.frame_pose(r.apply_couplings(posed), link)
+                point = rng.normal(size=3) * 0.005
+                target = pose[:3, :3] @ point + pose[:3, 3]
+                x0 = rng.uniform(lo, hi)
+                a, it_a = ik._finger_dls(r, q, link, target, point, joints, x0, lo, hi, 200)
+                b, it_b = ik._finger_dls_pin(r, q, link, target, point, joints, x0, lo, hi, 200)
+                if it_b >= 50:
+                    continue
+                compared += 1
+                assert it_a == it_b
+                np.testing.assert_allclose(a, b, rtol=0, atol=1e-9)
+    assert compared >= 40

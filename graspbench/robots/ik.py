@@ -420,6 +420,93 @@ def _finger_ipopt(robot, q, finger, link, target, point, joints, x0, lo, hi):
 
 
 def _finger_dls(robot, q, link, target, point, joints, x0, lo, hi, max_iterations):
+    """The finger's damped-least-squares loop: compiled where its chain allows, else pinocchio.
+
+    The compiled loop (:mod:`graspbench.methods._jit_finger`) computes the same iterations as
+    :func:`_finger_dls_pin` from the chain's joint placements and axes (:func:`_finger_chain`),
+    with one forward-kinematics pass of the whole robot for the chain's base; the pinocchio loop
+    stays for chains the compiled one does not model (a joint that is not a 1-dof revolute).
+    """
+    chain = _finger_chain(robot, link, tuple(joints))
+    if chain is None:
+        return _finger_dls_pin(robot, q, link, target, point, joints, x0, lo, hi, max_iterations)
+    from graspbench.methods._jit_finger import finger_dls
+
+    base_joint, placements, axes, frame, coupling, rows, moved, offsets = chain
+    qc = robot.apply_couplings(q)
+    pin.forwardKinematics(robot.model, robot.data, qc)
+    base = np.array(robot.data.oMi[base_joint].homogeneous)
+    constant = np.where(moved, offsets, qc[rows])  # the joints x does not move keep their values
+    x, it = finger_dls(base, placements, axes, frame, np.asarray(point, dtype=float), coupling,
+                       constant, np.asarray(target, dtype=float), np.asarray(x0, dtype=float),
+                       np.asarray(lo, dtype=float), np.asarray(hi, dtype=float),
+                       int(max_iterations))  # fmt: skip
+    return x, int(it)
+
+
+#: (model id, link, joints) -> the compiled loop's chain data, or None (see :func:`_finger_chain`)
+_CHAINS: dict[tuple[int, str, tuple[str, ...]], Any] = {}
+
+
+def _finger_chain(robot: Any, link: str, joints: tuple[str, ...]) -> Any:
+    """The chain of revolute joints carrying ``link``, from the topmost of ``joints`` down.
+
+    The chain ends at the joint of ``link``'s frame. Returns ``(base joint id, placements (n, 4,
+    4), axes (n, 3), frame placement (4, 4), coupling (n, k), q rows (n,), moved (n,), offsets
+    (n,))``, chain joint ``i`` root first: its angle is ``(coupling @ x)[i] + offsets[i]`` where
+    ``moved[i]`` (one of ``joints``, or driven by one), else its own value in ``q``; a joint of
+    ``joints`` below the link has a zero column. None when no joint of ``joints`` carries the
+    link or a chain joint is not a 1-dof revolute joint (the compiled loop then does not model
+    it).
+    """
+    key = (id(robot.model), link, joints)
+    if key in _CHAINS:
+        return _CHAINS[key]
+    model, data = robot.model, robot.data
+    frame = model.frames[robot.frame_id(link)]
+    path = [int(frame.parentJoint)]
+    while path[-1] > 0:
+        path.append(int(model.parents[path[-1]]))
+    ids = {int(model.getJointId(j)) for j in joints}
+    result: Any = None
+    on_path = ids & set(path)  # a joint below the link has a zero column: x keeps it
+    if on_path:
+        chain = path[: max(path.index(i) for i in on_path) + 1][::-1]
+        pin.forwardKinematics(model, data, robot.q0)
+        subspaces = [np.array(data.joints[j].S).reshape(6, -1) for j in chain]
+        revolute = all(
+            model.nqs[j] == 1 and model.nvs[j] == 1 and not np.any(sub[:3, 0])
+            for j, sub in zip(chain, subspaces, strict=True)
+        )
+        if revolute:
+            names = [model.names[j] for j in chain]
+            pos = {n: c for c, n in enumerate(joints)}
+            coupling = np.zeros((len(chain), len(joints)))
+            offsets = np.zeros(len(chain))
+            for i, n in enumerate(names):
+                if n in pos:
+                    coupling[i, pos[n]] = 1.0
+            for c in robot.couplings:
+                if c.joint in names and c.driver in pos:
+                    coupling[names.index(c.joint), pos[c.driver]] = c.ratio
+                    offsets[names.index(c.joint)] = c.offset
+            axes = np.array([sub[3:, 0] / np.linalg.norm(sub[3:, 0]) for sub in subspaces])
+            result = (
+                int(model.parents[chain[0]]),
+                np.array([model.jointPlacements[j].homogeneous for j in chain]),
+                axes,
+                np.array(frame.placement.homogeneous),
+                coupling,
+                np.array([int(model.idx_qs[j]) for j in chain], dtype=np.int64),
+                np.any(coupling != 0.0, axis=1),
+                offsets,
+            )
+    _CHAINS[key] = result
+    return result
+
+
+def _finger_dls_pin(robot, q, link, target, point, joints, x0, lo, hi, max_iterations):
+    """The damped-least-squares loop on pinocchio's whole-robot kinematics (every iteration)."""
     fid = robot.frame_id(link)
     qidx = robot.q_indices(joints)
     qc = q.copy()
