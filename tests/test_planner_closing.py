@@ -221,20 +221,27 @@ def test_the_bound_counts_the_coupled_joint(hand, monkeypatch):
         assert _run(monkeypatch, scan, scene, args, skip=True)[:2] == plain[:2]
 
 
-def test_a_link_wholly_inside_the_object_is_a_penetration_not_a_contact(hand):
-    # fcl's mesh collision tests surfaces, so a link inside a larger object does not "collide";
-    # its signed distance is negative, and the scans must read it as penetrating (the opening
-    # loop then opens the finger further) rather than as a contact below the threshold
+@pytest.mark.parametrize("convex", [True, False])
+def test_a_link_wholly_inside_the_object_is_a_penetration_not_a_contact(hand, convex):
+    # fcl's mesh collision tests surfaces, so a link inside a larger non-convex object does not
+    # "collide" (two convex ones are tested as solids by GJK, and do); either way its signed
+    # distance is negative, and the scans must read it as penetrating (the opening loop then
+    # opens the finger further) rather than as a contact below the threshold
     robot, _, _, cfg = hand
     q = robot.q0.copy()
     link = robot.links["index"][-1]
     centre = robot.frame_pose(q, link)[:3, 3]
     pose = np.eye(4)
     pose[:3, 3] = centre
-    inside = collision.from_mesh(trimesh.creation.box([0.12, 0.12, 0.12]), pose, name="object")
+    shape = trimesh.creation.box([0.12, 0.12, 0.12])
+    if not convex:  # a corner pushed in: a dent, far from the link
+        corner = int(np.argmax(shape.vertices.sum(axis=1)))
+        shape.vertices[corner] *= 0.4
+    inside = collision.from_mesh(shape, pose, name="object")
+    assert inside.convex is convex
     scene = algorithm.Scene(robot, inside, pose, [], cfg, np.random.default_rng(0))
     (geometry,) = collision.link_geometries(robot, q, [link])
-    assert not collision.collide(geometry.obj, inside)  # surfaces apart ...
+    assert collision.collide(geometry.obj, inside) is convex  # surfaces apart, solids not ...
     assert collision.distance(geometry.obj, inside).distance < 0.0  # ... but inside
     blocked, nearest, _ = algorithm._probe(scene, q, [link], [])
     assert nearest is None and not blocked

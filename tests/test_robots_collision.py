@@ -225,3 +225,46 @@ def test_world_bounds_contain_the_true_primitive_and_collide_agrees_with_fcl():
                 if a is not b:
                     slow = fcl.collide(a.fcl_object, b.fcl_object, fcl.CollisionRequest())
                     assert col.collide(a, b) == (slow > 0)
+
+
+@pytest.mark.parametrize("shape", ["sphere", "box", "can"])
+def test_convex_pairs_measured_by_gjk_equal_the_triangle_bvh(shape, monkeypatch):
+    """GJK on the polytopes (CONVEX_GJK) gives the BVH's distance, points and normal.
+
+    Finger links against convex objects at random poses 2-30 mm apart: the distance to 1e-9 m
+    everywhere; where the BVH's nearest points are unique (not two parallel faces), the same
+    points to 1e-9 m and the same normal. Penetrating poses give the same (vertex) depth.
+    """
+    robot = robots.load("hdh")
+    mesh = {
+        "sphere": trimesh.creation.icosphere(subdivisions=3, radius=0.03),
+        "box": trimesh.creation.box([0.05, 0.04, 0.07]),
+        "can": objects.load("can_200ml").mesh,
+    }[shape]
+    rng = np.random.default_rng(3)
+    target = col.from_mesh(mesh, np.eye(4), name="object")
+    assert target.convex
+    links = [g for g in col.link_geometries(robot, robot.q0) if g.link.endswith("distal")]
+    same_points = apart = inside = 0
+    for k in range(60):
+        g = links[k % len(links)]
+        assert g.obj.convex
+        pose = np.eye(4)
+        pose[:3, :3] = trimesh.transformations.random_rotation_matrix(rng.random(3))[:3, :3]
+        centre = g.obj.world_bounds().mean(axis=0)
+        pose[:3, 3] = centre + rng.normal(size=3) * 0.06
+        target.set_pose(pose)
+        monkeypatch.setattr(col, "CONVEX_GJK", False)
+        bvh = col.distance(g.obj, target)
+        monkeypatch.setattr(col, "CONVEX_GJK", True)
+        gjk = col.distance(g.obj, target)
+        assert gjk.distance == pytest.approx(bvh.distance, abs=1e-9)
+        if bvh.distance <= 0.0:
+            inside += 1
+            continue
+        apart += 1
+        assert col.collide(g.obj, target) is False
+        if np.linalg.norm(gjk.point_b - bvh.point_b) < 1e-9:
+            same_points += 1
+            np.testing.assert_allclose(gjk.normal_b, bvh.normal_b, atol=1e-9)
+    assert apart >= 20 and same_points >= 0.8 * apart

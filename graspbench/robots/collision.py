@@ -20,6 +20,11 @@ the nearest points and the OUTWARD surface normal of the second object at its ne
   a non-convex one ``trimesh.proximity.signed_distance`` (tens of ms; use :func:`collide` for
   a yes/no answer in 5 us). A body wholly inside another (which fcl, measuring between
   surfaces, reads as apart) is detected and reported as penetrating.
+- Two convex surfaces (not both primitives: every finger link against a box, can or sphere)
+  are measured as solids by fcl's GJK on their polytopes, about ten times cheaper than
+  triangle against triangle, and taken only where the plane between its nearest points proves
+  the distance to 1 nm (:data:`GJK_CERTIFIED`); otherwise (GJK stopped short, a few cm away)
+  by the BVH. :func:`collide` and :func:`separation` test such pairs as solids too.
 
 Frames: every point and normal is in the world frame [m].
 
@@ -73,6 +78,24 @@ def _bvh_of(mesh: trimesh.Trimesh) -> Any:
     return entry[1]
 
 
+_CONVEX_GEOMETRY: dict[int, tuple[trimesh.Trimesh, Any]] = {}
+#: two convex surfaces (not both primitives) are measured and tested as solids by fcl's GJK on
+#: their polytopes (:func:`_convex_distance`); False: as triangle surfaces by the BVH, as every
+#: other mesh pair is
+CONVEX_GJK = True
+
+
+def _convex_of(mesh: trimesh.Trimesh) -> Any:
+    """The fcl convex polytope of a convex ``mesh`` (its vertices and faces), built once."""
+    entry = _CONVEX_GEOMETRY.get(id(mesh))
+    if entry is None or entry[0] is not mesh:
+        faces = np.asarray(mesh.faces, dtype=np.int64)
+        flat = np.hstack([np.full((len(faces), 1), 3, dtype=np.int64), faces]).ravel()
+        geometry = fcl.Convex(np.asarray(mesh.vertices, dtype=float), len(faces), flat)
+        entry = _CONVEX_GEOMETRY[id(mesh)] = (mesh, geometry)
+    return entry[1]
+
+
 def _is_convex(mesh: trimesh.Trimesh) -> bool:
     """Whether ``mesh`` is convex (trimesh's test), computed once per mesh object."""
     entry = _CONVEX.get(id(mesh))
@@ -122,6 +145,7 @@ class CollisionObject:
     geometry: Any = None  # the fcl geometry used for primitive-primitive queries
     _fcl: Any = None
     _fcl_mesh: Any = None
+    _fcl_convex: Any = None
     _neighbours: dict[int, NDArray[np.int64]] = field(default_factory=dict)
     _moved: bool = False  # the pose changed since fcl's transform was set
     _bounds: FloatArray | None = None  # world_bounds at the current pose
@@ -171,11 +195,25 @@ class CollisionObject:
         if self._fcl_mesh is None:
             self._fcl_mesh = fcl.CollisionObject(_bvh_of(self.mesh), _tf(self.pose))
             if self.kind == "mesh":  # one fcl object, now at the current pose
-                self._fcl, self._moved = self._fcl_mesh, False
+                self._fcl = self._fcl_mesh
+                self._moved = self._moved and self._fcl_convex is not None  # the polytope's
             return self._fcl_mesh
         if self._moved:
             self._sync()
         return self._fcl_mesh
+
+    def convex_object(self) -> Any:
+        """An ``fcl.CollisionObject`` of the surface as a convex polytope, at the pose.
+
+        Only for a :attr:`convex` surface (the caller tests it): fcl's GJK then measures the
+        distance between the solids, where the BVH measures between the triangles.
+        """
+        if self._fcl_convex is None:
+            self._fcl_convex = fcl.CollisionObject(_convex_of(self.mesh), _tf(self.pose))
+            return self._fcl_convex
+        if self._moved:
+            self._sync()
+        return self._fcl_convex
 
     def set_pose(self, pose: Any, check: bool = True) -> CollisionObject:
         """Move the object to a world ``pose`` (4, 4); returns self.
@@ -194,6 +232,8 @@ class CollisionObject:
             self._fcl.setTransform(tf)
         if self._fcl_mesh is not None and self._fcl_mesh is not self._fcl:
             self._fcl_mesh.setTransform(tf)
+        if self._fcl_convex is not None:
+            self._fcl_convex.setTransform(tf)
         self._moved = False
 
     def neighbours(self, tri: int) -> NDArray[np.int64]:
@@ -386,6 +426,10 @@ def distance(a: CollisionObject, b: CollisionObject) -> DistanceResult:
     See the module docstring for the normal and penetration conventions.
     """
     primitive_pair = a.is_primitive and b.is_primitive
+    if CONVEX_GJK and not primitive_pair and a.convex and b.convex:
+        proven = _convex_distance(a, b)
+        if proven is not None:
+            return proven
     oa, ob = (a.fcl_object, b.fcl_object) if primitive_pair else (a.mesh_object(), b.mesh_object())
     res = fcl.DistanceResult()
     try:
@@ -411,6 +455,82 @@ def distance(a: CollisionObject, b: CollisionObject) -> DistanceResult:
     if primitive_pair:
         return _primitive_penetration(a, b, d, pa, pb)
     return _mesh_penetration(a, b)
+
+
+#: [m] a GJK distance is taken only when the separating plane through its nearest points
+#: proves it to this much (:func:`_gjk`); otherwise the triangle BVH measures the pair
+GJK_CERTIFIED = 1e-9
+
+
+def _gjk(a: CollisionObject, b: CollisionObject, request: Any) -> tuple[float, Any, float]:
+    """The GJK distance (fcl) between two convex solids, its result, and a proven lower bound.
+
+    libccd's GJK stops within a tolerance of the distance (measured: exact to rounding below
+    2 mm, up to 6e-5 m too far at 3-10 cm on finger links against a sphere). The plane normal to
+    the gap between its nearest points bounds the distance from below by the two bodies'
+    support values along it (their vertices: any unit direction gives such a bound for convex
+    bodies); where GJK is exact the bound equals it. 0 when the solids touch or overlap.
+    """
+    res = fcl.DistanceResult()
+    try:
+        d = float(fcl.distance(a.convex_object(), b.convex_object(), request, res))
+    except Exception as error:  # pragma: no cover - fcl failure
+        raise ModelError(f"fcl distance failed for {a.name!r}, {b.name!r}: {error}") from error
+    if d <= 0.0:
+        return d, res, 0.0
+    gap = np.asarray(res.nearest_points[0], float) - np.asarray(res.nearest_points[1], float)
+    unit = _unit(gap)
+    if unit is None:  # pragma: no cover - distance > 0 with equal points
+        return d, res, 0.0
+    ra, rb = a.pose[:3, :3], b.pose[:3, :3]
+    low_a = float((a.vertices @ (ra.T @ unit)).min()) + float(a.pose[:3, 3] @ unit)
+    high_b = float((b.vertices @ (rb.T @ unit)).max()) + float(b.pose[:3, 3] @ unit)
+    return d, res, max(low_a - high_b, 0.0)
+
+
+def _convex_distance(a: CollisionObject, b: CollisionObject) -> DistanceResult | None:
+    """:func:`distance` for two convex surfaces (not both primitives) by GJK, if proven.
+
+    Between two convex solids GJK's distance and nearest points are the ones the triangle BVH
+    gives (to rounding where the nearest points are unique; among equally near points where
+    two faces are parallel, possibly another of them), at a fraction of its cost; a body
+    inside the other is not apart (GJK measures solids), so no containment test follows.
+    None when the separating-plane bound does not prove the distance to
+    :data:`GJK_CERTIFIED` (the caller then asks the BVH). ``b``'s normal: the face through
+    ``point_b`` most towards ``a`` (a mesh), or the primitive's own
+    (:func:`_primitive_normal`); penetration as for any mesh (:func:`_mesh_penetration`).
+    """
+    d, res, low = _gjk(a, b, _DREQ)
+    if d <= 0.0:
+        return _mesh_penetration(a, b)
+    if d - low > GJK_CERTIFIED:
+        return None
+    pa, pb = np.array(res.nearest_points[0], float), np.array(res.nearest_points[1], float)
+    gap = _unit(pa - pb)
+    if b.kind != "mesh":
+        normal = _primitive_normal(b, pb, pa)
+        if normal is None:  # pragma: no cover - distance > 0 with equal points
+            normal = gap if gap is not None else np.array([0.0, 0.0, 1.0])
+        return DistanceResult(d, pa, pb, normal, -1)
+    tri = _face_through(b, pb, gap)
+    return DistanceResult(d, pa, pb, _face_normal_world(b, tri), tri)
+
+
+def _face_through(obj: CollisionObject, point: FloatArray, towards: FloatArray | None) -> int:
+    """The face of a convex ``obj`` whose plane holds ``point`` (world), most towards ``towards``.
+
+    On a convex surface the faces whose planes pass through a surface point are the faces that
+    hold it (one inside a face, its neighbours on an edge or vertex): :func:`_best_face`'s
+    choice without a reported triangle. The nearest plane if none is within tolerance.
+    """
+    rot, t = obj.pose[:3, :3], obj.pose[:3, 3]
+    off = np.abs(obj.face_normals @ (rot.T @ (point - t)) - obj._face_offsets)
+    cand = np.flatnonzero(off < obj._plane_tol)
+    if len(cand) == 0:  # pragma: no cover - GJK's point off every plane
+        return int(np.argmin(off))
+    if len(cand) == 1 or towards is None:
+        return int(cand[0])
+    return int(cand[int(np.argmax(obj.face_normals[cand] @ (rot.T @ towards)))])
 
 
 def _contained(
@@ -559,16 +679,18 @@ def collide(a: CollisionObject, b: CollisionObject) -> bool:
     """True if ``a`` and ``b`` touch or overlap (fcl collision test, no distance).
 
     Objects whose world boxes (:meth:`CollisionObject.world_bounds`) are apart do not touch,
-    and fcl is not asked.
+    and fcl is not asked. Two convex surfaces are tested as solids (GJK: a body inside the other
+    touches it); other meshes as triangle surfaces (a body wholly inside reads apart).
     """
     if _apart(a.box(), b.box()):
         return False
     req = _CREQ
-    oa, ob = (
-        (a.fcl_object, b.fcl_object)
-        if a.is_primitive and b.is_primitive
-        else (a.mesh_object(), b.mesh_object())
-    )
+    if a.is_primitive and b.is_primitive:
+        oa, ob = a.fcl_object, b.fcl_object
+    elif CONVEX_GJK and a.convex and b.convex:  # GJK on the solids (a body inside touches)
+        oa, ob = a.convex_object(), b.convex_object()
+    else:
+        oa, ob = a.mesh_object(), b.mesh_object()
     return bool(fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0)
 
 
@@ -586,6 +708,8 @@ def separation(a: CollisionObject, b: CollisionObject) -> float:
     """
     if a.is_primitive and b.is_primitive:
         oa, ob = a.fcl_object, b.fcl_object
+    elif CONVEX_GJK and a.convex and b.convex:  # the solids, as collide tests them
+        return _gjk(a, b, _DREQ)[2]  # proven from below (GJK's own value may be too far)
     else:
         oa, ob = a.mesh_object(), b.mesh_object()
     return max(float(fcl.distance(oa, ob, _SREQ, fcl.DistanceResult())), 0.0)
