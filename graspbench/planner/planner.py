@@ -22,6 +22,7 @@ from graspbench.planner.ocp import OCP, mark_touching, split_regions
 from graspbench.planner.palm import PalmCandidate, cleared_candidates, palm_candidates
 from graspbench.planner.refine import refine_grasp
 from graspbench.planner.result import PlanResult
+from graspbench.planner.rim import rim_round
 from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import StyleMatch, other_kinds, select_styles
 from graspbench.planner.styles import load_styles
@@ -143,29 +144,25 @@ def plan(
         np.random.default_rng(int(p["seed"])),
         deadline=t_start + float(p["max_time"]),
     )
-    if not matches:
-        result.message = "no grasp style fits the object (eq. 1-5)"
-        return _finish(result, scene, timings, t_start)
     q_start = robot.q0.copy()
     # the seed's styles first, at every fallback level; a style of another kind only after they
-    # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs
-    rounds, seed_attempts = [matches], 0
-    others = other_kinds(styles, boxes, world["mass"], matches)
-    if others:
-        rounds.append(others)
-    for k, round_matches in enumerate(rounds):
+    # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs; last,
+    # an object with a hole through it offers the quarters about the hole (rim.rim_round)
+    seed_attempts, searched = 0, 0
+    for k, (round_matches, after) in enumerate(_rounds(world, boxes, styles, matches)):
+        searched += 1
         outcome = _search(result, scene, cfg, world, round_matches, q_start, timings)
         if outcome == "found":
             if k > 0:
-                result.message += (
-                    f" with a style of another kind ({result.style}) after the seed's styles"
-                    f" found none ({seed_attempts} attempts)"
-                )
+                result.message += f" {after.format(style=result.style)} ({seed_attempts} attempts)"
             return _finish(result, scene, timings, t_start)
         if outcome == "timeout":
             result.message = f"gave up after planner.max_time = {p['max_time']} s"
             return _finish(result, scene, timings, t_start)
         seed_attempts = result.attempts
+    if not searched:
+        result.message = "no grasp style fits the object (eq. 1-5)"
+        return _finish(result, scene, timings, t_start)
     tried = ", ".join(sorted({c.split(":")[0] for c in result.candidates})) or "none"
     result.message = (
         f"no grasp found: {len(result.candidates)} palm candidates (levels with IK: {tried}),"
@@ -183,6 +180,26 @@ def plan(
         if why:
             result.message += f"; {why}"
     return _finish(result, scene, timings, t_start)
+
+
+def _rounds(
+    world: dict[str, Any], boxes: list[OCP], styles: list[Any], matches: list[StyleMatch]
+) -> Iterator[tuple[list[StyleMatch], str]]:
+    """The rounds of style matches the planner searches in turn, each with its message suffix.
+
+    The seed's kinds (``matches``), then the other kinds (:func:`selection.other_kinds`), then,
+    for an object with a hole through its box, every style on the quarters about the hole
+    (:func:`graspbench.planner.rim.rim_round`, which adds their boxes to
+    ``world["world_boxes"]``); each later round is built only when the ones before found none.
+    """
+    if matches:
+        yield matches, ""
+    others = other_kinds(styles, boxes, world["mass"], matches)
+    if others:
+        yield others, "with a style of another kind ({style}) after the seed's styles found none"
+    rims = rim_round(world, boxes, styles)
+    if rims:
+        yield rims, "on a quarter of the object about its hole after its own boxes found none"
 
 
 def _search(
