@@ -7,7 +7,9 @@ box is ``2 R sin 45`` long across ``d``, ``R - r cos 45`` deep along it (to a fa
 mesh) and the tube's diameter high, and only its two faces across the hole's axis are offered.
 On the top face a style's opposition axis can lie only along the radius (the box is narrower
 there than every style's GRCmin across the fingers). The held-out ring of 0.115 m on a 1.06 m
-shelf, which no style grasps across its diameter, plans on a quarter.
+shelf, which no style grasps across its diameter, plans on a quarter. On a quarter a fingertip
+aims its ball, not its tip's end, at the target (``algorithm.ball_aim``): with the tip frame at
+the aimed configuration, the distal link touches the tube at the target point.
 """
 
 from __future__ import annotations
@@ -16,10 +18,11 @@ import numpy as np
 import pytest
 import trimesh
 
-from graspbench.planner import palm, rim
+from graspbench.planner import algorithm, palm, rim
 from graspbench.planner.ocp import ocp_from_mesh
 from graspbench.planner.planner import plan
 from graspbench.planner.styles import load_styles
+from graspbench.robots import collision, load
 
 MAJOR, MINOR = 0.040, 0.012  # [m]
 OUTER, HOLE = MAJOR + MINOR, MAJOR - MINOR
@@ -82,5 +85,41 @@ def test_the_wide_ring_on_a_high_shelf_plans_on_a_quarter():
     assert r.success and r.exact_force_closure
     assert "quarter of the object about its hole" in r.message
     assert r.region >= 1  # a rim box, numbered after the object's one region
+    assert r.found is not None
     radial = r.palm_pose[:3, 3] - r.object_pose[:3, 3]
     assert np.hypot(radial[0], radial[1]) > HOLE  # the palm above the tube, not the hole
+
+
+def test_a_fingertip_aims_its_ball_at_the_target(torus):
+    mesh, box = torus
+    assert all(q.rim for q in rim.rim_boxes(mesh, box, 1)) and not box.rim
+    robot = load("floating_hdh")
+    style = load_styles("hdh", ["fingertip3-small"])[0]
+    q = robot.q0.copy()
+    q[robot.q_indices(list(style.posture))] = list(style.posture.values())
+    q = robot.apply_couplings(q)
+    link, tip = "index_distal", "index_tip"
+    rho = algorithm.tip_radius(robot, link)
+    poses = robot.frame_poses(q, [link, tip])
+    along = poses[tip][:3, 3] - poses[link][:3, 3]
+    along /= np.linalg.norm(along)
+    # a ring whose outer wall, at its equator, touches the index's ball where it stands at q
+    outward = np.array([1.0, 0.0, 0.0])
+    point = poses[tip][:3, 3] - rho * along - rho * outward
+    fine = trimesh.creation.torus(
+        major_radius=MAJOR, minor_radius=MINOR, major_sections=128, minor_sections=64
+    )
+    pose = np.eye(4)
+    pose[:3, 3] = point - OUTER * outward
+    scene = algorithm.Scene(
+        robot, collision.from_mesh(fine, pose, "ring"), pose, [], {}, np.random.default_rng(0)
+    )
+    aim = algorithm.ball_aim(scene, q, link, tip, point, rho)
+    assert np.linalg.norm(aim - poses[tip][:3, 3]) < 1e-3  # the facets' normals, not the torus'
+    d = algorithm.link_object(scene, q, link)
+    assert abs(d.distance) < 1e-4
+    assert np.linalg.norm(np.asarray(d.point_b) - point) < 1e-3
+    # the tip's end on the point instead would put the ball's centre rho back along the link
+    assert np.linalg.norm(aim - point) == pytest.approx(
+        rho * np.linalg.norm(outward + along), abs=1e-3
+    )

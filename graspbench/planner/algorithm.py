@@ -750,6 +750,28 @@ def fingertip_target(
     return np.asarray(centres[ok[np.argmin(np.linalg.norm(centres[ok] - ref, axis=1))]])
 
 
+def ball_aim(
+    scene: Scene, q: FloatArray, link: str, tip: str, point: FloatArray, radius: float
+) -> FloatArray:
+    """Where the tip frame goes [m, world] for its fingertip ball to touch the object at ``point``.
+
+    The tip frame is the distal end of the contact link; its fingertip is a ball of ``radius``
+    centred ``radius`` back along the link (from the link's origin towards the tip, at ``q``).
+    A ball touching the surface at ``point`` has its centre ``radius`` off it along the outward
+    normal there, so the tip frame is aimed at that centre plus ``radius`` along the link. (The
+    tip frame put on ``point`` itself puts the ball's centre ``radius`` back along the link: on a
+    finger reaching down onto a tube, ``radius`` above the point aimed at, and the closing then
+    touches the tube that much higher.) Algorithm 1 aims so on the quarters of an object about
+    its hole (``OCP.rim``), where the contact's height decides force closure; elsewhere the
+    tip's end goes on the target (docs/planner.md, rim boxes, says why).
+    """
+    _, outward = scene.surface_near(point)
+    poses = scene.robot.frame_poses(q, [link, tip])
+    along = poses[tip][:3, 3] - poses[link][:3, 3]
+    along = along / max(float(np.linalg.norm(along)), 1e-12)
+    return np.asarray(point, dtype=float) + radius * (np.asarray(outward, dtype=float) + along)
+
+
 def _finger_ik(scene: Scene, q: FloatArray, finger: str, link: str, target: FloatArray) -> Any:
     from graspbench.robots import ik
 
@@ -758,9 +780,17 @@ def _finger_ik(scene: Scene, q: FloatArray, finger: str, link: str, target: Floa
 
 
 def _place_finger(
-    scene: Scene, q: FloatArray, style: GraspStyle, finger: str, palm_pose: FloatArray
+    scene: Scene,
+    q: FloatArray,
+    style: GraspStyle,
+    finger: str,
+    palm_pose: FloatArray,
+    ball: bool = False,
 ) -> tuple[FloatArray, list[tuple[StyleContact, Any]]] | None:
-    """Algorithm 1's inner finger loop: sample dp_i, finger IK, close onto the object."""
+    """Algorithm 1's inner finger loop: sample dp_i, finger IK, close onto the object.
+
+    ``ball``: a fingertip's IK aims its ball at the target (:func:`ball_aim`), not its tip.
+    """
     p = scene.cfg["planner"]
     robot = scene.robot
     mine = [c for c in style.contacts if c.finger == finger]
@@ -784,7 +814,10 @@ def _place_finger(
             dq = q.copy()
             dq[k] += 1e-3 * mine[0].direction
             closing = robot.frame_pose(robot.apply_couplings(dq), tip)[:3, 3] - ref
-            point = fingertip_target(scene, ref, closing, tip_radius(robot, mine[0].link))
+            radius = tip_radius(robot, mine[0].link)
+            point = fingertip_target(scene, ref, closing, radius)
+            if ball:  # the fingertip ball, not the tip's end, touches the target
+                point = ball_aim(scene, q, mine[0].link, tip, point, radius)
             target = point + palm_pose[:3, :3] @ dp
         else:
             target = ref + palm_pose[:3, :3] @ dp
@@ -967,7 +1000,7 @@ def algorithm1(
         pairs: list[tuple[StyleContact, Any]] = []
         ok = True
         for finger in style.fingers:
-            out = _place_finger(scene, q, style, finger, palm_pose)
+            out = _place_finger(scene, q, style, finger, palm_pose, cand.match.ocp.rim)
             if out is None:
                 ok = False
                 break

@@ -68,6 +68,8 @@ class OCP:
     axis_of_revolution : (3,) unit axis when the surface covariance has two equal eigenvalues
         (a body of revolution: can, bottle, vase), else None. About that axis PCA fixes no
         orientation; :meth:`turned_to` chooses one.
+    rim : whether the box bounds a quarter of an object about its hole
+        (:mod:`graspbench.planner.rim`), where fingertips aim their balls at the target.
     """
 
     center: FloatArray
@@ -76,6 +78,7 @@ class OCP:
     region: int = 0
     free: tuple[bool, ...] = field(default=(True,) * 6)
     axis_of_revolution: FloatArray | None = None
+    rim: bool = False
 
     @property
     def pose(self) -> FloatArray:

@@ -79,7 +79,7 @@ def rim_boxes(mesh: trimesh.Trimesh, box: OCP, first_region: int) -> list[OCP]:
         quarter = _axes_box(np.stack([d, e, h], axis=1), c, points, first_region + k)
         along = int(np.argmax(np.abs(quarter.rotation.T @ h)))
         free = tuple(k // 2 == along for k in range(6))
-        out.append(replace(quarter, free=free))
+        out.append(replace(quarter, free=free, rim=True))
     return out
 
 
