@@ -1,14 +1,15 @@
 """The closing scans' skip-ahead returns what the plain scan returns, to the bit.
 
 A probe at a step proves the outcome of the steps after it while every watched link (the contact
-link, the guard links, the next contact's link) moves less than its distance to the object
-(less the contact threshold) by the bound of ``collision.motion_bound``. The plain scan
-(``algorithm.SKIP_AHEAD = False``) probes every step. Seeded closings of the floating hand
-(a ball, a box and the 200 ml can, at random poses by a fingertip or on its closing path) end in
-every way a closing ends: a contact (also by bisection, also after the next contact's joint made
-room, also by the envelope's hook), a guard link hitting the object, the joint limit, no room,
-a finger that touches when fully open. A bound without the coupled joint's motion, or a proof
-without the guard links, would change what the scan returns.
+link, the guard links, the links that the next contact's joint carries) moves less than its
+distance to the object (less the contact threshold) by the bound of
+``collision.motion_bound``. The plain scan (``algorithm.SKIP_AHEAD = False``) probes every step.
+Seeded closings of the floating hand (a ball, a box and the 200 ml can, at random poses by a
+fingertip or on its closing path) end in every way a closing ends: a contact (also by bisection,
+also after the next contact's joint made room, also by the envelope's hook), a guard link
+hitting the object, the joint limit, no room, a finger that touches when fully open. A bound
+without the coupled joint's motion, or a proof without the guard links, would change what the
+scan returns.
 """
 
 from __future__ import annotations
@@ -112,7 +113,7 @@ def _outcome(scan, args, plain) -> str:
 
 
 #: seeds of :func:`_closing` chosen to end in each way (the scans' outcomes are asserted)
-SEEDS = [6, 14, 21, 7, 67, 106, 13, 16, 74, 214, 0, 4, 1, 9, 2, 25, 3, 20, 32, 75, 147, 294]
+SEEDS = [6, 14, 21, 7, 67, 106, 13, 16, 74, 214, 0, 4, 65, 98, 1, 9, 2, 25, 3, 20, 32, 75, 147, 294]
 
 
 def test_the_skip_ahead_returns_what_the_plain_scan_returns(hand, monkeypatch):

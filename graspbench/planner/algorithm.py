@@ -486,8 +486,10 @@ def _close_contact(
     The joint starts ``open_by`` (default the scenario's ``open``) [rad] before its value in
     ``q``, and opens further (doubling, up to its joint limit) while the link or a ``guard``
     link starts in the object; a step that penetrates is bisected.
-    ``later`` is the finger's next contact (the distal link of an envelope finger): when it
-    touches first, its joint is opened by steps until it is free and the closing goes on.
+    ``later`` is the finger's next contact (the distal link of an envelope finger): when its link,
+    or a ``guard`` link that its joint carries (:func:`carried_by`: the middle link between the
+    two contacts), touches first, that joint is opened by steps until they are all free and the
+    closing goes on (the links it carries yield together: opening it frees each of them).
     Returns the configuration and the distance result, or None when the joint limit is reached,
     a ``guard`` link hits the object first, or the link touches even with the joint fully open.
     """
@@ -507,14 +509,15 @@ def _close_contact(
         qq[i] = value
         return robot.apply_couplings(qq)
 
-    room: list[Any] = [None]  # make_room's last distance result of ``later``'s link
+    room: list[Any] = [None]  # make_room's last distance result of the yielding links
+    yielding = [] if later is None else [later.link, *carried_by(robot, guard, later.joint)]
 
     def make_room(value: float) -> bool:
-        """Open ``later``'s joint until its link is clear of the object; False if it cannot."""
+        """Open ``later``'s joint until the links it carries are clear; False if it cannot."""
         assert later is not None
         k = robot.q_index(later.joint)
         for _ in range(40):
-            d = room[0] = _probe(scene, at(value), [later.link], [])[1]
+            d = room[0] = _probe(scene, at(value), yielding, [])[1]
             if d is not None and d.distance >= threshold:
                 return True
             nxt = base[k] - later.direction * step
@@ -528,12 +531,13 @@ def _close_contact(
         if not SKIP_AHEAD:
             return None
         known = {c.link: (float(d.distance), threshold)}
-        lazy = {lk: (0.0, False) for lk in guard if lk not in known}
-        if later is not None:  # its distance from make_room's probe there, or measured
-            if room[0] is None:
-                lazy[later.link] = (threshold, True)
-            else:
-                known[later.link] = (float(room[0].distance), threshold)
+        lazy = {lk: (0.0, False) for lk in guard if lk not in known and lk not in yielding}
+        if later is not None:  # their distance from make_room's probe there, or measured
+            for lk in yielding:
+                if room[0] is None:
+                    lazy[lk] = (threshold, True)
+                else:  # the nearest of them: a lower bound of each
+                    known[lk] = (float(room[0].distance), threshold)
         return _Sweep(scene, qq, known, lazy)
 
     opening = float(p["open"]) if open_by is None else float(open_by)
@@ -593,6 +597,13 @@ def _close_contact(
             return None
         value = nxt
         proof = sweep(at(nxt), d)
+
+
+def carried_by(robot: Any, links: list[str], joint: str) -> list[str]:
+    """The links of ``links`` that ``joint`` moves (it lies on their kinematic chain)."""
+    k = robot.model.getJointId(joint)
+    m = robot.model
+    return [lk for lk in links if k in list(m.supports[m.frames[robot.frame_id(lk)].parentJoint])]
 
 
 def _driver(robot: Any, link: str) -> str:
