@@ -2,25 +2,25 @@
 
 For a style matched to an OCP box, each free face of the box gives four GRC orientations: the
 GRC's approach face parallel to the box face (approach vector = minus the face's outer normal),
-its opposition axis along ``u``, ``v``, ``-u`` or ``-v`` of the face. An orientation is kept when
-GRCmax can contain the box moving along the approach vector, i.e. the box's two extents across
-the approach fit within GRCmax's (and, a planner choice of ours, are at least GRCmin's, so that
-every finger of the style finds the object). The GRCdes centre is put on the box centre across
-the approach; along it, GRCdes is slid towards the face when the box is deeper than GRCdes. The
-palm pose follows from the GRCdes pose in the palm frame. A pose where the hand, in the style's
-reference posture, would stand in the environment (a side approach to a short object on a
-table: the palm or the lower fingers in the table top), and stays there with the palm moved
-to any face centre of Algorithm 1's dp_p box, is dropped before any IK
-(:func:`hand_in_environment`): Algorithm 1 could only reject it on every attempt, and it would
-take the place of an approach the environment leaves free (from above). The IK is solved at the
-rest; an answer where a link the fallback level moves, other than the hand's, touches the
-environment (the forearm through a fridge's side wall) is dropped for the same reason, unless
-the style has fewer candidates than its slots without it: then the whole-body IK is solved
-again with the environment as a constraint (:func:`_reach_clear`: at a low fridge shelf the
-body reaches the pose squatting deeper, the elbow under the ceiling), and Algorithm 1 solves
-its IK for that candidate so too; the candidates are ranked by wrist-joint norm plus
-``cost_weight`` times (eq. (3)'s ``l_ij`` plus the oriented fit of the box in the GRC, see
-:class:`PalmCandidate`).
+its opposition axis along ``u``, ``v``, ``-u`` or ``-v`` of the face. An orientation is kept
+when GRCmax can contain the box moving along the approach vector, i.e. the box's two extents
+across the approach fit within GRCmax's (and, a planner choice of ours, are at least GRCmin's,
+so that every finger of the style finds the object). The GRCdes centre is put on the box centre
+across the approach; along it, GRCdes is slid towards the face when the box is deeper than
+GRCdes (not a pinch's across a body of revolution: :func:`_slide`). The palm pose follows from
+the GRCdes pose in the palm frame. A pose where the hand, in the style's reference posture,
+would stand in the environment (a side approach to a short object on a table: the palm or the
+lower fingers in the table top), and stays there with the palm moved to any face centre of
+Algorithm 1's dp_p box, is dropped before any IK (:func:`hand_in_environment`): Algorithm 1
+could only reject it on every attempt, and it would take the place of an approach the
+environment leaves free (from above). The IK is solved at the rest; an answer where a link the
+fallback level moves, other than the hand's, touches the environment (the forearm through a
+fridge's side wall) is dropped for the same reason, unless the style has fewer candidates than
+its slots without it: then the whole-body IK is solved again with the environment as a
+constraint (:func:`_reach_clear`: at a low fridge shelf the body reaches the pose squatting
+deeper, the elbow under the ceiling), and Algorithm 1 solves its IK for that candidate so too;
+the candidates are ranked by wrist-joint norm plus ``cost_weight`` times (eq. (3)'s ``l_ij``
+plus the oriented fit of the box in the GRC, see :class:`PalmCandidate`).
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP, Face
 from graspbench.planner.selection import StyleMatch
-from graspbench.planner.styles import GraspStyle
+from graspbench.planner.styles import FACE_KINDS, GraspStyle
 from graspbench.planner.wholebody import ReachResult, reach, wrist_norm
 
 FloatArray = NDArray[np.float64]
@@ -109,8 +109,7 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     grc_from_palm = np.linalg.inv(palm_from_grc)
     out = []
     for face in box.free_faces():
-        slide = max(0.0, 0.5 * (face.depth - gdes[2]))
-        center = box.center + slide * face.normal
+        center = box.center + _slide(style, box, face) * face.normal
         for k, rot, ex, ey in grc_orientations(face):
             if not (gmax[0] > ex and gmax[1] > ey):
                 continue  # Fig. 7 (b), (d): GRCmax cannot contain the box
@@ -122,6 +121,26 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
             fit = float(np.linalg.norm(np.array([ex, ey, face.depth]) - gdes))
             out.append(PalmCandidate(match, face.index, k, grc, grc @ grc_from_palm, fit))
     return out
+
+
+def _slide(style: GraspStyle, box: OCP, face: Face) -> float:
+    """How far [m] GRCdes's centre lies from the box centre towards ``face``, along its normal.
+
+    GRCdes is slid towards the face the palm approaches when the box is deeper than GRCdes
+    (half the difference). Not for a style that presses two faces parallel to the approach
+    (:data:`~graspbench.planner.styles.FACE_KINDS`, the pinch) approaching a body of revolution
+    across its axis: the box's faces along the opposition axis touch the round section only at
+    its middle depth, the widest chord, where the surface normals lie along the opposition
+    axis, so GRCdes stays at the box centre. Slid, the pinch's contacts land where the inward
+    normals lean towards the palm: on a roll lying under a top approach, 4-38 degrees below
+    horizontal (heldout5 36_roll_table093), steeper than or near the friction cone (26.6
+    degrees at mu 0.5), and the grasps hold 0.03-0.31 kg (``styles.max_held_mass``); at the
+    equator two faces carry up to 2 mu fmax (0.51 kg at fmax 5 N).
+    """
+    axis = box.axis_of_revolution
+    if style.kind in FACE_KINDS and axis is not None and abs(float(axis @ face.normal)) < 0.5:
+        return 0.0
+    return max(0.0, 0.5 * (face.depth - float(style.grc_des.edges[2])))
 
 
 _HAND_AT_PALM: dict[tuple[str, str], list[tuple[str, FloatArray]]] = {}
@@ -412,18 +431,21 @@ def cleared_candidates(
     link in the environment (:func:`palm_candidates` with ``deferred``); ``kept``: the level's
     candidates. Each blocked pose of a style with fewer than ``per_style`` candidates, while
     there are fewer than ``limit`` in all, is solved again with the environment as a constraint
-    of the whole-body IK (:func:`_reach_clear`), once per (region, face, rotation) group whose
-    solve fails (a group's poses differ by a few cm). A scene with enough free approaches is
-    planned as without it. Returned: the new candidates (``avoid`` set), best first.
+    of the whole-body IK (:func:`_reach_clear`), once per (style kind, region, face, rotation)
+    group whose solve fails (the sizes of a kind put the palm within a few mm of one another;
+    kinds differ by their GRCdes offsets, a pinch's palm 25 mm higher and 25 mm back from an
+    envelope's on heldout4 21_roll_shelf070, so one kind's failure says nothing of another's).
+    A scene with enough free approaches is planned as without it. Returned: the new candidates
+    (``avoid`` set), best first.
     """
     effort = 0 if level == "arm" else 1
     found = list(kept)
     now = _best(found, per_style, limit)
-    missed: set[tuple[int, int, int]] = set()
+    missed: set[tuple[str, int, int, int]] = set()
     for cand in blocked:
         style = cand.match.style.name
         full = per_style is not None and sum(c.match.style.name == style for c in now) >= per_style
-        key = (cand.match.ocp.region, cand.face, cand.rotation)
+        key = (cand.match.style.kind, cand.match.ocp.region, cand.face, cand.rotation)
         if full or key in missed or (limit is not None and len(now) >= limit):
             continue
         r = _reach_clear(robot, level, q_init, cand.palm_pose, environment, effort)

@@ -615,6 +615,10 @@ GRAVITY = 9.81
 #: for one direction of gravity, so Algorithm 1 accepts their grasps only where the contacts
 #: found hold the object's weight (:func:`max_held_mass`, the scenario's friction and fmax)
 WEIGHT_CHECKED_KINDS = ("pinch4",)
+#: kinds whose reference object is a box, not a cylinder: their contacts press on two faces
+#: parallel to the approach, at one depth (the pinch); :func:`graspbench.planner.palm.nominal_poses`
+#: places that depth where a round object's section is widest along the opposition axis
+FACE_KINDS = ("pinch4",)
 
 
 def max_held_mass(
