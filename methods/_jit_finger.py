@@ -50,6 +50,16 @@ def _rotation(axis: np.ndarray, angle: float, out: np.ndarray) -> None:
 
 
 @kernel
+def _compose(rot: np.ndarray, pos: np.ndarray, m: np.ndarray) -> None:
+    """``(rot, pos) <- (rot, pos) * m`` for a homogeneous ``m`` (4, 4), in place."""
+    for r in range(3):
+        a0, a1, a2 = rot[r, 0], rot[r, 1], rot[r, 2]
+        pos[r] += a0 * m[0, 3] + a1 * m[1, 3] + a2 * m[2, 3]
+        for c in range(3):
+            rot[r, c] = a0 * m[0, c] + a1 * m[1, c] + a2 * m[2, c]
+
+
+@kernel
 def chain_point(
     base: np.ndarray,
     placements: np.ndarray,
@@ -65,20 +75,27 @@ def chain_point(
     Fills ``origins[i]`` and ``world_axes[i]`` with joint ``i``'s world origin and axis.
     ``base``, ``placements[i]`` and ``frame`` are homogeneous (4, 4) matrices.
     """
-    rot = base[:3, :3].copy()
-    pos = base[:3, 3].copy()
-    turn = np.empty((3, 3))
+    rot = np.empty((3, 3))
+    pos = np.empty(3)
+    for r in range(3):
+        pos[r] = base[r, 3]
+        for c in range(3):
+            rot[r, c] = base[r, c]
+    turn = np.zeros((4, 4))
     for i in range(placements.shape[0]):
-        m = placements[i]
-        pos = pos + rot @ m[:3, 3]
-        rot = rot @ m[:3, :3]
-        origins[i] = pos
-        world_axes[i] = rot @ axes[i]
+        _compose(rot, pos, placements[i])
+        for r in range(3):
+            origins[i, r] = pos[r]
+            world_axes[i, r] = (
+                rot[r, 0] * axes[i, 0] + rot[r, 1] * axes[i, 1] + rot[r, 2] * axes[i, 2]
+            )
         _rotation(axes[i], angles[i], turn)
-        rot = rot @ turn
-    pos = pos + rot @ frame[:3, 3]
-    rot = rot @ frame[:3, :3]
-    return rot @ point + pos
+        _compose(rot, pos, turn)
+    _compose(rot, pos, frame)
+    out = np.empty(3)
+    for r in range(3):
+        out[r] = rot[r, 0] * point[0] + rot[r, 1] * point[1] + rot[r, 2] * point[2] + pos[r]
+    return out
 
 
 @kernel
@@ -107,10 +124,15 @@ def finger_dls(
     jv = np.empty((3, n))
     jac = np.empty((3, k))
     normal = np.empty((3, 3))
+    angles = np.empty(n)
     it = 0
     for step in range(1, max_iterations + 1):
         it = step
-        angles = coupling @ x + constant
+        for i in range(n):
+            s = constant[i]
+            for c in range(k):
+                s += coupling[i, c] * x[c]
+            angles[i] = s
         p = chain_point(base, placements, axes, frame, point, angles, origins, world_axes)
         err = target - p
         if math.sqrt(err[0] * err[0] + err[1] * err[1] + err[2] * err[2]) < STOP:
@@ -121,7 +143,12 @@ def finger_dls(
             jv[0, i] = w[1] * r[2] - w[2] * r[1]
             jv[1, i] = w[2] * r[0] - w[0] * r[2]
             jv[2, i] = w[0] * r[1] - w[1] * r[0]
-        jac[:, :] = jv @ coupling
+        for a in range(3):
+            for c in range(k):
+                s = 0.0
+                for i in range(n):
+                    s += jv[a, i] * coupling[i, c]
+                jac[a, c] = s
         for a in range(3):
             for b in range(3):
                 s = 0.0
