@@ -24,7 +24,7 @@ from graspbench.planner.refine import refine_grasp
 from graspbench.planner.result import PlanResult
 from graspbench.planner.rim import rim_round
 from graspbench.planner.scenario import load_scenario, method_options
-from graspbench.planner.selection import StyleMatch, other_kinds, select_styles
+from graspbench.planner.selection import StyleMatch, other_kinds, ruled_out_by_mass, select_styles
 from graspbench.planner.styles import load_styles
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
@@ -160,8 +160,11 @@ def plan(
             result.message = f"gave up after planner.max_time = {p['max_time']} s"
             return _finish(result, scene, timings, t_start)
         seed_attempts = result.attempts
+    by_mass = ruled_out_by_mass(styles, boxes, world["mass"])
     if not searched:
         result.message = "no grasp style fits the object (eq. 1-5)"
+        if by_mass:
+            result.message += f"; {by_mass}"
         return _finish(result, scene, timings, t_start)
     tried = ", ".join(sorted({c.split(":")[0] for c in result.candidates})) or "none"
     result.message = (
@@ -179,6 +182,8 @@ def plan(
                         environment=world["env_objects"])  # fmt: skip
         if why:
             result.message += f"; {why}"
+    if by_mass:
+        result.message += f"; {by_mass}"
     return _finish(result, scene, timings, t_start)
 
 

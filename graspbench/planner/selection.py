@@ -107,3 +107,23 @@ def other_kinds(
         return []
     rest = [s for s in styles if s.kind not in SEED_KINDS]
     return select_styles(rest, boxes, mass)
+
+
+def ruled_out_by_mass(styles: Sequence[GraspStyle], boxes: Sequence[OCP], mass: float) -> str:
+    """The styles whose GRCs admit one of ``boxes`` (eq. 1-2) but not the ``mass`` (eq. 4-5).
+
+    A sentence for a failed plan's message, naming each such kind with its mass range (its
+    sizes share it, or the range of theirs), e.g. ``"the object's 0.611 kg rules out styles that
+    fit its size: fingertip3 (0-0.25 kg), pinch4 (0-0.5 kg)"``; empty when there is none.
+    """
+    ranges: dict[str, tuple[float, float]] = {}
+    for style in styles:  # a mass inside the style's range leaves eq. (1)-(2) to decide
+        if any(match(style, box, mass) is not None for box in boxes):
+            continue
+        if any(match(style, box, 0.5 * (style.mass_min + style.mass_max)) for box in boxes):
+            lo, hi = ranges.get(style.kind, (style.mass_min, style.mass_max))
+            ranges[style.kind] = (min(lo, style.mass_min), max(hi, style.mass_max))
+    if not ranges:
+        return ""
+    named = ", ".join(f"{kind} ({lo:g}-{hi:g} kg)" for kind, (lo, hi) in ranges.items())
+    return f"the object's {mass:.3f} kg rules out styles that fit its size: {named}"
