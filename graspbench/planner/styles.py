@@ -37,6 +37,7 @@ found hold the object's weight (:data:`WEIGHT_CHECKED_KINDS`).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cache
 from itertools import product
@@ -306,6 +307,41 @@ def _segment_box_gaps(points: FloatArray, centre: FloatArray, half: FloatArray) 
     return np.asarray(sdf.min(axis=1))
 
 
+def _opening_grcs(
+    robot: Any,
+    q: FloatArray,
+    contacts: Sequence[StyleContact],
+    opposition: Callable[[FloatArray], float],
+    des: GRC,
+    width_min: float,
+) -> tuple[GRC, GRC]:
+    """GRCmax and GRCmin of a style from its reference posture ``q`` (forward kinematics).
+
+    Every contact's joint is opened by :data:`OPEN` (closed by :data:`CLOSE`) against its
+    closing direction, within its limits; the opposition measured by ``opposition`` then grows
+    (shrinks) from GRCdes's by as much. GRCmax: that opening along x, :data:`OPEN_SIDE` across,
+    centred :data:`PALM_CLEARANCE` + half of it out from the palm; GRCmin: the closed opposition
+    (at least 5 mm) x ``width_min`` x 1 cm, at GRCdes's centre across and out.
+    """
+    lo, hi = robot.joint_limits
+
+    def moved(delta: float) -> FloatArray:
+        qq = q.copy()
+        for c in contacts:
+            i = robot.q_index(c.joint)
+            qq[i] = np.clip(q[i] + c.direction * delta, lo[i], hi[i])
+        return robot.apply_couplings(qq)
+
+    d_ref, ref = float(des.edges[0]), opposition(q)
+    ex_max = d_ref + opposition(moved(-OPEN)) - ref
+    ex_min = max(d_ref + opposition(moved(CLOSE)) - ref, 0.005)
+    cx, cy, cz = des.center
+    grc_max = GRC(np.array([cx, 0.0, PALM_CLEARANCE + OPEN_SIDE / 2]), np.eye(3),
+                  np.array([ex_max, OPEN_SIDE, OPEN_SIDE]))  # fmt: skip
+    grc_min = GRC(np.array([cx, cy, cz]), np.eye(3), np.array([ex_min, width_min, 0.01]))
+    return grc_max, grc_min
+
+
 def _derive_one(
     robot: Any, kind: str, size: str, solved: dict[bytes, FloatArray] | None = None
 ) -> GraspStyle:  # pragma: no cover - offline
@@ -557,18 +593,6 @@ def _derive_one(
         if c.finger == "thumb" and envelope:
             sign = thumb_sign
         signed.append(StyleContact(c.finger, c.link, c.joint, sign))
-    lo, hi = robot.joint_limits
-
-    def moved(delta: float) -> FloatArray:
-        qq = q.copy()
-        for c in signed:
-            i = robot.q_index(c.joint)
-            qq[i] = np.clip(q[i] + c.direction * delta, lo[i], hi[i])
-        return robot.apply_couplings(qq)
-
-    ref = opposition(q)
-    ex_max = d_ref + opposition(moved(-OPEN)) - ref
-    ex_min = max(d_ref + opposition(moved(CLOSE)) - ref, 0.005)
     finger_y = [_FINGER_Y[f] for f in fingers if f != "thumb"]
     spread = max(finger_y) - min(finger_y)
     des = GRC(
@@ -576,11 +600,7 @@ def _derive_one(
         np.eye(3),
         np.array([d_ref, spread + 2 * r, d_ref]),
     )
-    zmax = PALM_CLEARANCE + OPEN_SIDE / 2
-    grc_max = GRC(np.array([cx, 0.0, zmax]), np.eye(3), np.array([ex_max, OPEN_SIDE, OPEN_SIDE]))
-    grc_min = GRC(
-        np.array([cx, des.center[1], cz]), np.eye(3), np.array([ex_min, spread + r, 0.01])
-    )
+    grc_max, grc_min = _opening_grcs(robot, q, signed, opposition, des, spread + r)
     posture = {j: float(q[robot.q_index(j)]) for j in robot.hand_joints}
     return GraspStyle(
         name=f"{kind}-{size}",
@@ -816,20 +836,10 @@ def _derive_pinch(
         contacts.append(StyleContact(finger, robot.links[finger][-1], joint,
                                      1.0 if moves[joint] > 0 else -1.0))  # fmt: skip
 
-    def moved(delta: float) -> FloatArray:
-        qq = q.copy()
-        for c in contacts:
-            i = robot.q_index(c.joint)
-            qq[i] = np.clip(q[i] + c.direction * delta, lo[i], hi[i])
-        return robot.apply_couplings(qq)
-
     def opposition(qq: FloatArray) -> float:
         x = [float(_pad(_finger_points(robot, qq, f), r)[0]) for f in fingers]
         return float(np.mean(x[1:]) - x[0] - 2 * r)
 
-    ref = opposition(q)
-    ex_max = d_ref + opposition(moved(-OPEN)) - ref
-    ex_min = max(d_ref + opposition(moved(CLOSE)) - ref, 0.005)
     finger_y = [_FINGER_Y[f] for f in fingers if f != "thumb"]
     spread = max(finger_y) - min(finger_y)
     cx = 0.5 * (x_a + x_b)
@@ -838,10 +848,7 @@ def _derive_pinch(
         np.eye(3),
         np.array([d_ref, spread + 2 * r, 2 * (z_c - z_near)]),
     )
-    grc_max = GRC(np.array([cx, 0.0, PALM_CLEARANCE + OPEN_SIDE / 2]), np.eye(3),
-                  np.array([ex_max, OPEN_SIDE, OPEN_SIDE]))  # fmt: skip
-    grc_min = GRC(np.array([cx, des.center[1], z_c]), np.eye(3),
-                  np.array([ex_min, spread + r, 0.01]))  # fmt: skip
+    grc_max, grc_min = _opening_grcs(robot, q, contacts, opposition, des, spread + r)
     posture = {j: float(q[robot.q_index(j)]) for j in robot.hand_joints}
     points, normals = pinch_contacts(robot, posture, fingers)
     held = max_held_mass(points, normals, des.center, np.array([0.0, 0.0, 1.0]))
