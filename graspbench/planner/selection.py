@@ -49,16 +49,25 @@ class StyleMatch:
     cost: float
 
 
-def match(style: GraspStyle, ocp: OCP, mass: float) -> StyleMatch | None:
-    """The match of one style with one box, or None when eq. (1), (2), (4) or (5) fails."""
+def _size_bounds(style: GraspStyle, ocp: OCP) -> tuple[FloatArray, FloatArray] | None:
+    """The left-hand sides of eq. (1) and (2) for one style and box, or None if one fails."""
     eo = sort_desc(ocp.edges)
     b_max = sort_desc(style.grc_max.edges) - eo
     b_min = eo - sort_desc(style.grc_min.edges)
     if np.any(b_max <= 0) or np.any(b_min <= 0):
         return None
+    return b_max, b_min
+
+
+def match(style: GraspStyle, ocp: OCP, mass: float) -> StyleMatch | None:
+    """The match of one style with one box, or None when eq. (1), (2), (4) or (5) fails."""
+    bounds = _size_bounds(style, ocp)
+    if bounds is None:
+        return None
     if not (style.mass_max - mass > 0 and mass - style.mass_min > 0):
         return None
-    cost = float(np.linalg.norm(sort_desc(style.grc_des.edges) - eo))
+    b_max, b_min = bounds
+    cost = float(np.linalg.norm(sort_desc(style.grc_des.edges) - sort_desc(ocp.edges)))
     return StyleMatch(style, ocp, b_max, b_min, cost)
 
 
@@ -117,10 +126,10 @@ def ruled_out_by_mass(styles: Sequence[GraspStyle], boxes: Sequence[OCP], mass: 
     fit its size: fingertip3 (0-0.25 kg), pinch4 (0-0.5 kg)"``; empty when there is none.
     """
     ranges: dict[str, tuple[float, float]] = {}
-    for style in styles:  # a mass inside the style's range leaves eq. (1)-(2) to decide
+    for style in styles:
         if any(match(style, box, mass) is not None for box in boxes):
             continue
-        if any(match(style, box, 0.5 * (style.mass_min + style.mass_max)) for box in boxes):
+        if any(_size_bounds(style, box) is not None for box in boxes):
             lo, hi = ranges.get(style.kind, (style.mass_min, style.mass_max))
             ranges[style.kind] = (min(lo, style.mass_min), max(hi, style.mass_max))
     if not ranges:
