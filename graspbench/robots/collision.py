@@ -196,7 +196,8 @@ class CollisionObject:
             self._fcl_mesh = fcl.CollisionObject(_bvh_of(self.mesh), _tf(self.pose))
             if self.kind == "mesh":  # one fcl object, now at the current pose
                 self._fcl = self._fcl_mesh
-                self._moved = self._moved and self._fcl_convex is not None  # the polytope's
+                # still moved if a polytope built before it stands at an older pose
+                self._moved = self._moved and self._fcl_convex is not None
             return self._fcl_mesh
         if self._moved:
             self._sync()
@@ -404,15 +405,28 @@ def _best_face(obj: CollisionObject, tri: int, point: FloatArray, towards: Float
     local_u = rot.T @ towards
     if obj.face_normals[tri] @ local_u > 0.9999:
         return tri
-    local_p = rot.T @ (point - t)
-    cand = obj.neighbours(tri)
-    normals = obj.face_normals[cand]
-    offsets = np.einsum("ij,ij->i", normals, obj.vertices[obj.faces[cand, 0]])
-    on_plane = np.abs(normals @ local_p - offsets) < obj._plane_tol
-    cand, normals = cand[on_plane], normals[on_plane]
-    if len(cand) == 0:  # pragma: no cover - numerical corner
-        return tri
-    return int(cand[int(np.argmax(normals @ local_u))])
+    best = _on_plane_towards(obj, rot.T @ (point - t), local_u, obj.neighbours(tri))
+    return tri if best is None else best  # None: a numerical corner
+
+
+def _on_plane_towards(
+    obj: CollisionObject,
+    local_p: FloatArray,
+    local_u: FloatArray,
+    cand: NDArray[np.int64] | None = None,
+) -> int | None:
+    """The face through ``local_p`` most along ``local_u``, among ``cand`` (default: all faces).
+
+    The faces whose planes pass through the point (within tolerance), the first of them if
+    ``local_u`` is zero. Both in the object's frame; None when no plane of ``cand`` does.
+    """
+    normals = obj.face_normals if cand is None else obj.face_normals[cand]
+    offsets = obj._face_offsets if cand is None else obj._face_offsets[cand]
+    on = np.flatnonzero(np.abs(normals @ local_p - offsets) < obj._plane_tol)
+    if len(on) == 0:
+        return None
+    faces = on if cand is None else cand[on]
+    return int(faces[int(np.argmax(normals[on] @ local_u))])
 
 
 def _unit(v: FloatArray) -> FloatArray | None:
@@ -524,13 +538,11 @@ def _face_through(obj: CollisionObject, point: FloatArray, towards: FloatArray |
     choice without a reported triangle. The nearest plane if none is within tolerance.
     """
     rot, t = obj.pose[:3, :3], obj.pose[:3, 3]
-    off = np.abs(obj.face_normals @ (rot.T @ (point - t)) - obj._face_offsets)
-    cand = np.flatnonzero(off < obj._plane_tol)
-    if len(cand) == 0:  # pragma: no cover - GJK's point off every plane
-        return int(np.argmin(off))
-    if len(cand) == 1 or towards is None:
-        return int(cand[0])
-    return int(cand[int(np.argmax(obj.face_normals[cand] @ (rot.T @ towards)))])
+    local_p = rot.T @ (point - t)
+    best = _on_plane_towards(obj, local_p, np.zeros(3) if towards is None else rot.T @ towards)
+    if best is None:  # pragma: no cover - GJK's point off every plane
+        return int(np.argmin(np.abs(obj.face_normals @ local_p - obj._face_offsets)))
+    return best
 
 
 def _contained(
