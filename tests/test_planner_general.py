@@ -20,6 +20,7 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout4/planner_heldout4.yaml",
     "experiments/scenarios/heldout5/planner_heldout5.yaml",
     "experiments/scenarios/heldout6/planner_heldout6.yaml",
+    "experiments/scenarios/heldout7/planner_heldout7.yaml",
 ]
 
 
