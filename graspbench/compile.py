@@ -94,6 +94,16 @@ def _finger_ik() -> None:
     ik.finger_ik(robot, robot.q0, "index", None, target, method="dls")
 
 
+def _mesh_depth() -> None:
+    import numpy as np
+
+    from graspbench.methods._jit_mesh import deepest_inside
+
+    tetra = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    faces = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]], dtype=np.int64)
+    deepest_inside(np.full((1, 3), 0.1), tetra, faces)
+
+
 #: name -> task, the longest first (they are handed to the workers in this order)
 TASKS: dict[str, Callable[[], None]] = {
     "cascade batch (certificates, interior point)": _cascade_batch,
@@ -102,6 +112,7 @@ TASKS: dict[str, Callable[[], None]] = {
     "lp": _lp,
     "raw-array batches (unit normals, torque scales, frames)": _raw_arrays,
     "finger IK (planner)": _finger_ik,
+    "mesh penetration depth (planner)": _mesh_depth,
 }
 
 

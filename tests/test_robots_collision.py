@@ -268,3 +268,44 @@ def test_convex_pairs_measured_by_gjk_equal_the_triangle_bvh(shape, monkeypatch)
             same_points += 1
             np.testing.assert_allclose(gjk.normal_b, bvh.normal_b, atol=1e-9)
     assert apart >= 20 and same_points >= 0.8 * apart
+
+
+def _brute_signed(mesh, points):
+    """Signed distances (> 0 inside) by every triangle's nearest point and trimesh's ray test."""
+    tris = mesh.triangles
+    d = np.array(
+        [
+            np.linalg.norm(
+                trimesh.triangles.closest_point(tris, np.repeat(p[None], len(tris), 0)) - p, axis=1
+            ).min()
+            for p in points
+        ]
+    )
+    return np.where(mesh.contains(points), d, -d)
+
+
+def test_penetration_depth_in_a_non_convex_mesh_is_the_deepest_vertex_exactly():
+    from graspbench.methods._jit_mesh import deepest_inside
+
+    ring = trimesh.creation.annulus(r_min=0.03, r_max=0.05, height=0.04)  # a hole: not convex
+    assert ring.is_watertight and not ring.is_convex
+    verts, faces = np.asarray(ring.vertices, float), np.asarray(ring.faces, np.int64)
+    # the centre of the hole lies outside the solid, as far as the inner wall's facets
+    n_sides = len(faces) // 8  # annulus: 8 triangles per section
+    depth, _, _ = deepest_inside(np.zeros((1, 3)), verts, faces)
+    assert depth == pytest.approx(-0.03 * np.cos(np.pi / n_sides), abs=1e-12)
+    # mid-wall, mid-height: 1 cm from the inner and outer walls' facets at most, 2 cm from the caps
+    depth, _, _ = deepest_inside(np.array([[0.04, 0.0, 0.0]]), verts, faces)
+    assert 0.0 < depth <= 0.01 + 1e-12
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        pts = rng.uniform(-0.055, 0.055, (30, 3))
+        expected = _brute_signed(ring, pts)
+        depth, k, tri = deepest_inside(pts, verts, faces)
+        assert depth == pytest.approx(expected.max(), abs=1e-12)
+        assert k == int(np.argmax(expected))
+    # a link-sized cube half in the ring's wall: its deepest vertex's depth, and the sign
+    cube = col.box([0.01, 0.01, 0.01], _pose((0.04, 0.0, 0.02)))
+    res = col.distance(cube, col.from_mesh(ring, name="ring"))
+    corners = np.asarray(cube.vertices) + [0.04, 0.0, 0.02]
+    assert res.distance == pytest.approx(-max(_brute_signed(ring, corners).max(), 0.0), abs=1e-9)

@@ -17,9 +17,9 @@ the nearest points and the OUTWARD surface normal of the second object at its ne
   primitives the depth is fcl's exact signed distance; with a mesh it is the depth of the
   deepest vertex of one body inside the other (fcl alone reads 0 for penetrating meshes): a
   convex body (every finger link, boxes, cans) uses its face planes (exact, well under 1 ms),
-  a non-convex one ``trimesh.proximity.signed_distance`` (tens of ms; use :func:`collide` for
-  a yes/no answer in 5 us). A body wholly inside another (which fcl, measuring between
-  surfaces, reads as apart) is detected and reported as penetrating.
+  a non-convex one every vertex against every triangle, compiled (about a millisecond; use
+  :func:`collide` for a yes/no answer in 5 us). A body wholly inside another (which fcl,
+  measuring between surfaces, reads as apart) is detected and reported as penetrating.
 - Two convex surfaces (not both primitives: every finger link against a box, can or sphere)
   are measured as solids by fcl's GJK on their polytopes, about ten times cheaper than
   triangle against triangle, and taken only where the plane between its nearest points proves
@@ -626,8 +626,9 @@ def _deepest_inside(points: FloatArray, body: CollisionObject) -> tuple[float, i
     """Deepest of world ``points`` inside ``body``: (depth [m], point index, outward normal).
 
     A convex body (every finger link, boxes, cans) uses its face planes: exact and fast. Other
-    bodies use ``trimesh.proximity.signed_distance`` on the points inside their bounding box
-    (milliseconds). Depth <= 0 means no point is inside.
+    bodies measure the points inside their bounding box against every triangle
+    (:func:`graspbench.methods._jit_mesh.deepest_inside`, about a millisecond). Depth <= 0
+    means no point is inside.
     """
     rot, t = body.pose[:3, :3], body.pose[:3, 3]
     local = (points - t) @ rot
@@ -640,12 +641,15 @@ def _deepest_inside(points: FloatArray, body: CollisionObject) -> tuple[float, i
     near = np.flatnonzero(np.all((local >= lo) & (local <= hi), axis=1))
     if len(near) == 0:
         return 0.0, -1, np.zeros(3)
-    sd = trimesh.proximity.signed_distance(body.mesh, local[near])  # > 0 inside
-    j = int(np.argmax(sd))
-    if sd[j] <= 0:
-        return float(sd[j]), -1, np.zeros(3)
-    _, _, tri = trimesh.proximity.closest_point(body.mesh, local[near[j] : near[j] + 1])
-    return float(sd[j]), int(near[j]), rot @ body.face_normals[int(tri[0])]
+    from graspbench.methods._jit_mesh import deepest_inside
+
+    # the largest signed distance (> 0 inside) of those points to the mesh, exact to rounding:
+    # every triangle's nearest point, the sign by the winding number (compiled; trimesh's
+    # signed_distance, used before, was measured up to 6e-6 m off and several times slower)
+    sd, j, tri = deepest_inside(np.ascontiguousarray(local[near]), body.vertices, body.faces)
+    if sd <= 0:
+        return float(sd), -1, np.zeros(3)
+    return float(sd), int(near[j]), rot @ body.face_normals[int(tri)]
 
 
 def _mesh_penetration(a: CollisionObject, b: CollisionObject) -> DistanceResult:
