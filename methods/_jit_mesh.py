@@ -94,30 +94,6 @@ def _solid_angle(
 
 
 @kernel
-def signed_distances(
-    points: np.ndarray, vertices: np.ndarray, faces: np.ndarray, out: np.ndarray, tri: np.ndarray
-) -> None:
-    """Signed distance of each of ``points`` (n, 3) to the mesh, positive inside (see module).
-
-    ``vertices`` (V, 3) float, ``faces`` (F, 3) int64; ``out`` (n,) receives the signed
-    distances and ``tri`` (n,) the first nearest triangle of each point.
-    """
-    n, m = points.shape[0], faces.shape[0]
-    for i in range(n):
-        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
-        best, arg, wind = math.inf, -1, 0.0
-        for k in range(m):
-            a, b, c = vertices[faces[k, 0]], vertices[faces[k, 1]], vertices[faces[k, 2]]
-            d2 = _nearest_sq(px, py, pz, a, b, c)
-            if d2 < best:
-                best, arg = d2, k
-            wind += _solid_angle(px, py, pz, a, b, c)
-        dist = math.sqrt(best)
-        out[i] = dist if abs(wind) > 2.0 * math.pi else -dist  # |w| > 1/2: 4 pi w > 2 pi
-        tri[i] = arg
-
-
-@kernel
 def _winding(px: float, py: float, pz: float, vertices: np.ndarray, faces: np.ndarray) -> float:
     """``4 pi`` times the mesh's winding number about ``p`` (the sum of its solid angles)."""
     wind = 0.0
@@ -152,8 +128,8 @@ def _spheres(vertices: np.ndarray, faces: np.ndarray) -> tuple:
 def deepest_inside(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> tuple:
     """The largest signed distance among ``points`` (n >= 1), its point and nearest triangle.
 
-    The value :func:`signed_distances` would give as its maximum, with the point and
-    triangle of its first maximum: the unsigned distances of all points first (a triangle
+    The largest of the points' signed distances (see the module), with the point and the
+    nearest triangle of its first maximum: the unsigned distances of all points first (a triangle
     whose bounding sphere lies no nearer than the best so far is skipped: it cannot be
     strictly nearer), then the winding number of the points from the farthest down, until
     one is inside (the deepest); when none is, the largest signed distance is minus the
