@@ -21,6 +21,7 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout5/planner_heldout5.yaml",
     "experiments/scenarios/heldout6/planner_heldout6.yaml",
     "experiments/scenarios/heldout7/planner_heldout7.yaml",
+    "experiments/scenarios/heldout8/planner_heldout8.yaml",
 ]
 
 
