@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP, Face
 from graspbench.planner.selection import StyleMatch
-from graspbench.planner.styles import FACE_KINDS, GraspStyle
+from graspbench.planner.styles import FACE_KINDS, GraspStyle, pinch_depth
 from graspbench.planner.wholebody import ReachResult, reach, wrist_norm
 
 FloatArray = NDArray[np.float64]
@@ -109,7 +109,10 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     grc_from_palm = np.linalg.inv(palm_from_grc)
     out = []
     for face in box.free_faces():
-        center = box.center + _slide(style, box, face) * face.normal
+        slide = _slide(style, box, face, match.mass)
+        if slide is None:
+            continue  # the style's contacts on this face cannot hold the object's weight
+        center = box.center + slide * face.normal
         for k, rot, ex, ey in grc_orientations(face):
             if not (gmax[0] > ex and gmax[1] > ey):
                 continue  # Fig. 7 (b), (d): GRCmax cannot contain the box
@@ -123,7 +126,7 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     return out
 
 
-def _slide(style: GraspStyle, box: OCP, face: Face) -> float:
+def _slide(style: GraspStyle, box: OCP, face: Face, mass: float = 0.0) -> float | None:
     """How far [m] GRCdes's centre lies from the box centre towards ``face``, along its normal.
 
     GRCdes is slid towards the face the palm approaches when the box is deeper than GRCdes
@@ -136,9 +139,29 @@ def _slide(style: GraspStyle, box: OCP, face: Face) -> float:
     horizontal (heldout5 36_roll_table093), steeper than or near the friction cone (26.6
     degrees at mu 0.5), and the grasps hold 0.03-0.31 kg (``styles.max_held_mass``); at the
     equator two faces carry up to 2 mu fmax (0.51 kg at fmax 5 N).
+
+    An object heavier than that (``mass`` above the style's ``mass_max``, which eq. 4-5 admit
+    by :func:`~graspbench.planner.styles.mass_limit`) approached from above (``face`` the box's
+    most upward face, so the weight pulls along the approach) is gripped below the widest
+    chord instead, where the inward normals face the palm and the normal forces carry part of
+    the weight: GRCdes's centre goes past the box centre by
+    :func:`~graspbench.planner.styles.pinch_depth`, the deepest tilt that keeps the fingertips
+    off the section's far side. The deepest, not
+    the least tilt whose reference contacts would hold the mass: the closing fingers touch
+    with their distal links' sides above the asked depth (heldout6 19_roll_table098, 61 mm,
+    0.61 kg: asked 10 degrees, the contacts stood at -1 to 19 degrees), and the least tilt
+    (6 degrees) gave no grasp that holds the roll in 96 attempts where the deepest (24
+    degrees) plans at once. On every other face such a pinch has its contacts on faces parallel
+    to the weight or at the chord, where friction carries at most what the style's mass range
+    states: None, the face offers it no pose (eq. 4-5 for that face).
     """
     axis = box.axis_of_revolution
-    if style.kind in FACE_KINDS and axis is not None and abs(float(axis @ face.normal)) < 0.5:
+    across = axis is not None and abs(float(axis @ face.normal)) < 0.5
+    if style.kind in FACE_KINDS and mass > style.mass_max:
+        if across and face.normal[2] >= np.abs(box.rotation[2]).max() - 1e-9:
+            return -pinch_depth(0.5 * face.depth)
+        return None
+    if style.kind in FACE_KINDS and across:
         return 0.0
     return max(0.0, 0.5 * (face.depth - float(style.grc_des.edges[2])))
 

@@ -2,7 +2,9 @@
 
 A style i may grasp box j if the sorted edges of GRCmax exceed those of the OCP and the OCP's
 exceed those of GRCmin (eq. 1-2, elementwise, strictly) and the object mass lies in the style's
-range (eq. 4-5). Candidates are ranked by ``l_ij = |sort(e_des,i) - sort(e_o,j)|`` (eq. 3).
+range (eq. 4-5; a pinch across a body of revolution may hold more than on flat faces:
+:func:`graspbench.planner.styles.mass_limit`). Candidates are ranked by
+``l_ij = |sort(e_des,i) - sort(e_o,j)|`` (eq. 3).
 
 The seed's three kinds (:data:`~graspbench.planner.styles.SEED_KINDS`) come first: a style of
 another kind (``envelope3``, ``pinch4``) is offered by :func:`select_styles` only for an object
@@ -20,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP
-from graspbench.planner.styles import SEED_KINDS, GraspStyle
+from graspbench.planner.styles import SEED_KINDS, GraspStyle, mass_limit
 
 FloatArray = NDArray[np.float64]
 
@@ -40,6 +42,8 @@ class StyleMatch:
     ocp : the object box (region).
     b_max, b_min : (3,) the left-hand sides of eq. (1) and (2) [m] (all > 0).
     cost : l_ij of eq. (3) [m].
+    mass : the object mass [kg] it was matched for (a pinch on a round body places its contacts
+        by it: :func:`graspbench.planner.palm._slide`).
     """
 
     style: GraspStyle
@@ -47,6 +51,7 @@ class StyleMatch:
     b_max: FloatArray
     b_min: FloatArray
     cost: float
+    mass: float = 0.0
 
 
 def _size_bounds(style: GraspStyle, ocp: OCP) -> tuple[FloatArray, FloatArray] | None:
@@ -64,11 +69,15 @@ def match(style: GraspStyle, ocp: OCP, mass: float) -> StyleMatch | None:
     bounds = _size_bounds(style, ocp)
     if bounds is None:
         return None
-    if not (style.mass_max - mass > 0 and mass - style.mass_min > 0):
+    # mass_limit is at least mass_max; it is measured only for a mass above that
+    if not (
+        mass - style.mass_min > 0
+        and (style.mass_max - mass > 0 or mass_limit(style, ocp) - mass > 0)
+    ):
         return None
     b_max, b_min = bounds
     cost = float(np.linalg.norm(sort_desc(style.grc_des.edges) - sort_desc(ocp.edges)))
-    return StyleMatch(style, ocp, b_max, b_min, cost)
+    return StyleMatch(style, ocp, b_max, b_min, cost, mass)
 
 
 def select_styles(

@@ -743,6 +743,94 @@ def pinch_contacts(
     return centres + r * inward, inward
 
 
+#: step [rad] of the contact tilts at which a pinch's held mass is tabulated
+#: (:func:`pinch_tilt_masses`)
+PINCH_TILT_STEP = np.radians(1.0)
+
+
+@cache
+def pinch_tilt_masses(hand: str, name: str) -> FloatArray:
+    """What a pinch style's reference contacts hold [kg] with their normals tilted to the palm.
+
+    Entry ``k`` is the mass held (:func:`max_held_mass`, :data:`PINCH_LOAD`, the weight along
+    the approach through GRCdes's centre) when every reference contact (:func:`pinch_contacts`)
+    keeps its point but its inward normal turns by ``k`` :data:`PINCH_TILT_STEP` from the
+    opposition axis towards the palm: the contacts of a round section placed that far below its
+    widest chord, where the surface faces the palm and carries the weight partly by its normal
+    force. Tilts 0 to 60 degrees; entry 0 is the flat faces' limit (the style's mass range).
+    """
+    from graspbench.robots import load
+
+    style = load_styles(hand, [name])[0]
+    points, normals = pinch_contacts(load(hand), style.posture, style.fingers)
+    gravity = np.array([0.0, 0.0, 1.0])
+    out = []
+    for tilt in np.arange(0.0, np.radians(60.0) + 1e-9, PINCH_TILT_STEP):
+        turned = np.cos(tilt) * normals - np.sin(tilt) * gravity  # towards the palm: -z
+        out.append(max_held_mass(points, turned, style.grc_des.center, gravity))
+    return np.asarray(out)
+
+
+def pinch_max_tilt(radius: float) -> float:
+    """The deepest contact tilt [rad] of a pinch on a round section of ``radius`` [m].
+
+    A finger's distal end sphere (radius ``r``, :data:`~graspbench.robots.hdh_urdf.FINGER_RADIUS`)
+    touching the section at the tilt ``t`` below its widest chord has its centre ``(radius + r)
+    sin t`` below it; the sphere stays :data:`WRAP_GAP` short of the section's far side
+    (``radius`` below the chord, where a lying object meets its support):
+    ``sin t <= (radius - r - WRAP_GAP) / (radius + r)``; 0 for a section too small for that.
+    """
+    from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
+
+    return float(np.arcsin(np.clip((radius - r - WRAP_GAP) / (radius + r), 0.0, 1.0)))
+
+
+def pinch_depth(radius: float) -> float:
+    """How far [m] past a round section's widest chord a pinch's end spheres go at most.
+
+    The centres' depth at :func:`pinch_max_tilt`, ``(radius + r) sin t = radius - r -``
+    :data:`WRAP_GAP` (0 when negative): the spheres' lowest points :data:`WRAP_GAP` short of
+    the section's far side.
+    """
+    from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
+
+    return max(0.0, radius - r - WRAP_GAP)
+
+
+def round_section_radius(style: GraspStyle, box: Any) -> float | None:
+    """The radius [m] of the round section a face-pressing style grips across, or None.
+
+    For a style of :data:`FACE_KINDS` on a body of revolution (``box.axis_of_revolution``, an
+    :class:`~graspbench.planner.ocp.OCP`), half the box's smallest edge across the axis; None
+    for another style or box.
+    """
+    axis = getattr(box, "axis_of_revolution", None)
+    if style.kind not in FACE_KINDS or axis is None:
+        return None
+    across = [e for a, e in zip(box.rotation.T, box.edges, strict=True) if abs(a @ axis) < 0.5]
+    return 0.5 * float(min(across)) if across else None
+
+
+def mass_limit(style: GraspStyle, box: Any) -> float:
+    """The largest object mass [kg] a style may hold on a box (the upper bound of eq. 4-5).
+
+    The style's ``mass_max``; for a pinch across a body of revolution
+    (:func:`round_section_radius`) what its reference contacts hold at the deepest tilt
+    (:func:`pinch_max_tilt`, :func:`pinch_tilt_masses`) when that is more, rounded down to 10 g:
+    below the widest chord the inward normals face the palm, so the normal forces carry part of
+    the weight and the 2 mu fmax of flat faces no longer bounds it (5 N at fmax 5 N, mu 0.5;
+    0.60, 0.68 and 0.83 kg at 5, 10 and 20 degrees). An upper bound: the contacts a closing
+    finds lie at or above the asked tilt, and Algorithm 1 weighs every pinch grasp
+    (:data:`WEIGHT_CHECKED_KINDS`).
+    """
+    radius = round_section_radius(style, box)
+    if radius is None:
+        return style.mass_max
+    masses = pinch_tilt_masses(style.hand, style.name)
+    k = min(int(pinch_max_tilt(radius) / PINCH_TILT_STEP + 1e-9), len(masses) - 1)
+    return max(style.mass_max, float(np.floor(masses[k] * 100.0) / 100.0))
+
+
 def _derive_pinch(
     robot: Any, size: str, solved: dict[bytes, FloatArray] | None = None
 ) -> GraspStyle:  # pragma: no cover - offline
