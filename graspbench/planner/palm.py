@@ -26,7 +26,7 @@ plus the oriented fit of the box in the GRC, see :class:`PalmCandidate`).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -59,6 +59,8 @@ class PalmCandidate:
     score : ranking key (smaller first).
     avoid : whether the body reaches the pose only with the environment as a constraint of
         the whole-body IK (:func:`_reach_clear`); Algorithm 1 then solves its IK so too.
+    turn : (about a body of revolution's axis, about the approach) [rad] of a pose turned off
+        the box's faces and quarter turns (:func:`graspbench.planner.turns.turned_poses`).
     """
 
     match: StyleMatch
@@ -71,11 +73,15 @@ class PalmCandidate:
     wrist: float = 0.0
     score: float = 0.0
     avoid: bool = False
+    turn: tuple[float, float] = (0.0, 0.0)
 
     @property
     def name(self) -> str:
-        """Short label: ``style@region/face/rotation``."""
-        return f"{self.match.style.name}@r{self.match.ocp.region}/f{self.face}/q{self.rotation}"
+        """Short label: ``style@region/face/rotation`` (and ``/t<deg>/p<deg>`` if turned)."""
+        out = f"{self.match.style.name}@r{self.match.ocp.region}/f{self.face}/q{self.rotation}"
+        if self.turn != (0.0, 0.0):
+            out += f"/t{np.degrees(self.turn[0]):.0f}/p{np.degrees(self.turn[1]):.0f}"
+        return out
 
 
 def grc_orientations(face: Face) -> list[tuple[int, FloatArray, float, float]]:
@@ -350,6 +356,7 @@ def palm_candidates(
     environment: Sequence[Any] = (),
     palm_offset: Sequence[float] = (0.0, 0.0, 0.0),
     deferred: list[PalmCandidate] | None = None,
+    poses: Sequence[PalmCandidate] | None = None,
 ) -> list[PalmCandidate]:
     """Nominal palm poses where the IK at ``level`` solves, best first.
 
@@ -380,10 +387,15 @@ def palm_candidates(
         such a candidate has ``avoid`` set).
     deferred : a list to receive those poses instead (the free candidates alone are returned):
         the planner tries the free ones first and :func:`cleared_candidates` only after them.
+    poses : the nominal poses to visit, in this order, instead of those of ``matches`` by eq.
+        (3) (the turned poses of :func:`graspbench.planner.turns.turned_poses`).
     """
-    nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
+    if poses is None:
+        nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
+        nominal.sort(key=lambda c: c.match.cost + c.fit)
+    else:
+        nominal = list(poses)
     nominal = [c for c in nominal if _hand_clear(robot, c, environment, palm_offset)]
-    nominal.sort(key=lambda c: c.match.cost + c.fit)
     reach_check = None
     if not robot.floating and level == "arm":
         shoulder, far = arm_reach(robot)
@@ -396,7 +408,7 @@ def palm_candidates(
     # poses of one (region, face, rotation) differ by a few cm: the first (lowest cost) is
     # solved from q_init, the others from its solution; a group whose first IK misses by more
     # than `group_miss` [m] is skipped
-    groups: dict[tuple[int, int, int], ReachResult | None] = {}
+    groups: dict[tuple[int, int, int, tuple[float, float]], ReachResult | None] = {}
     effort = 0 if level == "arm" else 1  # the whole body has more joints to start from
     found: list[PalmCandidate] = []
     blocked: list[PalmCandidate] = []
@@ -407,7 +419,7 @@ def palm_candidates(
             wrist = (cand.palm_pose @ base_from_palm)[:3, 3]
             if np.linalg.norm(wrist - origin) > far:
                 continue
-        key = (cand.match.ocp.region, cand.face, cand.rotation)
+        key = (cand.match.ocp.region, cand.face, cand.rotation, cand.turn)
         if key in groups:
             head = groups[key]
             if head is None:
@@ -464,11 +476,11 @@ def cleared_candidates(
     effort = 0 if level == "arm" else 1
     found = list(kept)
     now = _best(found, per_style, limit)
-    missed: set[tuple[str, int, int, int]] = set()
+    missed: set[tuple[str, int, int, int, tuple[float, float]]] = set()
     for cand in blocked:
         style = cand.match.style.name
         full = per_style is not None and sum(c.match.style.name == style for c in now) >= per_style
-        key = (cand.match.style.kind, cand.match.ocp.region, cand.face, cand.rotation)
+        key = (cand.match.style.kind, cand.match.ocp.region, cand.face, cand.rotation, cand.turn)
         if full or key in missed or (limit is not None and len(now) >= limit):
             continue
         r = _reach_clear(robot, level, q_init, cand.palm_pose, environment, effort)
@@ -485,10 +497,8 @@ def _ranked(
 ) -> PalmCandidate:
     """``cand`` with its IK answer, wrist norm and ranking score (:func:`palm_candidates`)."""
     w = wrist_norm(robot, r.q)
-    return PalmCandidate(
-        cand.match, cand.face, cand.rotation, cand.grc_pose, cand.palm_pose, cand.fit,
-        r, w, w + cost_weight * (cand.match.cost + cand.fit), avoid,
-    )  # fmt: skip
+    score = w + cost_weight * (cand.match.cost + cand.fit)
+    return replace(cand, reach=r, wrist=w, score=score, avoid=avoid)
 
 
 def _best(

@@ -22,10 +22,11 @@ from graspbench.planner.ocp import OCP, mark_touching, split_regions
 from graspbench.planner.palm import PalmCandidate, cleared_candidates, palm_candidates
 from graspbench.planner.refine import refine_grasp
 from graspbench.planner.result import PlanResult
-from graspbench.planner.rim import rim_round
+from graspbench.planner.rim import rim_matches, rim_round
 from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import StyleMatch, other_kinds, ruled_out_by_mass, select_styles
 from graspbench.planner.styles import load_styles
+from graspbench.planner.turns import stopped_by_environment, turned_candidates
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
 
@@ -147,11 +148,14 @@ def plan(
     q_start = robot.q0.copy()
     # the seed's styles first, at every fallback level; a style of another kind only after they
     # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs; last,
-    # an object with a hole through it offers the quarters about the hole (rim.rim_round)
+    # an object with a hole through it offers the quarters about the hole (rim.rim_round), and a
+    # body of revolution the palm poses turned about its axis and the approach (turns.py)
     seed_attempts, searched = 0, 0
-    for k, (round_matches, after) in enumerate(_rounds(world, boxes, styles, matches)):
+    for k, (round_matches, after, turned) in enumerate(_rounds(world, boxes, styles, matches)):
+        if turned and not stopped_by_environment(scene.counts):
+            continue  # a finger met the object: turned about the axis it meets the same section
         searched += 1
-        outcome = _search(result, scene, cfg, world, round_matches, q_start, timings)
+        outcome = _search(result, scene, cfg, world, round_matches, q_start, timings, turned)
         if outcome == "found":
             if k > 0:
                 result.message += f" {after.format(style=result.style)} ({seed_attempts} attempts)"
@@ -189,22 +193,35 @@ def plan(
 
 def _rounds(
     world: dict[str, Any], boxes: list[OCP], styles: list[Any], matches: list[StyleMatch]
-) -> Iterator[tuple[list[StyleMatch], str]]:
-    """The rounds of style matches the planner searches in turn, each with its message suffix.
+) -> Iterator[tuple[list[StyleMatch], str, bool]]:
+    """The rounds the planner searches in turn: (style matches, message suffix, turned).
 
     The seed's kinds (``matches``), then the other kinds (:func:`selection.other_kinds`), then,
     for an object with a hole through its box, every style on the quarters about the hole
     (:func:`graspbench.planner.rim.rim_round`, which adds their boxes to
-    ``world["world_boxes"]``); each later round is built only when the ones before found none.
+    ``world["world_boxes"]``), last every style on the boxes of a body of revolution with the
+    palm poses turned about its axis and about the approach (``turned``:
+    :func:`graspbench.planner.turns.turned_poses`); each later round is built only when the
+    ones before found none.
     """
     if matches:
-        yield matches, ""
+        yield matches, "", False
     others = other_kinds(styles, boxes, world["mass"], matches)
     if others:
-        yield others, "with a style of another kind ({style}) after the seed's styles found none"
+        yield (others, "with a style of another kind ({style}) after the seed's styles found none",
+               False)  # fmt: skip
     rims = rim_round(world, boxes, styles)
     if rims:
-        yield rims, "on a quarter of the object about its hole after its own boxes found none"
+        yield (
+            rims,
+            "on a quarter of the object about its hole after its own boxes found none",
+            False,
+        )
+    round_boxes = [b for b in boxes if b.axis_of_revolution is not None]
+    turned = rim_matches(styles, round_boxes, float(world["mass"])) if round_boxes else []
+    if turned:
+        yield (turned, "with a palm turned about the object's axis of revolution after the box's"
+               " own poses found none", True)  # fmt: skip
 
 
 def _search(
@@ -215,8 +232,14 @@ def _search(
     matches: list[StyleMatch],
     q_start: np.ndarray,
     timings: dict[str, float],
+    turned: bool = False,
 ) -> str:
     """Algorithm 1 on the palm candidates of ``matches`` at each fallback level in turn.
+
+    ``turned``: the candidates are the poses turned about a body of revolution's axis and the
+    approach, the hand clear of the environment, fewest forearm links in it first
+    (:func:`graspbench.planner.turns.turned_candidates`, at the scenario's friction; screened
+    once for every level), instead of the box's own.
 
     Fills ``result`` with the first grasp found and returns ``"found"``; ``"timeout"`` once
     ``planner.max_time`` has passed; ``"none"`` when every candidate at every level failed
@@ -224,8 +247,15 @@ def _search(
     """
     p = cfg["planner"]
     robot = scene.robot
+    poses = None
+    if turned:
+        t0 = time.perf_counter()
+        poses = turned_candidates(robot, matches, world["world_boxes"],
+                                  float(cfg["contact"]["friction"]), world["env_objects"],
+                                  p["palm_offset"])  # fmt: skip
+        scene.add_time("palm_s", time.perf_counter() - t0)
     for level in levels_for(robot, p["fallbacks"]):
-        for cand in _level_candidates(scene, world, matches, q_start, level):
+        for cand in _level_candidates(scene, world, matches, q_start, level, poses):
             result.candidates.append(f"{level}:{cand.name}")
             scene.count("candidates")
             grasp, used = algorithm1(scene, cand, level, q_start)
@@ -281,14 +311,21 @@ def _search(
 
 
 def _level_candidates(
-    scene: Scene, world: dict[str, Any], matches: list[StyleMatch], q_start: np.ndarray, level: str
+    scene: Scene,
+    world: dict[str, Any],
+    matches: list[StyleMatch],
+    q_start: np.ndarray,
+    level: str,
+    poses: list[PalmCandidate] | None = None,
 ) -> Iterator[PalmCandidate]:
     """The palm candidates of one fallback level, in the order Algorithm 1 tries them.
 
     First those whose free IK answer is clear of the environment (best first); only after
     them, for the candidate slots they left empty, the poses reached again with the
     environment as a constraint of the whole-body IK (:func:`palm.cleared_candidates`), so that
-    a level with enough free approaches pays nothing for them. Timed as ``palm_s``.
+    a level with enough free approaches pays nothing for them. ``poses``: the nominal poses
+    to visit in this order instead of those of ``matches`` (the turned round's). Timed as
+    ``palm_s``.
     """
     p, robot = scene.cfg["planner"], scene.robot
     rank = {"cost_weight": float(p["cost_weight"]), "limit": int(p["candidates"]),
@@ -296,11 +333,13 @@ def _level_candidates(
     blocked: list[PalmCandidate] = []
     t0 = time.perf_counter()
     cands = palm_candidates(robot, matches, world["world_boxes"], q_start, level, **rank,
-                            palm_offset=p["palm_offset"], deferred=blocked)  # fmt: skip
+                            palm_offset=p["palm_offset"], deferred=blocked,
+                            poses=poses)  # fmt: skip
     scene.add_time("palm_s", time.perf_counter() - t0)
     yield from cands
     if not blocked:
         return
+    scene.count("blocked_by_environment", len(blocked))  # for turns.stopped_by_environment
     t0 = time.perf_counter()
     more = cleared_candidates(robot, blocked, cands, level, q_start, **rank)
     scene.add_time("palm_s", time.perf_counter() - t0)

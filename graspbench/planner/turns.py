@@ -1,0 +1,199 @@
+"""Palm poses turned about a body of revolution (the planner's last round).
+
+A body of revolution (the OCP's ``axis_of_revolution``) has no orientation of its own about its
+axis: its box, turned about the axis by any angle, bounds it as well (the section is round), so
+the palm may approach it from any direction across the axis, from above, from the side and
+every angle between, and the fingers then close across the axis exactly as on a box face. The
+box's own faces offer four of those directions (one every quarter turn); :func:`turned_poses`
+offers the approaches between them, ``AXIS_STEPS`` per quarter turn.
+
+A palm turned about its own approach by an angle ``psi`` other than the box's quarter turns
+closes its opposition axis at ``psi`` from the across-axis direction. On a round section the
+surface normals stay across the axis wherever the fingers touch, so the push along the
+opposition axis leans ``psi`` off the inward normal: within the friction cone while
+``tan psi <= mu``. The turned poses take ``psi`` in ``[-atan mu, atan mu]`` (``PSI_STEPS`` a side),
+and the section's chord along the turned opposition axis, ``D / cos psi``, must fit GRCmax and
+reach GRCmin as the box's extent does (:func:`graspbench.planner.palm.nominal_poses`).
+
+Why (2026-12-23, lying rolls and capsules on fridge shelves, the axis pointing into the
+fridge): the HDH hand's opposition axis is its forearm's (the wrist 0.21 m and the elbow 0.47
+m behind GRCdes along it, the wrist's side bend ``arm_right_7`` at most 0.70 rad), so across
+a roll that points into the fridge the box's rotations put the forearm across the
+compartment, where the elbow meets the ceiling or a wall; turned by ``psi`` the forearm leans
+towards the fridge's front. Which of the turned poses the arm reaches is the whole-body IK's
+to find; they are offered fewest forearm links in the environment first, the wrist straight
+(:func:`by_forearm`). Only after every other round found no grasp
+(:func:`graspbench.planner.planner._rounds`), and only where the environment stopped every
+attempt before (:func:`stopped_by_environment`), so no plan found without them changes.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+import trimesh
+from numpy.typing import NDArray
+
+from graspbench.planner.ocp import OCP
+from graspbench.planner.palm import PalmCandidate, _hand_clear, nominal_poses
+from graspbench.planner.selection import StyleMatch
+
+FloatArray = NDArray[np.float64]
+
+#: approach directions offered per quarter turn about the axis of revolution (the box's own
+#: face and the turns between, every 15 degrees)
+AXIS_STEPS = 6
+#: turns of the opposition axis about the approach on each side of the box's, up to atan(mu)
+PSI_STEPS = 3
+
+
+def _turn(angle: float, axis: FloatArray) -> FloatArray:
+    return np.asarray(trimesh.transformations.rotation_matrix(angle, axis)[:3, :3], dtype=float)
+
+
+def turned_poses(match: StyleMatch, box: OCP, friction: float) -> list[PalmCandidate]:
+    """Palm poses across a body of revolution's axis, turned about it and about the approach.
+
+    For each turn ``theta = j * 90 / AXIS_STEPS`` degrees (``j = 0 .. AXIS_STEPS - 1``) of
+    ``box`` (world frame) about its ``axis_of_revolution``, the nominal poses
+    (:func:`~graspbench.planner.palm.nominal_poses`, every face of the turned box) whose approach
+    and opposition axes both lie across the axis, each turned about its approach by ``psi``
+    in ``k / PSI_STEPS * atan(friction)`` (``k = -PSI_STEPS .. PSI_STEPS``), less the box's
+    own poses (``theta = psi = 0``). A turned opposition axis must find the round section's
+    chord along it, ``D / cos psi``, within GRCmax and beyond GRCmin. ``[]`` for a box that
+    is not a body of revolution. Each candidate's ``turn`` is ``(theta, psi)`` [rad].
+    """
+    axis = box.axis_of_revolution
+    if axis is None:
+        return []
+    a = np.asarray(axis, dtype=float)
+    style = match.style
+    gmax, gmin = style.grc_max.edges, style.grc_min.edges
+    grc_from_palm = np.linalg.inv(style.grc_des.pose)
+    limit = math.atan(friction)
+    psis = [k / PSI_STEPS * limit for k in range(-PSI_STEPS, PSI_STEPS + 1)]
+    out = []
+    for j in range(AXIS_STEPS):
+        theta = j * 0.5 * math.pi / AXIS_STEPS
+        turned = replace(box, rotation=_turn(theta, a) @ box.rotation, free=(True,) * 6)
+        for cand in nominal_poses(match, turned):
+            rot = cand.grc_pose[:3, :3]
+            if abs(float(rot[:, 2] @ a)) > 0.5 or abs(float(rot[:, 0] @ a)) > 0.5:
+                continue  # the approach or the opposition along the axis
+            chord = float(box.edges[1])  # the round section's diameter
+            for psi in psis:
+                if j == 0 and psi == 0.0:
+                    continue  # the box's own pose (an earlier round's)
+                width = chord / math.cos(psi)
+                if not gmin[0] < width < gmax[0]:
+                    continue
+                grc = cand.grc_pose.copy()
+                grc[:3, :3] = _turn(psi, rot[:, 2]) @ rot
+                out.append(
+                    replace(cand, grc_pose=grc, palm_pose=grc @ grc_from_palm, turn=(theta, psi))
+                )
+    return out
+
+
+_FOREARM: dict[str, list[tuple[Any, FloatArray]]] = {}
+
+
+def _forearm(robot: Any) -> list[tuple[Any, FloatArray]]:
+    """(collision geometry, its pose in the palm frame) of each forearm link, the wrist straight.
+
+    The forearm: the arm's links that its elbow (the fourth joint from the end) carries, less
+    the hand's, at the rest posture with the wrist's three joints at zero.
+    """
+    if robot.name not in _FOREARM:
+        from graspbench.planner.algorithm import carried_by, hand_links, moving_links
+        from graspbench.robots import collision
+
+        hand = set(hand_links(robot))
+        arm = [lk for lk in moving_links(robot, "arm") if lk not in hand]
+        links = carried_by(robot, arm, robot.arm_joints[-4])
+        q = robot.q0.copy()
+        q[robot.q_indices(robot.arm_joints[-3:])] = 0.0
+        palm_inv = np.linalg.inv(robot.frame_pose(q, robot.palm_frame))
+        _FOREARM[robot.name] = [
+            (g, palm_inv @ g.pose) for g in collision.link_geometries(robot, q, links)
+        ]
+    return _FOREARM[robot.name]
+
+
+def forearm_in_environment(robot: Any, palm_pose: FloatArray, environment: Sequence[Any]) -> int:
+    """How many forearm links touch ``environment`` with the palm at ``palm_pose``, wrist straight.
+
+    The forearm's links (:func:`_forearm`) placed where a straight wrist puts them behind the
+    palm (python-fcl, as :func:`graspbench.planner.palm.hand_in_environment` places the hand).
+    """
+    from graspbench.robots import collision
+
+    hits = 0
+    for g, pose in _forearm(robot):
+        g.obj.set_pose(palm_pose @ pose, check=False)
+        hits += any(collision.collide(g.obj, e) for e in environment)
+    return hits
+
+
+def by_forearm(
+    robot: Any, cands: Sequence[PalmCandidate], environment: Sequence[Any]
+) -> list[PalmCandidate]:
+    """``cands`` ordered by how many forearm links a straight wrist puts in the environment.
+
+    Fewest first (:func:`forearm_in_environment`), ties in eq. (3)'s order (cost plus fit):
+    the wrist can bend (``arm_right_6`` 1.40 rad, ``arm_right_7`` 0.70 rad on TALOS), so a
+    forearm in the environment at a straight wrist does not rule a pose out, but a pose whose
+    straight forearm already leaves the compartment is the likeliest to be reached clear
+    (heldout6 37_capsule_lying_shelf049: the poses the whole-body IK reaches clear have the
+    opposition turned 18 degrees towards the fridge's front, ranked 63rd and 80th of 130
+    (face, rotation, turn) groups in eq. (3)'s order and 2nd and 68th in this one).
+    """
+    if robot.floating or len(robot.arm_joints) < 4 or not environment:
+        return sorted(cands, key=lambda c: c.match.cost + c.fit)
+    hits = [forearm_in_environment(robot, c.palm_pose, environment) for c in cands]
+    order = sorted(range(len(cands)), key=lambda i: (hits[i], cands[i].match.cost + cands[i].fit))
+    return [cands[i] for i in order]
+
+
+def turned_candidates(
+    robot: Any,
+    matches: Sequence[StyleMatch],
+    boxes_world: Sequence[OCP],
+    friction: float,
+    environment: Sequence[Any],
+    palm_offset: Sequence[float],
+) -> list[PalmCandidate]:
+    """The turned round's nominal poses: :func:`turned_poses` of every match, the hand clear.
+
+    Kept where the hand in the style's posture is clear of ``environment`` at the nominal pose
+    or at a face centre of Algorithm 1's dp_p box (``palm_offset`` half-widths [m];
+    :func:`graspbench.planner.palm.palm_candidates` screens the box's own poses so), ordered
+    by :func:`by_forearm`. ``boxes_world``: the OCPs in the world frame, indexed by region;
+    ``friction``: the contacts' mu.
+    """
+    poses = [c for m in matches for c in turned_poses(m, boxes_world[m.ocp.region], friction)]
+    clear = [c for c in poses if _hand_clear(robot, c, environment, palm_offset)]
+    return by_forearm(robot, clear, environment)
+
+
+def stopped_by_environment(counts: Mapping[str, int]) -> bool:
+    """Whether the environment, and nothing else, stopped the box's own palm poses.
+
+    ``counts``: the scene's counters. True when the environment stopped something (an
+    attempt of Algorithm 1, ``rejected_environment``, or a nominal pose whose free IK answer
+    put a moving body link in it, ``blocked_by_environment``) and no attempt was rejected for
+    anything else (``rejected_*``: the fingers, the check, the weight...). The turned round is
+    offered only then: turning the palm about a body of revolution's axis changes where the
+    arm and the hand stand against the environment, while the fingers close on the same round
+    section at every turn, so where a finger met the object the turn offers nothing new
+    (heldout5 08_sphere_table076, 11_revolved_shelf065: their fingers do not close, for reasons
+    of the style), and an object the IK does not reach at all (too far) is not reached turned.
+    """
+    other = any(n > 0 for k, n in counts.items()
+                if k.startswith("rejected_") and k != "rejected_environment")  # fmt: skip
+    met = counts.get("rejected_environment", 0) + counts.get("blocked_by_environment", 0)
+    return met > 0 and not other
