@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 from collections import Counter
+from itertools import product
 from typing import Any
 
 import numpy as np
@@ -27,7 +28,7 @@ from graspbench.robots import collision, load
 
 
 def wrap(
-    robot: Any, style: Any, shape: str, diameter: float, dx: float, samples: int
+    robot: Any, style: Any, shape: str, diameter: float, dx: float, samples: int, dz: float = 0.0
 ) -> dict[str, tuple[float, dict[str, int]]]:
     """finger -> (fraction of samples closed, closing counters of the samples)."""
     q = robot.q0.copy()
@@ -35,7 +36,7 @@ def wrap(
     q = robot.apply_couplings(q)
     palm = robot.frame_pose(q, robot.palm_frame)
     g = style.grc_des
-    centre = g.center + np.array([dx, 0.0, 0.5 * diameter - 0.5 * g.edges[2]])
+    centre = g.center + np.array([dx, 0.0, dz + 0.5 * diameter - 0.5 * g.edges[2]])
     pose = palm @ trimesh.transformations.translation_matrix(centre)
     if shape == "cylinder":
         mesh = trimesh.creation.cylinder(radius=0.5 * diameter, height=0.3, sections=128)
@@ -65,15 +66,16 @@ def main() -> None:
     ap.add_argument("shape", choices=["cylinder", "sphere"])
     ap.add_argument("diameters", help="comma-separated [m]")
     ap.add_argument("--dx", default="0", help="comma-separated offsets along the opposition [m]")
+    ap.add_argument("--dz", default="0", help="comma-separated offsets along the approach [m]")
     ap.add_argument("--samples", type=int, default=8)
     args = ap.parse_args()
     robot = load("floating_hdh")
     style = next(s for s in load_styles("hdh") if s.name == args.style)
     for diameter in [float(v) for v in args.diameters.split(",")]:
-        for dx in [float(v) for v in args.dx.split(",")]:
-            res = wrap(robot, style, args.shape, diameter, dx, args.samples)
+        for dx, dz in product(*[[float(v) for v in a.split(",")] for a in (args.dx, args.dz)]):
+            res = wrap(robot, style, args.shape, diameter, dx, args.samples, dz)
             cells = ", ".join(f"{f} {v[0]:.2f} {v[1]}" for f, v in res.items())
-            where = f"D {1000 * diameter:.0f} mm dx {1000 * dx:+.0f} mm"
+            where = f"D {1000 * diameter:.0f} mm dx {1000 * dx:+.0f} mm dz {1000 * dz:+.0f} mm"
             print(f"{style.name} {args.shape} {where}: {cells}")
 
 

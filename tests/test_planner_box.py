@@ -1,8 +1,10 @@
 """A 0.3 kg box (60 x 100 x 160 mm) on a table, held by a flat pinch (the ``pinch4`` styles).
 
-Too heavy for the seed's fingertip styles (eq. 4-5), and no envelope closes on its flat faces;
-the planner's second round grasps it from above with ``pinch4``: the thumb's distal link on one
-large face, the fingers' distal links on the other, at about one depth. Tolerances: contacts
+Too heavy for the seed's fingertip styles (eq. 4-5). Since the envelopes' postures wrap their
+reference cylinders (``styles._derive_one``, 2026-12-23) envelope4-large holds it (arm level),
+so the pinch is planned here among the fingertip and pinch styles alone (``planner.styles``):
+it grasps the box from above, the thumb's distal link on one large face, the fingers' distal
+links on the other, at about one depth. Tolerances: contacts
 within the scenario's 1 mm threshold and not penetrating (python-fcl distances > 0); the normals
 are the box's face normals (horizontal, within 1e-9); the held weight is the exact SOCP of
 :func:`max_held_mass` at the scenario's friction 0.5 and fmax 5 N.
@@ -18,19 +20,20 @@ import pytest
 from graspbench.contacts import ContactSet
 from graspbench.planner.algorithm import holds_weight
 from graspbench.planner.planner import plan
-from graspbench.planner.styles import GRAVITY, load_styles, max_held_mass
+from graspbench.planner.styles import GRAVITY, SIZES, load_styles, max_held_mass
 
 
 @pytest.fixture(scope="module")
 def box_plan():
-    return plan("experiments/scenarios/box_table075.yaml", ["planner.accept=exact"], method="socp")
+    styles = [f"{k}-{s}" for k in ("fingertip3", "fingertip4", "pinch4") for s in SIZES]
+    overrides = ["planner.accept=exact", f"planner.styles=[{','.join(styles)}]"]
+    return plan("experiments/scenarios/box_table075.yaml", overrides, method="socp")
 
 
-def test_the_box_is_held_by_a_pinch_after_the_seed_styles_find_none(box_plan):
+def test_the_box_is_held_by_a_pinch_when_the_fingertip_styles_cannot_take_it(box_plan):
     r = box_plan
     assert r.success and r.exact_force_closure and r.exact_margin > 0
     assert r.style.startswith("pinch4-")
-    assert "after the seed's styles found none" in r.message
     assert r.contacts_on == ["thumb_distal", "index_distal", "middle_distal", "third_distal"]
 
 

@@ -113,7 +113,8 @@ def _outcome(scan, args, plain) -> str:
 
 
 #: seeds of :func:`_closing` chosen to end in each way (the scans' outcomes are asserted)
-SEEDS = [6, 14, 21, 7, 67, 106, 13, 16, 74, 214, 0, 4, 65, 98, 1, 9, 2, 25, 3, 20, 32, 75, 147, 294]
+SEEDS = [6, 14, 21, 7, 67, 106, 13, 16, 74, 214, 0, 4, 65, 98, 1, 9, 2, 25, 3, 20, 32, 75, 147, 294,
+         934]  # fmt: skip
 
 
 def test_the_skip_ahead_returns_what_the_plain_scan_returns(hand, monkeypatch):

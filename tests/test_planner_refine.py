@@ -67,8 +67,8 @@ def test_refine_off_is_the_unchanged_result(waist):
 
 
 def test_a_rejected_refinement_keeps_the_original_and_says_why():
-    off = plan(path("can_heavy"))
-    on = plan(path("can_heavy"), ["planner.refine=true"])
+    off = plan(path("can_breast"))
+    on = plan(path("can_breast"), ["planner.refine=true"])
     info = on.refinement
     assert info is not None and not info["kept"]
     assert info["reason"] and len(info["tries"]) == 4  # 5 mm halved three times

@@ -14,7 +14,11 @@ The data live in ``data/<hand>_styles.yaml``. For the ``hdh`` hand the file is D
 hand's geometry by :func:`derive_styles` (``python -m graspbench.planner.styles`` rewrites it):
 each posture is solved by least squares so that the contact links lie on a reference cylinder of
 diameter ``D`` (axis along the palm's ``y``, the fingers' spread direction), and the GRC edges are
-measured by forward kinematics:
+measured by forward kinematics. An envelope's cylinder axis (GRCdes's centre) is where its
+posture wraps it: moved from its spec's ``x`` into the hand until every finger's solved posture
+has its contact links within the closing's contact distance of the cylinder and its other
+links clear of it (:func:`_derive_one`); the fingers' proximal and distal links, coupled 1:1 at
+PIP and DIP, cannot both touch a cylinder farther out without the middle link meeting it first.
 
 - ``x`` (the thumb-finger opposition): ``D`` at the reference posture; ``max`` / ``min`` add the
   change of the thumb-to-fingertip distance along ``x`` when the assigned joints are opened by
@@ -71,9 +75,23 @@ PALM_CLEARANCE = 0.005
 #: least gap [m] between a finger link that is not adjacent to the palm and the palm box in a
 #: reference posture (the hand must not collide with itself)
 PALM_GAP = 0.006
-#: gap [m] between the envelope's non-contact links and the reference cylinder: the contact
-#: links (thumb distal, the fingers' proximal and distal links) touch first when closing
+#: gap [m] between the envelope thumb's non-contact links (and a pinch finger's) and the
+#: reference object: the contact link touches first when closing
 WRAP_GAP = 0.004
+#: clearance [m] of an envelope finger's middle link from the reference cylinder while its
+#: proximal and distal links touch it: the closing's contact distance (the scenario's
+#: ``planner.threshold``), so the middle link stays clear wherever within it the contacts stop.
+#: (WRAP_GAP cannot hold there: the middle link starts at the PIP knuckle, which stands only
+#: 1-3 mm off a cylinder the proximal link touches, 12-17 mm before its end)
+WRAP_CLEAR = 0.001
+#: how far [m] a solved envelope finger's contact links may be off the cylinder (either way)
+#: for the posture to count as wrapping it (its middle link clear of it): the closing's
+#: contact distance, within which a closing link counts as touching
+WRAP_TOL = 0.001
+#: the envelope's cylinder axis is moved from its _SPECS x into the hand (towards the palm, -x)
+#: by steps of WRAP_SHIFT_STEP [m], at most WRAP_SHIFT_MAX [m], until every finger wraps it
+WRAP_SHIFT_STEP = 0.001
+WRAP_SHIFT_MAX = 0.03
 
 
 @dataclass(frozen=True)
@@ -252,8 +270,9 @@ def load_styles(hand: str = "hdh", names: list[str] | None = None) -> list[Grasp
 
 # --- derivation from the hand geometry ---------------------------------------------------------
 
-#: (kind, size) -> (reference diameter D [m], x of the far contacts (fingertip) or of the
-#: cylinder axis (envelope) [m], z of the contact plane (fingertip) or clearance between the
+#: (kind, size) -> (reference diameter D [m], x of the far contacts (fingertip) or the
+#: outermost x of the cylinder axis (envelope: moved in until the posture wraps it,
+#: :func:`_derive_one`) [m], z of the contact plane (fingertip) or clearance between the
 #: cylinder and the palm (envelope) [m], thumb contact y [m], mass range [kg]). A fingertip
 #: thumb opposes the centroid of its fingers (y = 0 for four fingers, between the index and the
 #: middle for three): the normal forces then balance about the spread axis, which eq. (10)'s
@@ -349,6 +368,20 @@ def _derive_one(
 
     A finger's problem (its joints, target, cylinder and kind) is the same in ``envelope4`` and
     ``envelope3`` of one size, so the memo solves it once.
+
+    An envelope's postures are solved for the cylinder axis at the spec's ``x``, then at
+    :data:`WRAP_SHIFT_STEP` steps into the hand (towards the palm), and the first axis at which
+    every finger's solution wraps it is kept (GRCdes's centre): contact links within
+    :data:`WRAP_TOL` of the cylinder (the link capsules' gaps, the distal capsule ending at its
+    end sphere), the other links clear of it. Why: a finger's residual asks its proximal and
+    distal links on the cylinder and its middle link :data:`WRAP_CLEAR` off; with the axis at
+    70 mm the tangent from the MCP meets the 50 mm proximal link 36-42 mm out, the PIP knuckle
+    stands 0.9-2.7 mm off the cylinder, and with PIP and DIP coupled 1:1 the middle link meets
+    the cylinder before the distal link does: the least squares left the proximal links
+    3.9-4.6 mm off, and Algorithm 1's closing at GRCdes's centre did not close the outer fingers
+    (docs/planner.md, 2026-12-23). Deeper in the hand the tangent point moves in along the
+    proximal link and the PIP knuckle stands farther off. :class:`RuntimeError` when no axis
+    within :data:`WRAP_SHIFT_MAX` is wrapped.
     """
     import pinocchio as pin
     from scipy.optimize import least_squares
@@ -425,15 +458,28 @@ def _derive_one(
         """Distance from the segment a-b to the cylinder axis (the palm-y line through c)."""
         return float(segs(np.array([palm_point(qq, a), palm_point(qq, b)]), c)[0])
 
-    contacts: list[StyleContact] = []
-    thumb_sign = 1.0
-    for finger in fingers:
+    def capsule_gaps(qq: FloatArray, finger: str, c: FloatArray) -> FloatArray:
+        """The gaps [m] of ``finger``'s link capsules to the reference cylinder (axis through c).
+
+        One per link, base first; the distal capsule's axis ends at its end sphere's centre,
+        ``r`` before the tip frame (:func:`_pad`).
+        """
+        points = chain(qq, finger)[1:]
+        return segs(np.vstack([points[:-1], _pad(points, r)]), c) - (radius + r)
+
+    lo, hi = robot.joint_limits
+
+    def solve(finger: str, cx: float) -> FloatArray:
+        """``finger``'s actuated joint values solved by least squares, the axis at ``cx``.
+
+        Memoised in ``solved`` by the problem (the residual reads ``finger``'s frames only, so
+        the other fingers' joints do not enter it).
+        """
         joints = [j for j in robot.fingers[finger] if j in robot.actuated_joints]
         idx = robot.q_indices(joints)
-        lo, hi = robot.joint_limits
         y = thumb_y if finger == "thumb" else _FINGER_Y[finger]
         links = robot.links[finger] + [robot.tips[finger]]
-        base = q.copy()
+        base = robot.q0.copy()
         center = np.array([cx, y, cz])
         pairs = [(-2, -1)] if finger == "thumb" else [(0, 1), (-2, -1)]
         side = -1.0 if finger == "thumb" else 1.0
@@ -462,21 +508,21 @@ def _derive_one(
             off_palm = np.maximum(0.0, r + PALM_GAP - palm_gaps(points[1:]))
             if thumb_wrap:
                 # the envelope's thumb: the distal capsule's end on the cylinder, its other
-                # links WRAP_GAP off it, the tip round the cylinder by THUMB_WRAP (softer)
-                base_d, tip_d = points[-2], points[-1]
-                end = tip_d - r * (tip_d - base_d) / max(
-                    float(np.linalg.norm(tip_d - base_d)), 1e-9
-                )
+                # links WRAP_CLEAR off it, the tip round the cylinder by THUMB_WRAP (softer)
+                tip_d = points[-1]
+                end = _pad(points, r)
                 d = np.array([float(np.linalg.norm((end - center)[::2])) - (radius + r)])
-                inside = np.maximum(0.0, radius + r + WRAP_GAP - to_axis[: len(links) - 2])
+                inside = np.maximum(0.0, radius + r + WRAP_CLEAR - to_axis[: len(links) - 2])
                 where = 0.1 * (tip_d - target)
-                return np.concatenate((d, 3.0 * inside, where, 3.0 * off_palm, 0.003 * x))
+                return np.concatenate((3.0 * d, 3.0 * inside, where, 3.0 * off_palm, 0.003 * x))
             if wrap:
-                # the contact links on the cylinder, every other link WRAP_GAP off it
+                # the contact links on the cylinder, the middle link WRAP_CLEAR off it (the
+                # distal capsule's axis ends at its end sphere's centre, r before the tip)
+                to_axis = segs(np.vstack([points[:-1], _pad(points, r)]), center)
                 touching = [a % len(links) for a, _ in pairs]
                 d = to_axis[touching] - (radius + r)
                 others = [k for k in range(len(links) - 1) if k not in touching]
-                inside = np.maximum(0.0, radius + r + WRAP_GAP - to_axis[others])
+                inside = np.maximum(0.0, radius + r + WRAP_CLEAR - to_axis[others])
                 return np.concatenate((d, 3.0 * inside, 3.0 * off_palm, 0.003 * x))
             # fingertips, and the envelope's thumb: the tip on the far side of the cylinder;
             # no segment of the finger inside the cylinder but the touching ones
@@ -496,7 +542,44 @@ def _derive_one(
                 ),
                 key=lambda o: float(o.cost),
             ).x
-        q[idx] = solved[key]
+        return np.asarray(solved[key])
+
+    def wraps(cx: float) -> bool:
+        """Whether every finger's solved posture wraps the cylinder with its axis at ``cx``.
+
+        It puts the finger's contact links (a finger's proximal and distal links, the thumb's
+        distal) within :data:`WRAP_TOL` of the cylinder and its other links clear of it.
+        """
+        for finger in (*fingers[1:], fingers[0]):  # the thumb's solution costs the most
+            qq = robot.q0.copy()
+            own = [j for j in robot.fingers[finger] if j in robot.actuated_joints]
+            qq[robot.q_indices(own)] = solve(finger, cx)
+            gaps = capsule_gaps(qq, finger, np.array([cx, 0.0, cz]))
+            touching = [len(gaps) - 1] if finger == "thumb" else [0, len(gaps) - 1]
+            others = [k for k in range(len(gaps)) if k not in touching]
+            if np.max(np.abs(gaps[touching])) >= WRAP_TOL or np.min(gaps[others]) <= 0.0:
+                return False
+        return True
+
+    if envelope:  # the axis moves into the hand until the fingers wrap it (see the docstring)
+        shifts = np.arange(0.0, WRAP_SHIFT_MAX + 1e-9, WRAP_SHIFT_STEP)
+        at = next((float(x_far - dx) for dx in shifts if wraps(float(x_far - dx))), None)
+        if at is None:
+            raise RuntimeError(
+                f"{kind}-{size}: no axis x in [{x_far - WRAP_SHIFT_MAX:.3f}, {x_far:.3f}] m at "
+                "which every finger wraps the reference cylinder"
+            )
+        cx = at
+
+    contacts: list[StyleContact] = []
+    thumb_sign = 1.0
+    for finger in fingers:
+        joints = [j for j in robot.fingers[finger] if j in robot.actuated_joints]
+        idx = robot.q_indices(joints)
+        y = thumb_y if finger == "thumb" else _FINGER_Y[finger]
+        links = robot.links[finger] + [robot.tips[finger]]
+        center = np.array([cx, y, cz])
+        q[idx] = solve(finger, cx)
         q = robot.apply_couplings(q)
         # contact links and their assigned joints; the sign closes the link onto the object
         if envelope and finger != "thumb":
@@ -506,7 +589,6 @@ def _derive_one(
             # brings the distal link onto the reference cylinder first, with the other links
             # farthest off it at that moment
             best: tuple[float, str, float] | None = None
-            touch = radius + r
             for j in joints:
                 k = robot.q_index(j)
                 for sgn in (1.0, -1.0):
@@ -518,8 +600,7 @@ def _derive_one(
                         qo = q.copy()
                         qo[k] = value
                         qo = robot.apply_couplings(qo)
-                        gaps = [seg(qo, links[i], links[i + 1], center) - touch
-                                for i in range(len(links) - 1)]  # fmt: skip
+                        gaps = list(capsule_gaps(qo, finger, center))
                         if min(gaps) <= 0.0:
                             # the distal link first; score: the others' gap
                             if gaps[-1] <= 0.0 and value != start:
@@ -536,8 +617,7 @@ def _derive_one(
                         if abs(qo[k] - q[k]) < 0.5 * OPEN:
                             continue
                         qo = robot.apply_couplings(qo)
-                        clear = min(seg(qo, links[i], links[i + 1], center)
-                                    for i in range(len(links) - 1))  # fmt: skip
+                        clear = float(np.min(capsule_gaps(qo, finger, center)))
                         if best is None or clear > best[0]:
                             best = (clear, j, sgn)
             assert best is not None

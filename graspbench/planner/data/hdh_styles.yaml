@@ -510,45 +510,45 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.65883
-      thumb_abd: -0.11311
+      thumb_rot: 1.60658
+      thumb_abd: -0.11163
       thumb_mcp: -0.2
-      thumb_ip: 1.0753
-      thumb_dip: 1.0753
-      index_abd: 0.00036
-      index_mcp: 0.29259
-      index_pip: 0.83622
-      index_dip: 0.83622
-      middle_abd: 0.00015
-      middle_mcp: 0.3614
-      middle_pip: 0.96618
-      middle_dip: 0.96618
-      third_abd: 0.00015
-      third_mcp: 0.25886
-      third_pip: 0.83436
-      third_dip: 0.83436
+      thumb_ip: 1.15882
+      thumb_dip: 1.15882
+      index_abd: 3.0e-05
+      index_mcp: 0.42411
+      index_pip: 0.83348
+      index_dip: 0.83348
+      middle_abd: 0.00289
+      middle_mcp: 0.45998
+      middle_pip: 0.98904
+      middle_dip: 0.98904
+      third_abd: -0.00069
+      third_mcp: 0.38608
+      third_pip: 0.83489
+      third_dip: 0.83489
     grc:
       max:
         center:
-        - 0.07
+        - 0.066
         - 0.0
         - 0.155
         edges:
-        - 0.10158
+        - 0.09977
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.066
         - 0.0
         - 0.031
         edges:
-        - 0.01992
+        - 0.023
         - 0.074
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.066
         - 0.0
         - 0.031
         edges:
@@ -601,45 +601,45 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.63216
-      thumb_abd: -0.24179
+      thumb_rot: 1.6106
+      thumb_abd: -0.28694
       thumb_mcp: -0.2
-      thumb_ip: 1.06685
-      thumb_dip: 1.06685
-      index_abd: 0.00023
-      index_mcp: 0.26588
-      index_pip: 0.70222
-      index_dip: 0.70222
-      middle_abd: -0.00018
-      middle_mcp: 0.32047
-      middle_pip: 0.81441
-      middle_dip: 0.81441
-      third_abd: -0.0002
-      third_mcp: 0.23777
-      third_pip: 0.70138
-      third_dip: 0.70138
+      thumb_ip: 1.19431
+      thumb_dip: 1.19431
+      index_abd: -0.00021
+      index_mcp: 0.44498
+      index_pip: 0.69638
+      index_dip: 0.69638
+      middle_abd: 0.00355
+      middle_mcp: 0.4908
+      middle_pip: 0.82615
+      middle_dip: 0.82615
+      third_abd: 0.00077
+      third_mcp: 0.41064
+      third_pip: 0.70139
+      third_dip: 0.70139
     grc:
       max:
         center:
-        - 0.07
+        - 0.062
         - 0.0
         - 0.155
         edges:
-        - 0.11691
+        - 0.11402
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.062
         - 0.0
         - 0.0385
         edges:
-        - 0.02758
+        - 0.03076
         - 0.074
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.062
         - 0.0
         - 0.0385
         edges:
@@ -692,45 +692,45 @@ styles:
       joint: third_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.59139
-      thumb_abd: -0.36081
+      thumb_rot: 1.62122
+      thumb_abd: -0.49445
       thumb_mcp: -0.2
-      thumb_ip: 1.06302
-      thumb_dip: 1.06302
-      index_abd: 3.0e-05
-      index_mcp: 0.2468
-      index_pip: 0.60283
-      index_dip: 0.60283
-      middle_abd: -7.0e-05
-      middle_mcp: 0.29164
-      middle_pip: 0.70182
-      middle_dip: 0.70182
-      third_abd: 0.00043
-      third_mcp: 0.22265
-      third_pip: 0.60235
-      third_dip: 0.60235
+      thumb_ip: 1.27739
+      thumb_dip: 1.27739
+      index_abd: -0.00026
+      index_mcp: 0.50992
+      index_pip: 0.59743
+      index_dip: 0.59743
+      middle_abd: 0.0017
+      middle_mcp: 0.56316
+      middle_pip: 0.69976
+      middle_dip: 0.69976
+      third_abd: 0.00068
+      third_mcp: 0.47658
+      third_pip: 0.60636
+      third_dip: 0.60636
     grc:
       max:
         center:
-        - 0.07
+        - 0.055
         - 0.0
         - 0.155
         edges:
-        - 0.12949
+        - 0.12789
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.055
         - 0.0
         - 0.046
         edges:
-        - 0.04591
+        - 0.04698
         - 0.074
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.055
         - 0.0
         - 0.046
         edges:
@@ -774,19 +774,19 @@ styles:
       joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.65883
-      thumb_abd: -0.11311
+      thumb_rot: 1.60691
+      thumb_abd: -0.0853
       thumb_mcp: -0.2
-      thumb_ip: 1.0753
-      thumb_dip: 1.0753
-      index_abd: 0.00036
-      index_mcp: 0.29259
-      index_pip: 0.83622
-      index_dip: 0.83622
-      middle_abd: 0.00015
-      middle_mcp: 0.3614
-      middle_pip: 0.96618
-      middle_dip: 0.96618
+      thumb_ip: 1.10475
+      thumb_dip: 1.10475
+      index_abd: 0.00061
+      index_mcp: 0.37476
+      index_pip: 0.81119
+      index_dip: 0.81119
+      middle_abd: 0.00384
+      middle_mcp: 0.42214
+      middle_pip: 0.9652
+      middle_dip: 0.9652
       third_abd: 0.0
       third_mcp: 0.0
       third_pip: 0.0
@@ -794,25 +794,25 @@ styles:
     grc:
       max:
         center:
-        - 0.07
+        - 0.069
         - 0.0
         - 0.155
         edges:
-        - 0.10262
+        - 0.10197
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.069
         - -0.016
         - 0.031
         edges:
-        - 0.01895
+        - 0.02164
         - 0.042
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.069
         - -0.016
         - 0.031
         edges:
@@ -856,19 +856,19 @@ styles:
       joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.63216
-      thumb_abd: -0.24179
+      thumb_rot: 1.60629
+      thumb_abd: -0.25577
       thumb_mcp: -0.2
-      thumb_ip: 1.06685
-      thumb_dip: 1.06685
-      index_abd: 0.00023
-      index_mcp: 0.26588
-      index_pip: 0.70222
-      index_dip: 0.70222
-      middle_abd: -0.00018
-      middle_mcp: 0.32047
-      middle_pip: 0.81441
-      middle_dip: 0.81441
+      thumb_ip: 1.145
+      thumb_dip: 1.145
+      index_abd: 0.00089
+      index_mcp: 0.39976
+      index_pip: 0.68224
+      index_dip: 0.68224
+      middle_abd: 0.00311
+      middle_mcp: 0.45158
+      middle_pip: 0.80912
+      middle_dip: 0.80912
       third_abd: 0.0
       third_mcp: 0.0
       third_pip: 0.0
@@ -876,25 +876,25 @@ styles:
     grc:
       max:
         center:
-        - 0.07
+        - 0.065
         - 0.0
         - 0.155
         edges:
-        - 0.11661
+        - 0.11468
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.065
         - -0.016
         - 0.0385
         edges:
-        - 0.02694
+        - 0.02983
         - 0.042
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.065
         - -0.016
         - 0.0385
         edges:
@@ -938,19 +938,19 @@ styles:
       joint: middle_pip
       direction: 1.0
     posture:
-      thumb_rot: 1.59139
-      thumb_abd: -0.36081
+      thumb_rot: 1.61992
+      thumb_abd: -0.44707
       thumb_mcp: -0.2
-      thumb_ip: 1.06302
-      thumb_dip: 1.06302
-      index_abd: 3.0e-05
-      index_mcp: 0.2468
-      index_pip: 0.60283
-      index_dip: 0.60283
-      middle_abd: -7.0e-05
-      middle_mcp: 0.29164
-      middle_pip: 0.70182
-      middle_dip: 0.70182
+      thumb_ip: 1.2067
+      thumb_dip: 1.2067
+      index_abd: 0.00052
+      index_mcp: 0.45085
+      index_pip: 0.58904
+      index_dip: 0.58904
+      middle_abd: 0.00017
+      middle_mcp: 0.50233
+      middle_pip: 0.69332
+      middle_dip: 0.69332
       third_abd: 0.0
       third_mcp: 0.0
       third_pip: 0.0
@@ -958,25 +958,25 @@ styles:
     grc:
       max:
         center:
-        - 0.07
+        - 0.059
         - 0.0
         - 0.155
         edges:
-        - 0.12722
+        - 0.126
         - 0.3
         - 0.3
       min:
         center:
-        - 0.07
+        - 0.059
         - -0.016
         - 0.046
         edges:
-        - 0.0488
+        - 0.04975
         - 0.042
         - 0.01
       des:
         center:
-        - 0.07
+        - 0.059
         - -0.016
         - 0.046
         edges:
