@@ -147,10 +147,12 @@ def by_forearm(
     Fewest first (:func:`forearm_in_environment`), ties in eq. (3)'s order (cost plus fit):
     the wrist can bend (``arm_right_6`` 1.40 rad, ``arm_right_7`` 0.70 rad on TALOS), so a
     forearm in the environment at a straight wrist does not rule a pose out, but a pose whose
-    straight forearm already leaves the compartment is the likeliest to be reached clear
-    (heldout6 37_capsule_lying_shelf049: the poses the whole-body IK reaches clear have the
-    opposition turned 18 degrees towards the fridge's front, ranked 63rd and 80th of 130
-    (face, rotation, turn) groups in eq. (3)'s order and 2nd and 68th in this one).
+    straight forearm already leaves the compartment is the likelier to be reached clear. A
+    priority, not a filter; measured against eq. (3)'s order alone (2026-12-23, socp): the
+    poses the constrained IK reaches clear rank 8th and 5th of 130 (face, rotation, turn)
+    groups on heldout6 37_capsule_lying_shelf049 (7th and 15th by eq. 3), and the four
+    scenes the round plans plan in both orders (24_capsule_lying_shelf080 pose 1 at the waist
+    level in 8.4 s CPU in this one, at the squat level in 16.4 s by eq. 3).
     """
     if robot.floating or len(robot.arm_joints) < 4 or not environment:
         return sorted(cands, key=lambda c: c.match.cost + c.fit)
