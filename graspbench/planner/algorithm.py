@@ -7,7 +7,9 @@ For one palm candidate (style, OCP face, rotation) at one fallback level::
         for each finger
             for j in 1..m: sample dp_i; finger IK; close the assigned joint(s) by small steps
                 until the link-object distance < threshold (a finger that starts in the object
-                opens first, up to its joint limit); break if found and the finger is clear
+                opens first, up to its joint limit; a fingertip whose IK misses, or whose
+                links stay in the object fully open, aims once at other points of the
+                target's face: _clear_target); break if found and the finger is clear
                 of the environment
             if not found: next attempt
         build the ContactSet; break if the chosen check (graspbench.evaluate by name) passes
@@ -761,6 +763,69 @@ def fingertip_target(
     return np.asarray(centres[ok[np.argmin(np.linalg.norm(centres[ok] - ref, axis=1))]])
 
 
+#: sub-triangles per triangle edge of the lattice of touchable points (:func:`touchable_points`)
+_LATTICE = 6
+#: at most this many other fingertip targets are tried when a finger's links cross the object
+CLEAR_TARGETS = 8
+#: only this many lattice points nearest to the reference are tested for a clear ball
+_NEAREST = 256
+
+
+def touchable_points(
+    scene: Scene,
+    ref: FloatArray,
+    closing: FloatArray,
+    radius: float,
+    facing: FloatArray | None = None,
+) -> FloatArray:
+    """Surface points [m, world] a fingertip can touch, nearest to ``ref`` first: (n, 3).
+
+    The centres of a lattice on each mesh triangle (every triangle cut into ``_LATTICE``
+    squared sub-triangles, their centres: inside the face, off its edges) whose face the tip
+    moves into (outward normal . ``closing`` < 0, as :func:`fingertip_target`'s rule) and where a
+    fingertip ball of ``radius`` stands clear of the environment (:func:`_balls_clear`); of the
+    ``_NEAREST`` points nearest to ``ref``. ``facing``: only faces whose outward normal is
+    within :data:`SHARP_EDGE` of it (the same face, or its tessellation's neighbours).
+    """
+    if scene._mesh is None:
+        scene.surface_near(ref)
+    mesh = scene._mesh
+    v = np.asarray(closing, dtype=float)
+    normals = np.asarray(mesh.face_normals)
+    ok = normals @ v < 0.0
+    if facing is not None:
+        ok &= normals @ np.asarray(facing, dtype=float) > np.cos(SHARP_EDGE)
+    faces = np.flatnonzero(ok)
+    if len(faces) == 0:
+        return np.zeros((0, 3))
+    n = _LATTICE
+    bary = [((i + 1 / 3) / n, (j + 1 / 3) / n) for i in range(n) for j in range(n - i)]
+    bary += [((i + 2 / 3) / n, (j + 2 / 3) / n) for i in range(n - 1) for j in range(n - 1 - i)]
+    w = np.array([(1.0 - a - b, a, b) for a, b in bary])  # (k, 3) barycentric weights
+    tri = np.asarray(mesh.triangles)[faces]  # (f, 3, 3)
+    pts = np.einsum("kv,fvd->fkd", w, tri).reshape(-1, 3)
+    nrm = np.repeat(normals[faces], len(w), axis=0)
+    order = np.argsort(np.linalg.norm(pts - np.asarray(ref, dtype=float), axis=1), kind="stable")
+    pts, nrm = pts[order[:_NEAREST]], nrm[order[:_NEAREST]]
+    return pts[_balls_clear(scene, pts, nrm, radius)]
+
+
+def _opens_clear(scene: Scene, q: FloatArray, c: StyleContact, finger: str) -> bool:
+    """Whether the finger at ``q``, its assigned joint fully open, has no link in the object.
+
+    The closing (:func:`_close_contact`) opens the assigned joint of ``c`` at most to its limit
+    on the opening side; a finger whose links are in the object even there never starts
+    outside it (``closing_touch_when_open``).
+    """
+    robot = scene.robot
+    i = robot.q_index(c.joint)
+    lo, hi = robot.joint_limits
+    qq = q.copy()
+    qq[i] = lo[i] if c.direction > 0 else hi[i]
+    blocked, d, _ = _probe(scene, robot.apply_couplings(qq), [c.link], robot.links[finger])
+    return not blocked and d is not None
+
+
 def ball_aim(
     scene: Scene, q: FloatArray, link: str, tip: str, point: FloatArray, radius: float
 ) -> FloatArray:
@@ -790,6 +855,93 @@ def _finger_ik(scene: Scene, q: FloatArray, finger: str, link: str, target: Floa
     return ik.finger_ik(scene.robot, q, finger, link, target, method="dls")
 
 
+def _close_finger(
+    scene: Scene, qf: FloatArray, mine: list[StyleContact], envelope: bool, open_by: float
+) -> tuple[FloatArray, list[tuple[StyleContact, Any]]] | None:
+    """Close a finger's contacts in order (proximal first) from ``qf``; None if one fails.
+
+    A later contact's link yields (:func:`_close_contact`); every other link of the finger is
+    guarded: it may not touch the object first. An envelope's lone contact (its thumb) whose
+    own closing fails is closed by two joints (:func:`_hook`).
+    """
+    robot = scene.robot
+    found: list[tuple[StyleContact, Any]] = []
+    for n, c in enumerate(mine):
+        later = mine[n + 1] if n + 1 < len(mine) else None
+        skip = {c.link, later.link if later else ""}
+        guard = [lk for lk in robot.links[c.finger] if lk not in skip]
+        out = _close_contact(scene, qf, c, guard, later, open_by)
+        if out is None and envelope and len(mine) == 1:
+            out = _hook(scene, qf, c, guard, open_by)  # the envelope's thumb
+        if out is None:
+            return None
+        qf, d = out
+        found.append((StyleContact(c.finger, c.link, d[1], d[2]), d[0]) if isinstance(d, tuple)
+                     else (c, d))  # fmt: skip
+    return qf, found
+
+
+def _opening(scene: Scene, qf: FloatArray, c: StyleContact) -> float:
+    """How far [rad] a fingertip's assigned joint opens before closing: ``precontact`` of arc.
+
+    The tip's speed along its closing arc [m/rad] at ``qf`` sets it; at most ``open``.
+    """
+    p = scene.cfg["planner"]
+    robot = scene.robot
+    tip = robot.tips[c.finger]
+    k = robot.q_index(c.joint)
+    dq = qf.copy()
+    dq[k] += 1e-3
+    moved = robot.frame_pose(robot.apply_couplings(dq), tip)[:3, 3]
+    speed = float(np.linalg.norm(moved - robot.frame_pose(qf, tip)[:3, 3])) / 1e-3
+    return min(float(p["precontact"]) / max(speed, 1e-6), float(p["open"]))
+
+
+def _clear_target(
+    scene: Scene,
+    q: FloatArray,
+    c: StyleContact,
+    ref: FloatArray,
+    closing: FloatArray,
+    radius: float,
+    shift: FloatArray,
+    ball: bool,
+    tried: FloatArray,
+) -> FloatArray | None:
+    """A finger posture reaching a touchable point with every link out of the object, or None.
+
+    Algorithm 1 solves the finger IK to the fingertip target and closes from there; a posture
+    whose links stay in the object with the assigned joint fully open (:func:`_opens_clear`:
+    the finger reaching a side face past the object's edge) is no valid start. The other
+    touchable points (:func:`touchable_points`, nearest to ``ref`` first, each at least a
+    fingertip ball's ``radius`` from every point tried, ``tried`` the first) are aimed at in
+    turn (+ the sample's ``shift``, the ball aimed with ``ball``, as the first target), at most
+    :data:`CLEAR_TARGETS` finger IKs; the first posture that opens clear is returned.
+    """
+    p = scene.cfg["planner"]
+    robot = scene.robot
+    tip = robot.tips[c.finger]
+    seen = [np.asarray(tried, dtype=float)]
+    solved = 0
+    _, facing = scene.surface_near(tried)
+    for point in touchable_points(scene, ref, closing, radius, facing):
+        if solved >= CLEAR_TARGETS:
+            break
+        if min(float(np.linalg.norm(point - t)) for t in seen) < radius:
+            continue
+        seen.append(point)
+        aim = ball_aim(scene, q, c.link, tip, point, radius) if ball else point
+        solved += 1
+        r = _finger_ik(scene, q, c.finger, tip, aim + shift)
+        if not (r.success or r.position_error < float(p["finger_ik_tol"])):
+            continue
+        qf = robot.apply_couplings(np.asarray(r.q))
+        if _opens_clear(scene, qf, c, c.finger):
+            scene.count("fingertip_target_cleared")
+            return qf
+    return None
+
+
 def _place_finger(
     scene: Scene,
     q: FloatArray,
@@ -801,6 +953,10 @@ def _place_finger(
     """Algorithm 1's inner finger loop: sample dp_i, finger IK, close onto the object.
 
     ``ball``: a fingertip's IK aims its ball at the target (:func:`ball_aim`), not its tip.
+    A fingertip sample whose finger IK misses its target, or whose closing fails with the
+    finger's links in the object even fully open, tries, once, a posture that reaches another
+    touchable point of the target's face with every link out of the object
+    (:func:`_clear_target`) and closes from there.
     """
     p = scene.cfg["planner"]
     robot = scene.robot
@@ -817,6 +973,7 @@ def _place_finger(
         qf = q.copy()
         dp = scene.rng.uniform(-1.0, 1.0, 3) * float(p["finger_offset"])
         ref = robot.frame_pose(q, tip)[:3, 3]
+        shift = palm_pose[:3, :3] @ dp
         if fingertip:
             # finger IK puts the tip on a surface point it can touch near its reference
             # position (+ dp_i, fingertip_target); the assigned joint is then opened so that
@@ -826,47 +983,44 @@ def _place_finger(
             dq[k] += 1e-3 * mine[0].direction
             closing = robot.frame_pose(robot.apply_couplings(dq), tip)[:3, 3] - ref
             radius = tip_radius(robot, mine[0].link)
-            point = fingertip_target(scene, ref, closing, radius)
+            surface = fingertip_target(scene, ref, closing, radius)
+            point = surface
             if ball:  # the fingertip ball, not the tip's end, touches the target
                 point = ball_aim(scene, q, mine[0].link, tip, point, radius)
-            target = point + palm_pose[:3, :3] @ dp
+            target = point + shift
         else:
-            target = ref + palm_pose[:3, :3] @ dp
+            target = ref + shift
         if fingertip or float(p["finger_offset"]) > 0:
             r = _finger_ik(scene, q, finger, tip, target)
-            if not (r.success or r.position_error < float(p["finger_ik_tol"])):
-                continue  # the closing below makes up for a miss within finger_ik_tol
-            qf = robot.apply_couplings(np.asarray(r.q))
-        if not envelope:
-            k = robot.q_index(mine[0].joint)
-            dq = qf.copy()
-            dq[k] += 1e-3
-            moved = robot.frame_pose(robot.apply_couplings(dq), tip)[:3, 3]
-            speed = float(np.linalg.norm(moved - robot.frame_pose(qf, tip)[:3, 3])) / 1e-3
-            # tip speed along the closing arc [m/rad] sets the opening
-            open_by = min(float(p["precontact"]) / max(speed, 1e-6), float(p["open"]))
-        # close the contacts in order (proximal first); a later contact's link yields
-        found: list[tuple[StyleContact, Any]] = []
-        for n, c in enumerate(mine):
-            later = mine[n + 1] if n + 1 < len(mine) else None
-            # every other link of the finger is guarded: it may not touch the object first
-            skip = {c.link, later.link if later else ""}
-            guard = [lk for lk in robot.links[finger] if lk not in skip]
-            out = _close_contact(scene, qf, c, guard, later, open_by)
-            if out is None and envelope and len(mine) == 1:
-                out = _hook(scene, qf, c, guard, open_by)  # the envelope's thumb
-            if out is None:
-                break
-            qf, d = out
-            found.append((StyleContact(c.finger, c.link, d[1], d[2]), d[0]) if isinstance(d, tuple)
-                         else (c, d))  # fmt: skip
-        else:
-            # a finger closed into the table is this sample's failure, not the attempt's: the
-            # next dp_i is tried (the grasp's own collision test would reject the whole attempt)
-            if links_in_environment(robot, qf, robot.links[finger], scene.environment):
-                scene.count("finger_in_environment")
+            if r.success or r.position_error < float(p["finger_ik_tol"]):
+                qf = robot.apply_couplings(np.asarray(r.q))  # the closing makes up for a miss
+            elif not fingertip:
                 continue
-            return qf, found
+            else:  # the finger does not reach the target: another point of its face
+                cleared = _clear_target(
+                    scene, q, mine[0], ref, closing, radius, shift, ball, surface
+                )
+                if cleared is None:
+                    continue
+                qf = cleared
+        if not envelope:
+            open_by = _opening(scene, qf, mine[0])
+        out = _close_finger(scene, qf, mine, envelope, open_by)
+        if out is None and fingertip and not _opens_clear(scene, qf, mine[0], finger):
+            cleared = _clear_target(scene, q, mine[0], ref, closing, radius, shift, ball, surface)
+            if cleared is not None:
+                out = _close_finger(
+                    scene, cleared, mine, envelope, _opening(scene, cleared, mine[0])
+                )
+        if out is None:
+            continue
+        qf, found = out
+        # a finger closed into the table is this sample's failure, not the attempt's: the
+        # next dp_i is tried (the grasp's own collision test would reject the whole attempt)
+        if links_in_environment(robot, qf, robot.links[finger], scene.environment):
+            scene.count("finger_in_environment")
+            continue
+        return qf, found
     return None
 
 
