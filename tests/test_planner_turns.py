@@ -80,3 +80,24 @@ def test_the_turned_round_follows_only_attempts_the_environment_stopped() -> Non
     assert not turns.stopped_by_environment({"rejected_environment": 3, "rejected_fingers": 1})
     assert not turns.stopped_by_environment({"blocked_by_environment": 2,
                                              "rejected_weight_not_held": 2})  # fmt: skip
+
+
+def test_a_turned_opposition_must_span_the_section_at_the_farthest_finger() -> None:
+    # across an opposition turned by psi the section's chord is D / cos psi at every spread s,
+    # centred s tan psi off the thumb's line: a finger 32 mm out needs that much more opening
+    from graspbench.planner.styles import _FINGER_Y
+
+    m0 = _match("fingertip4-mid", _roll(AXIS))
+    gmax = float(m0.style.grc_max.edges[0])
+    spread = max(abs(_FINGER_Y[c.finger]) for c in m0.style.contacts if c.finger in _FINGER_Y)
+    assert spread == pytest.approx(0.032)
+    psi = math.atan(0.5)
+    d = 0.5 * (gmax * math.cos(psi) + (gmax - spread * math.tan(psi)) * math.cos(psi))
+    assert d / math.cos(psi) < gmax < d / math.cos(psi) + spread * math.tan(psi)  # in between
+    box = OCP(np.array([0.5, 0.0, 0.8]), np.eye(3), np.array([0.18, d, d]), axis_of_revolution=AXIS)
+    m = match(m0.style, box, 0.1)
+    assert m is not None
+    kept = {round(abs(c.turn[1]), 9) for c in turns.turned_poses(m, box, 0.5)}
+    assert round(psi, 9) not in kept  # the widest turn no longer fits at the far finger
+    for p in kept:
+        assert d / math.cos(p) + spread * math.tan(p) < gmax

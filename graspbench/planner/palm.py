@@ -163,7 +163,7 @@ def _slide(style: GraspStyle, box: OCP, face: Face, mass: float = 0.0) -> float 
     """
     axis = box.axis_of_revolution
     across = axis is not None and abs(float(axis @ face.normal)) < 0.5
-    if style.kind in FACE_KINDS and mass > style.mass_max:
+    if style.kind in FACE_KINDS and mass >= style.mass_max:  # eq. 4-5 took it by mass_limit
         if across and face.normal[2] >= np.abs(box.rotation[2]).max() - 1e-9:
             return -pinch_depth(0.5 * face.depth)
         return None
@@ -388,14 +388,15 @@ def palm_candidates(
     deferred : a list to receive those poses instead (the free candidates alone are returned):
         the planner tries the free ones first and :func:`cleared_candidates` only after them.
     poses : the nominal poses to visit, in this order, instead of those of ``matches`` by eq.
-        (3) (the turned poses of :func:`graspbench.planner.turns.turned_poses`).
+        (3), already screened for the hand (the turned poses of
+        :func:`graspbench.planner.turns.turned_candidates`).
     """
     if poses is None:
         nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
         nominal.sort(key=lambda c: c.match.cost + c.fit)
-    else:
+        nominal = [c for c in nominal if _hand_clear(robot, c, environment, palm_offset)]
+    else:  # screened by their maker (turns.turned_candidates), once for every level
         nominal = list(poses)
-    nominal = [c for c in nominal if _hand_clear(robot, c, environment, palm_offset)]
     reach_check = None
     if not robot.floating and level == "arm":
         shoulder, far = arm_reach(robot)

@@ -41,6 +41,7 @@ from numpy.typing import NDArray
 from graspbench.planner.ocp import OCP
 from graspbench.planner.palm import PalmCandidate, _hand_clear, nominal_poses
 from graspbench.planner.selection import StyleMatch
+from graspbench.planner.styles import _FINGER_Y
 
 FloatArray = NDArray[np.float64]
 
@@ -64,7 +65,10 @@ def turned_poses(match: StyleMatch, box: OCP, friction: float) -> list[PalmCandi
     and opposition axes both lie across the axis, each turned about its approach by ``psi``
     in ``k / PSI_STEPS * atan(friction)`` (``k = -PSI_STEPS .. PSI_STEPS``), less the box's
     own poses (``theta = psi = 0``). A turned opposition axis must find the round section's
-    chord along it, ``D / cos psi``, within GRCmax and beyond GRCmin. ``[]`` for a box that
+    extent along it within GRCmax and beyond GRCmin: ``D / cos psi`` at every spread ``s``
+    across it, centred ``s tan psi`` off the thumb's line, so ``D / cos psi + s_max |tan psi|``
+    with ``s_max`` the style's farthest finger from the thumb's plane (the reference spread,
+    ``styles._FINGER_Y``). ``[]`` for a box that
     is not a body of revolution. Each candidate's ``turn`` is ``(theta, psi)`` [rad].
     """
     axis = box.axis_of_revolution
@@ -75,6 +79,7 @@ def turned_poses(match: StyleMatch, box: OCP, friction: float) -> list[PalmCandi
     gmax, gmin = style.grc_max.edges, style.grc_min.edges
     grc_from_palm = np.linalg.inv(style.grc_des.pose)
     limit = math.atan(friction)
+    spread = max((abs(_FINGER_Y.get(c.finger, 0.0)) for c in style.contacts), default=0.0)
     psis = [k / PSI_STEPS * limit for k in range(-PSI_STEPS, PSI_STEPS + 1)]
     out = []
     for j in range(AXIS_STEPS):
@@ -88,7 +93,10 @@ def turned_poses(match: StyleMatch, box: OCP, friction: float) -> list[PalmCandi
             for psi in psis:
                 if j == 0 and psi == 0.0:
                     continue  # the box's own pose (an earlier round's)
-                width = chord / math.cos(psi)
+                # across the turned opposition the section spans D / cos psi at every spread
+                # s, its middle shifted by s tan psi: the hand opens from the thumb (s = 0) to
+                # the farthest finger's side
+                width = chord / math.cos(psi) + spread * abs(math.tan(psi))
                 if not gmin[0] < width < gmax[0]:
                     continue
                 grc = cand.grc_pose.copy()
@@ -118,10 +126,19 @@ def _forearm(robot: Any) -> list[tuple[Any, FloatArray]]:
         q = robot.q0.copy()
         q[robot.q_indices(robot.arm_joints[-3:])] = 0.0
         palm_inv = np.linalg.inv(robot.frame_pose(q, robot.palm_frame))
-        _FOREARM[robot.name] = [
-            (g, palm_inv @ g.pose) for g in collision.link_geometries(robot, q, links)
+        _FOREARM[robot.name] = [  # private objects: the link cache's are not moved here
+            (replace(g, obj=_copy(g.obj)), palm_inv @ g.pose)
+            for g in collision.link_geometries(robot, q, links)
         ]
     return _FOREARM[robot.name]
+
+
+def _copy(obj: Any) -> Any:
+    """A collision object of its own (fcl objects not shared) with ``obj``'s shape and pose."""
+    from graspbench.robots.collision import CollisionObject
+
+    return CollisionObject(obj.kind, obj.mesh, obj.pose.copy(), dict(obj.params), obj.name,
+                           obj.geometry)  # fmt: skip
 
 
 def forearm_in_environment(robot: Any, palm_pose: FloatArray, environment: Sequence[Any]) -> int:
