@@ -108,3 +108,29 @@ def test_no_grasp_with_one_thumb_contact_holds_more_than_two_mu_fmax_on_a_lying_
     normals = np.array([[1.0, 0.0, 0.0]] + [[-1.0, 0.0, 0.0]] * 3)
     flat = max_held_mass(points, normals, np.zeros(3), np.array([0.0, 0.0, -1.0]))
     assert flat == pytest.approx(FLAT, rel=1e-4)
+
+
+def test_the_heavy_pinch_needs_a_level_roll_and_a_positive_radius():
+    from graspbench.exceptions import ConfigError
+
+    pinch = _style("pinch4-mid")
+    # a standing roll: no face across its axis looks up, so no pose of it holds more
+    standing = OCP(CENTRE, np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]),
+                   np.array([0.173, 2 * RADIUS, 2 * RADIUS]),
+                   axis_of_revolution=np.array([0.0, 0.0, 1.0]))  # fmt: skip
+    assert mass_limit(pinch, standing) == pinch.mass_max
+    assert match(pinch, standing, 0.61) is None  # eq. 4-5 name it as ruled out by mass
+    # the lying roll turned 30 degrees about its axis: the top face leans, the weight with it
+    c, s = np.cos(np.radians(30.0)), np.sin(np.radians(30.0))
+    turned = OCP(CENTRE, np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]),
+                 np.array([0.173, 2 * RADIUS, 2 * RADIUS]),
+                 axis_of_revolution=np.array([1.0, 0.0, 0.0]))  # fmt: skip
+    assert mass_limit(pinch, turned) == pinch.mass_max
+    level = _box(np.array([1.0, 0.0, 0.0]))
+    m = match(pinch, level, 0.61)
+    assert m is not None and palm.nominal_poses(m, level)  # from above, below the chord
+    for bad in (0.0, -0.01):
+        with pytest.raises(ConfigError, match="radius"):
+            pinch_depth(bad)
+        with pytest.raises(ConfigError, match="radius"):
+            pinch_max_tilt(bad)

@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP, Face
 from graspbench.planner.selection import StyleMatch
-from graspbench.planner.styles import FACE_KINDS, GraspStyle, pinch_depth
+from graspbench.planner.styles import FACE_KINDS, GraspStyle, lies_level, pinch_depth
 from graspbench.planner.wholebody import ReachResult, reach, wrist_norm
 
 FloatArray = NDArray[np.float64]
@@ -148,7 +148,8 @@ def _slide(style: GraspStyle, box: OCP, face: Face, mass: float = 0.0) -> float 
 
     An object heavier than that (``mass`` above the style's ``mass_max``, which eq. 4-5 admit
     by :func:`~graspbench.planner.styles.mass_limit`) approached from above (``face`` the box's
-    most upward face, so the weight pulls along the approach) is gripped below the widest
+    most upward face, the box lying level, :func:`~graspbench.planner.styles.lies_level`, so
+    the weight pulls along the approach) is gripped below the widest
     chord instead, where the inward normals face the palm and the normal forces carry part of
     the weight: GRCdes's centre goes past the box centre by
     :func:`~graspbench.planner.styles.pinch_depth`, the deepest tilt that keeps the fingertips
@@ -164,7 +165,8 @@ def _slide(style: GraspStyle, box: OCP, face: Face, mass: float = 0.0) -> float 
     axis = box.axis_of_revolution
     across = axis is not None and abs(float(axis @ face.normal)) < 0.5
     if style.kind in FACE_KINDS and mass >= style.mass_max:  # eq. 4-5 took it by mass_limit
-        if across and face.normal[2] >= np.abs(box.rotation[2]).max() - 1e-9:
+        up = across and face.normal[2] >= np.abs(box.rotation[2]).max() - 1e-9
+        if up and lies_level(box):  # the weight along the approach, as the table has it
             return -pinch_depth(0.5 * face.depth)
         return None
     if style.kind in FACE_KINDS and across:

@@ -41,6 +41,7 @@ found hold the object's weight (:data:`WEIGHT_CHECKED_KINDS`).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cache
@@ -862,6 +863,8 @@ def pinch_max_tilt(radius: float) -> float:
     """
     from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
 
+    if not radius > 0.0:
+        raise ConfigError(f"a round section's radius must be > 0 m, got {radius!r}")
     return float(np.arcsin(np.clip((radius - r - WRAP_GAP) / (radius + r), 0.0, 1.0)))
 
 
@@ -874,6 +877,8 @@ def pinch_depth(radius: float) -> float:
     """
     from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
 
+    if not radius > 0.0:
+        raise ConfigError(f"a round section's radius must be > 0 m, got {radius!r}")
     return max(0.0, radius - r - WRAP_GAP)
 
 
@@ -891,6 +896,27 @@ def round_section_radius(style: GraspStyle, box: Any) -> float | None:
     return 0.5 * float(min(across)) if across else None
 
 
+#: [rad] the heavy pinch's approach is straight down to within this (the box's PCA axes are
+#: level to rounding on a lying object): :func:`pinch_tilt_masses` holds for the weight along
+#: the approach, and a box tilted about its axis of revolution (the turned round's, or a roll
+#: pointing straight ahead, which :meth:`~graspbench.planner.ocp.OCP.turned_to` leaves as
+#: PCA gave it) would put part of the weight across it
+PINCH_LEVEL = math.radians(0.1)
+
+
+def lies_level(box: Any) -> bool:
+    """Whether a body of revolution's box lies with its axis level and a face straight up.
+
+    The heavy pinch (:func:`mass_limit`, ``palm._slide``) approaches from straight above;
+    within :data:`PINCH_LEVEL` of it.
+    """
+    axis = getattr(box, "axis_of_revolution", None)
+    if axis is None:
+        return False
+    up = float(np.abs(np.asarray(box.rotation)[2]).max())  # the most upward face's normal z
+    return abs(float(axis[2])) <= math.sin(PINCH_LEVEL) and up >= math.cos(PINCH_LEVEL)
+
+
 def mass_limit(style: GraspStyle, box: Any) -> float:
     """The largest object mass [kg] a style may hold on a box (the upper bound of eq. 4-5).
 
@@ -899,13 +925,15 @@ def mass_limit(style: GraspStyle, box: Any) -> float:
     (:func:`pinch_max_tilt`, :func:`pinch_tilt_masses`) when that is more, rounded down to 10 g:
     below the widest chord the inward normals face the palm, so the normal forces carry part of
     the weight and the 2 mu fmax of flat faces no longer bounds it (5 N at fmax 5 N, mu 0.5;
-    0.60, 0.68 and 0.83 kg at 5, 10 and 20 degrees). An upper bound: the contacts a closing
-    finds lie at or above the asked tilt, and Algorithm 1 weighs every pinch grasp
+    0.60, 0.68 and 0.83 kg at 5, 10 and 20 degrees); only for a box that lies level
+    (:func:`lies_level`: its axis level, a face straight up, where the pinch approaches from
+    above), as no other face offers that pose (``palm._slide``). An upper bound: the contacts
+    a closing finds lie at or above the asked tilt, and Algorithm 1 weighs every pinch grasp
     (:data:`WEIGHT_CHECKED_KINDS`).
     """
     radius = round_section_radius(style, box)
-    if radius is None:
-        return style.mass_max
+    if radius is None or not lies_level(box):
+        return style.mass_max  # the table holds for the weight along a straight-down approach
     masses = pinch_tilt_masses(style.hand, style.name)
     k = min(int(pinch_max_tilt(radius) / PINCH_TILT_STEP + 1e-9), len(masses) - 1)
     return max(style.mass_max, float(np.floor(masses[k] * 100.0) / 100.0))
