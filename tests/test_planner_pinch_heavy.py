@@ -40,8 +40,8 @@ def _style(name: str):  # type: ignore[no-untyped-def]
 
 
 def test_tilted_reference_contacts_hold_more_and_the_flat_limit_is_the_styles():
-    masses = pinch_tilt_masses("hdh", "pinch4-mid")
-    assert masses[0] == pytest.approx(0.510, abs=0.002)  # the style's 0.50 kg, rounded down
+    masses = pinch_tilt_masses(_style("pinch4-mid"))
+    assert masses[0] == pytest.approx(0.510, abs=0.002)  # 2 mu fmax / g; the style's range 0.50
     assert masses[10] == pytest.approx(0.679, abs=0.003)  # 10 degrees below the chord
     assert masses[20] == pytest.approx(0.827, abs=0.003)
     assert np.all(np.diff(masses[:40]) > 0)
@@ -134,3 +134,12 @@ def test_the_heavy_pinch_needs_a_level_roll_and_a_positive_radius():
             pinch_depth(bad)
         with pytest.raises(ConfigError, match="radius"):
             pinch_max_tilt(bad)
+
+
+def test_the_tilt_table_is_the_given_styles_own():
+    from dataclasses import replace
+
+    pinch = _style("pinch4-mid")
+    renamed = replace(pinch, name="my-pinch")  # a user's style file: no packaged name
+    assert np.array_equal(pinch_tilt_masses(renamed), pinch_tilt_masses(pinch))
+    assert mass_limit(renamed, _box(np.array([1.0, 0.0, 0.0]))) == 0.87

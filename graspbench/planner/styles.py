@@ -829,8 +829,7 @@ def pinch_contacts(
 PINCH_TILT_STEP = np.radians(1.0)
 
 
-@cache
-def pinch_tilt_masses(hand: str, name: str) -> FloatArray:
+def pinch_tilt_masses(style: GraspStyle) -> FloatArray:
     """What a pinch style's reference contacts hold [kg] with their normals tilted to the palm.
 
     Entry ``k`` is the mass held (:func:`max_held_mass`, :data:`PINCH_LOAD`, the weight along
@@ -839,17 +838,25 @@ def pinch_tilt_masses(hand: str, name: str) -> FloatArray:
     opposition axis towards the palm: the contacts of a round section placed that far below its
     widest chord, where the surface faces the palm and carries the weight partly by its normal
     force. Tilts 0 to 60 degrees; entry 0 is the flat faces' limit (the style's mass range).
+    Computed from ``style``'s own posture, fingers and GRCdes (a style of a user's file as well
+    as a packaged one), once per distinct style.
     """
-    from graspbench.robots import load
+    key = (style.hand, tuple(sorted(style.posture.items())), style.fingers,
+           style.grc_des.center.tobytes())  # fmt: skip
+    if key not in _TILT_MASSES:
+        from graspbench.robots import load
 
-    style = load_styles(hand, [name])[0]
-    points, normals = pinch_contacts(load(hand), style.posture, style.fingers)
-    gravity = np.array([0.0, 0.0, 1.0])
-    out = []
-    for tilt in np.arange(0.0, np.radians(60.0) + 1e-9, PINCH_TILT_STEP):
-        turned = np.cos(tilt) * normals - np.sin(tilt) * gravity  # towards the palm: -z
-        out.append(max_held_mass(points, turned, style.grc_des.center, gravity))
-    return np.asarray(out)
+        points, normals = pinch_contacts(load(style.hand), style.posture, style.fingers)
+        gravity = np.array([0.0, 0.0, 1.0])
+        out = []
+        for tilt in np.arange(0.0, np.radians(60.0) + 1e-9, PINCH_TILT_STEP):
+            turned = np.cos(tilt) * normals - np.sin(tilt) * gravity  # towards the palm: -z
+            out.append(max_held_mass(points, turned, style.grc_des.center, gravity))
+        _TILT_MASSES[key] = np.asarray(out)
+    return _TILT_MASSES[key]
+
+
+_TILT_MASSES: dict[tuple[Any, ...], FloatArray] = {}
 
 
 def pinch_max_tilt(radius: float) -> float:
@@ -934,7 +941,7 @@ def mass_limit(style: GraspStyle, box: Any) -> float:
     radius = round_section_radius(style, box)
     if radius is None or not lies_level(box):
         return style.mass_max  # the table holds for the weight along a straight-down approach
-    masses = pinch_tilt_masses(style.hand, style.name)
+    masses = pinch_tilt_masses(style)
     k = min(int(pinch_max_tilt(radius) / PINCH_TILT_STEP + 1e-9), len(masses) - 1)
     return max(style.mass_max, float(np.floor(masses[k] * 100.0) / 100.0))
 
