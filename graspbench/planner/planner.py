@@ -237,9 +237,10 @@ def _search(
     """Algorithm 1 on the palm candidates of ``matches`` at each fallback level in turn.
 
     ``turned``: the candidates are the poses turned about a body of revolution's axis and the
-    approach, the hand clear of the environment, fewest forearm links in it first
-    (:func:`graspbench.planner.turns.turned_candidates`, at the scenario's friction; screened
-    once for every level), instead of the box's own.
+    approach, the hand clear of the environment (:func:`graspbench.planner.turns.turned_candidates`,
+    at the scenario's friction; screened once for every level), instead of the box's own; their
+    order, fewest forearm links in the environment first, decides which (region, face,
+    rotation, turn) groups get their IK solved, and the solved ones are ranked as the box's own.
 
     Fills ``result`` with the first grasp found and returns ``"found"``; ``"timeout"`` once
     ``planner.max_time`` has passed; ``"none"`` when every candidate at every level failed

@@ -86,10 +86,12 @@ def rim_boxes(mesh: trimesh.Trimesh, box: OCP, first_region: int) -> list[OCP]:
 def rim_matches(
     styles: Sequence[GraspStyle], boxes: Sequence[OCP], mass: float
 ) -> list[StyleMatch]:
-    """Every (style, rim box) pair that passes eq. (1), (2), (4), (5), ranked by eq. (3).
+    """Every (style, box) pair that passes eq. (1), (2), (4), (5), ranked by eq. (3).
 
-    All kinds together (the rim round follows both rounds of the object's own boxes): the
-    matches of the seed's kinds and of the others (:func:`select_styles` of each), by cost.
+    All kinds together: the matches of the seed's kinds and of the others
+    (:func:`select_styles` of each), by cost. The rounds that follow both rounds of the
+    object's own boxes use it: the rim round on the quarters about a hole, and the turned round
+    (planner._rounds) on the boxes of a body of revolution.
     """
     seed = [s for s in styles if s.kind in SEED_KINDS]
     rest = [s for s in styles if s.kind not in SEED_KINDS]

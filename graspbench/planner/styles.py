@@ -76,8 +76,9 @@ PALM_CLEARANCE = 0.005
 #: least gap [m] between a finger link that is not adjacent to the palm and the palm box in a
 #: reference posture (the hand must not collide with itself)
 PALM_GAP = 0.006
-#: gap [m] between the envelope thumb's non-contact links (and a pinch finger's) and the
-#: reference object: the contact link touches first when closing
+#: gap [m] between a pinch finger's non-contact links and the reference box (the contact link
+#: touches first when closing), and between a heavy pinch's end spheres and the far side of the
+#: round section it grips (:func:`pinch_max_tilt`, where a lying object meets its support)
 WRAP_GAP = 0.004
 #: clearance [m] of an envelope finger's middle link from the reference cylinder while its
 #: proximal and distal links touch it: the closing's contact distance (the scenario's
