@@ -810,7 +810,7 @@ def touchable_points(
     return pts[_balls_clear(scene, pts, nrm, radius)]
 
 
-def _opens_clear(scene: Scene, q: FloatArray, c: StyleContact, finger: str) -> bool:
+def _opens_clear(scene: Scene, q: FloatArray, c: StyleContact) -> bool:
     """Whether the finger at ``q``, its assigned joint fully open, has no link in the object.
 
     The closing (:func:`_close_contact`) opens the assigned joint of ``c`` at most to its limit
@@ -822,7 +822,7 @@ def _opens_clear(scene: Scene, q: FloatArray, c: StyleContact, finger: str) -> b
     lo, hi = robot.joint_limits
     qq = q.copy()
     qq[i] = lo[i] if c.direction > 0 else hi[i]
-    blocked, d, _ = _probe(scene, robot.apply_couplings(qq), [c.link], robot.links[finger])
+    blocked, d, _ = _probe(scene, robot.apply_couplings(qq), [c.link], robot.links[c.finger])
     return not blocked and d is not None
 
 
@@ -936,7 +936,7 @@ def _clear_target(
         if not (r.success or r.position_error < float(p["finger_ik_tol"])):
             continue
         qf = robot.apply_couplings(np.asarray(r.q))
-        if _opens_clear(scene, qf, c, c.finger):
+        if _opens_clear(scene, qf, c):
             scene.count("fingertip_target_cleared")
             return qf
     return None
@@ -1006,7 +1006,7 @@ def _place_finger(
         if not envelope:
             open_by = _opening(scene, qf, mine[0])
         out = _close_finger(scene, qf, mine, envelope, open_by)
-        if out is None and fingertip and not _opens_clear(scene, qf, mine[0], finger):
+        if out is None and fingertip and not _opens_clear(scene, qf, mine[0]):
             cleared = _clear_target(scene, q, mine[0], ref, closing, radius, shift, ball, surface)
             if cleared is not None:
                 out = _close_finger(
