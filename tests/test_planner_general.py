@@ -22,6 +22,7 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout6/planner_heldout6.yaml",
     "experiments/scenarios/heldout7/planner_heldout7.yaml",
     "experiments/scenarios/heldout8/planner_heldout8.yaml",
+    "experiments/scenarios/heldout9/planner_heldout9.yaml",
 ]
 
 
