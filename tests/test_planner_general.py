@@ -23,6 +23,7 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout7/planner_heldout7.yaml",
     "experiments/scenarios/heldout8/planner_heldout8.yaml",
     "experiments/scenarios/heldout9/planner_heldout9.yaml",
+    "experiments/scenarios/heldout10/planner_heldout10.yaml",
 ]
 
 
