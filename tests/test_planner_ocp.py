@@ -87,6 +87,28 @@ def test_vase_splits_into_three_regions_with_the_shared_faces_blocked():
                 assert abs(f.normal[2]) > 0.99
 
 
+def test_a_squat_body_of_revolution_splits_along_its_axis_not_its_longest_edge():
+    # 96 mm wide and 80 mm tall: the longest box edge lies across the axis, where the radius
+    # profile is every section's chord at once. Split along z, the 30 mm neck between the foot
+    # and the 96 mm shoulder is a region of its own, as a tall vase's waist is.
+    profile = [(0.040, 0.0), (0.040, 0.025), (0.015, 0.030), (0.015, 0.050), (0.048, 0.055)]
+    profile += [(0.048, 0.080)]  # (radius, z) [m]
+    squat = objects.shapes.revolved("squat_vase", profile, mass=0.2)
+    whole = ocp_from_mesh(squat.mesh)
+    assert whole.edges[0] > whole.edges[2] + 0.01  # wider than tall
+    assert abs(whole.rotation[2, 0]) < 1e-6  # the longest edge is horizontal
+    boxes = split_regions(squat.mesh)
+    assert len(boxes) == 3
+    heights = [b.center[2] for b in boxes]
+    assert heights == sorted(heights) or heights == sorted(heights, reverse=True)
+    widths = sorted(float(np.max(b.edges[:2])) for b in boxes)
+    # the neck's box holds the slopes into it (63 mm), still well under the foot's and the top's
+    assert widths[0] < 0.07 and widths[1] == pytest.approx(0.080, abs=0.002)
+    assert widths[2] == pytest.approx(0.096, abs=0.002)
+    middle = sorted(boxes, key=lambda b: b.center[2])[1]
+    assert float(np.max(middle.edges[:2])) == widths[0]
+
+
 def test_face_on_the_table_is_not_free():
     can = objects.load("can_350ml")
     table = objects.table(0.72)

@@ -358,6 +358,18 @@ def _slab(
     return trimesh.Trimesh(**trimesh.triangles.to_kwargs(triangles), process=False)
 
 
+def _split_axis(box: OCP) -> int:
+    """The box axis :func:`split_regions` cuts along: a body's axis of revolution, else the longest.
+
+    A body of revolution's radius varies along its axis only; across it, the profile is the
+    chord of every section at once and says nothing of a neck or a shoulder. When such a body
+    is wider than it is tall (a squat vase), its longest box axis lies across it.
+    """
+    if box.axis_of_revolution is None:
+        return 0
+    return int(np.argmax(np.abs(box.rotation.T @ box.axis_of_revolution)))
+
+
 def split_regions(
     mesh: trimesh.Trimesh,
     max_regions: int = 3,
@@ -368,7 +380,9 @@ def split_regions(
     samples: int = 4000,
     seed: int = 0,
 ) -> list[OCP]:
-    """OCP boxes of an object, split into up to ``max_regions`` regions along its longest axis.
+    """OCP boxes of an object, split into up to ``max_regions`` regions along one axis.
+
+    The axis is a body of revolution's own, any other body's longest (:func:`_split_axis`).
 
     Parameters
     ----------
@@ -391,12 +405,13 @@ def split_regions(
     whole = ocp_from_mesh(mesh)
     if max_regions == 1:
         return [whole]
-    axis = whole.rotation[:, 0]
+    along = _split_axis(whole)
+    axis = whole.rotation[:, along]
     sampled, _ = trimesh.sample.sample_surface(mesh, samples, seed=seed)
     points = np.asarray(sampled, dtype=float)
     t = (points - whole.center) @ axis
     radial = np.linalg.norm((points - whole.center) - np.outer(t, axis), axis=1)
-    half = 0.5 * whole.edges[0]
+    half = 0.5 * whole.edges[along]
     edges = np.linspace(-half, half, bins + 1)
     which = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, bins - 1)
     profile = np.full(bins, np.nan)
