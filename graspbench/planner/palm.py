@@ -34,7 +34,13 @@ from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP, Face
 from graspbench.planner.selection import StyleMatch
-from graspbench.planner.styles import FACE_KINDS, GraspStyle, lies_level, pinch_depth
+from graspbench.planner.styles import (
+    ENVELOPE_KINDS,
+    FACE_KINDS,
+    GraspStyle,
+    lies_level,
+    pinch_depth,
+)
 from graspbench.planner.wholebody import ReachResult, reach, wrist_norm
 
 FloatArray = NDArray[np.float64]
@@ -101,13 +107,16 @@ def grc_orientations(face: Face) -> list[tuple[int, FloatArray, float, float]]:
     return out
 
 
-def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
+def nominal_poses(match: StyleMatch, box: OCP, room: float = 0.0) -> list[PalmCandidate]:
     """Every face x rotation of ``box`` (world frame, free faces only) whose extents fit the GRCs.
 
     Parameters
     ----------
     match : the style / box pair; ``box`` is the same box placed in the world.
     box : the OCP in the world frame (its ``free`` flags decide the faces offered).
+    room : [m] how far Algorithm 1's dp_p may move the palm along the approach (the half-width
+        ``planner.palm_offset[2]``): an envelope's palm stands that far off the box's face
+        (:func:`_slide`).
     """
     style = match.style
     gmax, gmin, gdes = style.grc_max.edges, style.grc_min.edges, style.grc_des.edges
@@ -115,7 +124,7 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     grc_from_palm = np.linalg.inv(palm_from_grc)
     out = []
     for face in box.free_faces():
-        slide = _slide(style, box, face, match.mass)
+        slide = _slide(style, box, face, match.mass, room)
         if slide is None:
             continue  # the style's contacts on this face cannot hold the object's weight
         center = box.center + slide * face.normal
@@ -132,11 +141,15 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     return out
 
 
-def _slide(style: GraspStyle, box: OCP, face: Face, mass: float = 0.0) -> float | None:
+def _slide(
+    style: GraspStyle, box: OCP, face: Face, mass: float = 0.0, room: float = 0.0
+) -> float | None:
     """How far [m] GRCdes's centre lies from the box centre towards ``face``, along its normal.
 
     GRCdes is slid towards the face the palm approaches when the box is deeper than GRCdes
-    (half the difference). Not for a style that presses two faces parallel to the approach
+    (half the difference). An envelope (:data:`~graspbench.planner.styles.ENVELOPE_KINDS`) then
+    goes on towards the object until the box's face stands ``room`` [m] off the palm's surface
+    (:func:`envelope_press`). Not for a style that presses two faces parallel to the approach
     (:data:`~graspbench.planner.styles.FACE_KINDS`, the pinch) approaching a body of revolution
     across its axis: the box's faces along the opposition axis touch the round section only at
     its middle depth, the widest chord, where the surface normals lie along the opposition
@@ -171,7 +184,33 @@ def _slide(style: GraspStyle, box: OCP, face: Face, mass: float = 0.0) -> float 
         return None
     if style.kind in FACE_KINDS and across:
         return 0.0
-    return max(0.0, 0.5 * (face.depth - float(style.grc_des.edges[2])))
+    slide = max(0.0, 0.5 * (face.depth - float(style.grc_des.edges[2])))
+    if style.kind in ENVELOPE_KINDS:
+        slide -= envelope_press(style, room)
+    return slide
+
+
+def envelope_press(style: GraspStyle, room: float = 0.0) -> float:
+    """How much nearer [m] than its reference cylinder an envelope's palm goes to the object.
+
+    The style's reference posture wraps a cylinder whose near side stands off the palm's
+    surface (the palm frame's z = 0 plane) by GRCdes's near face, ``c_z - d_z / 2`` (6 mm for
+    the hdh hand's envelopes). That standoff is right for the reference cylinder only: each
+    finger's proximal link, turning about its first joint (15 mm behind the palm's surface),
+    can touch a section of radius ``r`` whose centre lies ``D`` from that joint only where the
+    tangent from the joint, ``sqrt(D**2 - (r + t)**2)`` (``t`` the link's half-thickness),
+    falls within the link's length (50 mm); otherwise its distal link meets the object first,
+    and no opening of the distal joint (its limit is straight) lets the proximal link touch
+    (``closing_no_room``). A round object narrows away from the palm's middle (a sphere of 94
+    mm: 69 mm across under the outer fingers, 32 mm to either side; a revolved body's region
+    whose box is set by its widest section), so those fingers' sections lie deeper than the
+    box's face and their tangents 54-60 mm long at the reference standoff. A power grasp holds
+    the object against the palm (seed sec. 4.1: the whole hand wraps it): the palm goes to the
+    object until the box's face lies ``room`` off it, the dp_p half-width along the approach,
+    so that no sample of Algorithm 1 puts the palm past the face. Never negative.
+    """
+    near = float(style.grc_des.pose[2, 3]) - 0.5 * float(style.grc_des.edges[2])
+    return max(0.0, near - float(room))
 
 
 _HAND_AT_PALM: dict[tuple[str, str], list[tuple[str, FloatArray]]] = {}
@@ -394,7 +433,8 @@ def palm_candidates(
         :func:`graspbench.planner.turns.turned_candidates`).
     """
     if poses is None:
-        nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
+        room = float(np.broadcast_to(np.asarray(palm_offset, dtype=float), (3,))[2])
+        nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region], room)]
         nominal.sort(key=lambda c: c.match.cost + c.fit)
         nominal = [c for c in nominal if _hand_clear(robot, c, environment, palm_offset)]
     else:  # screened by their maker (turns.turned_candidates), once for every level

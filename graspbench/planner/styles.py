@@ -721,6 +721,9 @@ WEIGHT_CHECKED_KINDS = ("pinch4",)
 #: parallel to the approach, at one depth (the pinch); :func:`graspbench.planner.palm.nominal_poses`
 #: places that depth where a round object's section is widest along the opposition axis
 FACE_KINDS = ("pinch4",)
+#: kinds that wrap a cylinder with the fingers' proximal and distal links (the power grasps):
+#: :func:`graspbench.planner.palm.nominal_poses` puts their palm against the object
+ENVELOPE_KINDS = ("envelope3", "envelope4")
 
 
 def max_held_mass(

@@ -56,7 +56,9 @@ def _turn(angle: float, axis: FloatArray) -> FloatArray:
     return np.asarray(trimesh.transformations.rotation_matrix(angle, axis)[:3, :3], dtype=float)
 
 
-def turned_poses(match: StyleMatch, box: OCP, friction: float) -> list[PalmCandidate]:
+def turned_poses(
+    match: StyleMatch, box: OCP, friction: float, room: float = 0.0
+) -> list[PalmCandidate]:
     """Palm poses across a body of revolution's axis, turned about it and about the approach.
 
     For each turn ``theta = j * 90 / AXIS_STEPS`` degrees (``j = 0 .. AXIS_STEPS - 1``) of
@@ -70,6 +72,7 @@ def turned_poses(match: StyleMatch, box: OCP, friction: float) -> list[PalmCandi
     with ``s_max`` the style's farthest finger from the thumb's plane (the reference spread,
     ``styles._FINGER_Y``). ``[]`` for a box that
     is not a body of revolution. Each candidate's ``turn`` is ``(theta, psi)`` [rad].
+    ``room``: Algorithm 1's dp_p half-width along the approach [m] (``nominal_poses``).
     """
     axis = box.axis_of_revolution
     if axis is None:
@@ -85,7 +88,7 @@ def turned_poses(match: StyleMatch, box: OCP, friction: float) -> list[PalmCandi
     for j in range(AXIS_STEPS):
         theta = j * 0.5 * math.pi / AXIS_STEPS
         turned = replace(box, rotation=_turn(theta, a) @ box.rotation, free=(True,) * 6)
-        for cand in nominal_poses(match, turned):
+        for cand in nominal_poses(match, turned, room):
             rot = cand.grc_pose[:3, :3]
             if abs(float(rot[:, 2] @ a)) > 0.5 or abs(float(rot[:, 0] @ a)) > 0.5:
                 continue  # the approach or the opposition along the axis
@@ -194,7 +197,8 @@ def turned_candidates(
     by :func:`by_forearm`. ``boxes_world``: the OCPs in the world frame, indexed by region;
     ``friction``: the contacts' mu.
     """
-    poses = [c for m in matches for c in turned_poses(m, boxes_world[m.ocp.region], friction)]
+    room = float(np.broadcast_to(np.asarray(palm_offset, dtype=float), (3,))[2])
+    poses = [c for m in matches for c in turned_poses(m, boxes_world[m.ocp.region], friction, room)]
     clear = [c for c in poses if _hand_clear(robot, c, environment, palm_offset)]
     return by_forearm(robot, clear, environment)
 
