@@ -1,4 +1,4 @@
-"""An envelope's palm goes to the object: its box face ``room`` off the palm (palm.envelope_press).
+"""A pressed envelope's palm goes to the object: its box face ``room`` off it (palm.envelope_press).
 
 Known answers built by hand: a sphere 94 mm across (heldout5 08_sphere_table076's size,
 0.53 kg, which only the envelopes may hold), its OCP a 94 mm cube without an axis of
@@ -13,6 +13,8 @@ of the six samples at the reference standoff and in two with the box's face 3 mm
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -46,17 +48,19 @@ def _box() -> OCP:
 def _sphere_in_palm(room: float | None) -> np.ndarray:
     """The sphere's centre [m] in the palm frame of envelope3-large's side pose (its -x face).
 
-    ``room``: :func:`palm.nominal_poses`'s; None: the reference standoff (GRCdes's near face
-    on the box's face, the rule before), built by hand.
+    ``room``: :func:`palm.nominal_poses`'s for the pressed match; None: the match not pressed
+    (the reference standoff, GRCdes's near face on the box's face).
     """
     style = _style("envelope3-large")
     box = _box()
     m = match(style, box, 0.53)
     assert m is not None
-    g = style.grc_des
-    if room is None:
-        return np.array([g.center[0], g.center[1], g.center[2] - 0.5 * g.edges[2] + RADIUS])
-    side = [c for c in palm.nominal_poses(m, box, room) if c.grc_pose[0, 2] == pytest.approx(1.0)]
+    poses = (
+        palm.nominal_poses(m, box, ROOM)
+        if room is None
+        else palm.nominal_poses(replace(m, pressed=True), box, room)
+    )
+    side = [c for c in poses if c.grc_pose[0, 2] == pytest.approx(1.0)]
     assert side  # the face towards the robot offers the style
     centre = np.linalg.solve(side[0].palm_pose, np.r_[box.center, 1.0])[:3]
     return np.asarray(centre)
@@ -68,11 +72,12 @@ def test_the_press_is_the_reference_standoff_less_the_room():
     assert near == pytest.approx(0.006, abs=1e-4)
     assert palm.envelope_press(style, ROOM) == pytest.approx(near - ROOM)
     assert palm.envelope_press(style, 0.01) == 0.0  # never away from the object
+    assert palm.envelope_press(_style("fingertip4-large"), ROOM) == 0.0
     tip = match(_style("fingertip4-large"), _box(), 0.1)  # a fingertip style keeps its standoff
     assert tip is not None
-    assert [c.palm_pose.tolist() for c in palm.nominal_poses(tip, _box(), ROOM)] == [
-        c.palm_pose.tolist() for c in palm.nominal_poses(tip, _box())
-    ]
+    assert [
+        c.palm_pose.tolist() for c in palm.nominal_poses(replace(tip, pressed=True), _box(), ROOM)
+    ] == [c.palm_pose.tolist() for c in palm.nominal_poses(tip, _box())]
     # the sphere's near surface: the box's face, ROOM off the palm's surface (z = 0)
     assert _sphere_in_palm(ROOM)[2] - RADIUS == pytest.approx(ROOM, abs=1e-9)
     assert _sphere_in_palm(None)[2] - RADIUS == pytest.approx(near, abs=1e-9)

@@ -115,8 +115,8 @@ def nominal_poses(match: StyleMatch, box: OCP, room: float = 0.0) -> list[PalmCa
     match : the style / box pair; ``box`` is the same box placed in the world.
     box : the OCP in the world frame (its ``free`` flags decide the faces offered).
     room : [m] how far Algorithm 1's dp_p may move the palm along the approach (the half-width
-        ``planner.palm_offset[2]``): an envelope's palm stands that far off the box's face
-        (:func:`_slide`).
+        ``planner.palm_offset[2]``): a pressed envelope's palm (``match.pressed``) stands that
+        far off the box's face (:func:`envelope_press`).
     """
     style = match.style
     gmax, gmin, gdes = style.grc_max.edges, style.grc_min.edges, style.grc_des.edges
@@ -124,9 +124,11 @@ def nominal_poses(match: StyleMatch, box: OCP, room: float = 0.0) -> list[PalmCa
     grc_from_palm = np.linalg.inv(palm_from_grc)
     out = []
     for face in box.free_faces():
-        slide = _slide(style, box, face, match.mass, room)
+        slide = _slide(style, box, face, match.mass)
         if slide is None:
             continue  # the style's contacts on this face cannot hold the object's weight
+        if match.pressed:
+            slide -= envelope_press(style, room)
         center = box.center + slide * face.normal
         for k, rot, ex, ey in grc_orientations(face):
             if not (gmax[0] > ex and gmax[1] > ey):
@@ -141,15 +143,11 @@ def nominal_poses(match: StyleMatch, box: OCP, room: float = 0.0) -> list[PalmCa
     return out
 
 
-def _slide(
-    style: GraspStyle, box: OCP, face: Face, mass: float = 0.0, room: float = 0.0
-) -> float | None:
+def _slide(style: GraspStyle, box: OCP, face: Face, mass: float = 0.0) -> float | None:
     """How far [m] GRCdes's centre lies from the box centre towards ``face``, along its normal.
 
     GRCdes is slid towards the face the palm approaches when the box is deeper than GRCdes
-    (half the difference). An envelope (:data:`~graspbench.planner.styles.ENVELOPE_KINDS`) then
-    goes on towards the object until the box's face stands ``room`` [m] off the palm's surface
-    (:func:`envelope_press`). Not for a style that presses two faces parallel to the approach
+    (half the difference). Not for a style that presses two faces parallel to the approach
     (:data:`~graspbench.planner.styles.FACE_KINDS`, the pinch) approaching a body of revolution
     across its axis: the box's faces along the opposition axis touch the round section only at
     its middle depth, the widest chord, where the surface normals lie along the opposition
@@ -184,10 +182,7 @@ def _slide(
         return None
     if style.kind in FACE_KINDS and across:
         return 0.0
-    slide = max(0.0, 0.5 * (face.depth - float(style.grc_des.edges[2])))
-    if style.kind in ENVELOPE_KINDS:
-        slide -= envelope_press(style, room)
-    return slide
+    return max(0.0, 0.5 * (face.depth - float(style.grc_des.edges[2])))
 
 
 def envelope_press(style: GraspStyle, room: float = 0.0) -> float:
@@ -207,8 +202,13 @@ def envelope_press(style: GraspStyle, room: float = 0.0) -> float:
     box's face and their tangents 54-60 mm long at the reference standoff. A power grasp holds
     the object against the palm (seed sec. 4.1: the whole hand wraps it): the palm goes to the
     object until the box's face lies ``room`` off it, the dp_p half-width along the approach,
-    so that no sample of Algorithm 1 puts the palm past the face. Never negative.
+    so that no sample of Algorithm 1 puts the palm past the face. Never negative; 0 for a style
+    not of :data:`~graspbench.planner.styles.ENVELOPE_KINDS`. The planner offers these poses in
+    its last round (``StyleMatch.pressed``, ``planner._rounds``), after every round at the
+    reference standoff found none, so a scene planned before is planned as before.
     """
+    if style.kind not in ENVELOPE_KINDS:
+        return 0.0
     near = float(style.grc_des.pose[2, 3]) - 0.5 * float(style.grc_des.edges[2])
     return max(0.0, near - float(room))
 

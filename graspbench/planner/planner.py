@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +26,7 @@ from graspbench.planner.result import PlanResult
 from graspbench.planner.rim import rim_matches, rim_round
 from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import StyleMatch, other_kinds, ruled_out_by_mass, select_styles
-from graspbench.planner.styles import load_styles
+from graspbench.planner.styles import ENVELOPE_KINDS, load_styles
 from graspbench.planner.turns import stopped_by_environment, turned_candidates
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
@@ -201,7 +202,9 @@ def _rounds(
     (:func:`graspbench.planner.rim.rim_round`, which adds their boxes to
     ``world["world_boxes"]``), last every style on the boxes of a body of revolution with the
     palm poses turned about its axis and about the approach (``turned``:
-    :func:`graspbench.planner.turns.turned_poses`); each later round is built only when the
+    :func:`graspbench.planner.turns.turned_poses`), and after them the envelopes of the seed's
+    and the other kinds with the palm pressed to the object (``StyleMatch.pressed``,
+    :func:`graspbench.planner.palm.envelope_press`); each later round is built only when the
     ones before found none.
     """
     if matches:
@@ -222,6 +225,11 @@ def _rounds(
     if turned:
         yield (turned, "with a palm turned about the object's axis of revolution after the box's"
                " own poses found none", True)  # fmt: skip
+    pressed = [replace(m, pressed=True) for m in [*matches, *others]
+               if m.style.kind in ENVELOPE_KINDS]  # fmt: skip
+    if pressed:
+        yield (pressed, "with an envelope's palm pressed to the object ({style}) after the"
+               " reference standoff found none", False)  # fmt: skip
 
 
 def _search(

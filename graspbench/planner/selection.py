@@ -44,6 +44,8 @@ class StyleMatch:
     cost : l_ij of eq. (3) [m].
     mass : the object mass [kg] it was matched for (a pinch on a round body places its contacts
         by it: :func:`graspbench.planner.palm._slide`).
+    pressed : an envelope's palm goes to the object, the box's face dp_p's half-width off it
+        (:func:`graspbench.planner.palm.envelope_press`; the planner's last round).
     """
 
     style: GraspStyle
@@ -52,6 +54,7 @@ class StyleMatch:
     b_min: FloatArray
     cost: float
     mass: float = 0.0
+    pressed: bool = False
 
 
 def _size_bounds(style: GraspStyle, ocp: OCP) -> tuple[FloatArray, FloatArray] | None:
