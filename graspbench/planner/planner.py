@@ -203,9 +203,9 @@ def _rounds(
     ``world["world_boxes"]``), last every style on the boxes of a body of revolution with the
     palm poses turned about its axis and about the approach (``turned``:
     :func:`graspbench.planner.turns.turned_poses`), and after them the envelopes of the seed's
-    and the other kinds with the palm pressed to the object (``StyleMatch.pressed``,
-    :func:`graspbench.planner.palm.envelope_press`); each later round is built only when the
-    ones before found none.
+    kinds, then those of the other kinds, with the palm pressed to the object
+    (``StyleMatch.pressed``, :func:`graspbench.planner.palm.envelope_press`); each later round
+    is built only when the ones before found none.
     """
     if matches:
         yield matches, "", False
@@ -225,11 +225,11 @@ def _rounds(
     if turned:
         yield (turned, "with a palm turned about the object's axis of revolution after the box's"
                " own poses found none", True)  # fmt: skip
-    pressed = [replace(m, pressed=True) for m in [*matches, *others]
-               if m.style.kind in ENVELOPE_KINDS]  # fmt: skip
-    if pressed:
-        yield (pressed, "with an envelope's palm pressed to the object ({style}) after the"
-               " reference standoff found none", False)  # fmt: skip
+    for kinds in (matches, others):  # the seed's kinds, then the others, as at the standoff
+        pressed = [replace(m, pressed=True) for m in kinds if m.style.kind in ENVELOPE_KINDS]
+        if pressed:
+            yield (pressed, "with an envelope's palm pressed to the object ({style}) after the"
+                   " reference standoff found none", False)  # fmt: skip
 
 
 def _search(
