@@ -204,7 +204,7 @@ def envelope_press(style: GraspStyle, room: float = 0.0) -> float:
     object until the box's face lies ``room`` off it, the dp_p half-width along the approach,
     so that no sample of Algorithm 1 puts the palm past the face. Never negative; 0 for a style
     not of :data:`~graspbench.planner.styles.ENVELOPE_KINDS`. The planner offers these poses in
-    its last round (``StyleMatch.pressed``, ``planner._rounds``), after every round at the
+    its last two rounds (``StyleMatch.pressed``, ``planner._rounds``), after every round at the
     reference standoff found none, so a scene planned before is planned as before.
     """
     if style.kind not in ENVELOPE_KINDS:

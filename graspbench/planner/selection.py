@@ -45,7 +45,7 @@ class StyleMatch:
     mass : the object mass [kg] it was matched for (a pinch on a round body places its contacts
         by it: :func:`graspbench.planner.palm._slide`).
     pressed : an envelope's palm goes to the object, the box's face dp_p's half-width off it
-        (:func:`graspbench.planner.palm.envelope_press`; the planner's last round).
+        (:func:`graspbench.planner.palm.envelope_press`; the planner's last two rounds).
     """
 
     style: GraspStyle

@@ -722,7 +722,7 @@ WEIGHT_CHECKED_KINDS = ("pinch4",)
 #: places that depth where a round object's section is widest along the opposition axis
 FACE_KINDS = ("pinch4",)
 #: kinds that wrap a cylinder with the fingers' proximal and distal links (the power grasps):
-#: the planner's last round puts their palm against the object (``palm.envelope_press``)
+#: the planner's last two rounds put their palm against the object (``palm.envelope_press``)
 ENVELOPE_KINDS = ("envelope3", "envelope4")
 
 

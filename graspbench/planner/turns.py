@@ -1,4 +1,4 @@
-"""Palm poses turned about a body of revolution (the planner's last round).
+"""Palm poses turned about a body of revolution (the planner's turned round).
 
 A body of revolution (the OCP's ``axis_of_revolution``) has no orientation of its own about its
 axis: its box, turned about the axis by any angle, bounds it as well (the section is round), so
