@@ -175,10 +175,12 @@ def test_json_holds_the_required_keys(results, tmp_path):
 
 
 def test_unreachable_object_gives_a_clear_failure():
-    r = plan(path("can_breast"), ["object.xy=[2.5, 0.0]", "planner.max_time=5"])
-    assert not r.success and r.style is None and r.contacts is None
-    assert "no grasp" in r.message
-    assert r.timings["total_s"] < 10
+    # no wall-clock limit of its own: on a loaded machine one would end the plan first and turn
+    # the measured reason into "gave up after planner.max_time"
+    r = plan(path("can_breast"), ["object.xy=[2.5, 0.0]"])
+    assert not r.success and r.style is None and r.contacts is None and r.attempts == 0
+    assert r.message.startswith("no grasp found: 0 palm candidates")
+    assert "out of reach from where it stands" in r.message
 
 
 def test_set_overrides_and_bad_keys():
