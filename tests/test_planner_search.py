@@ -238,3 +238,34 @@ def test_a_squat_answer_in_the_fridge_ceiling_is_solved_again_clear_of_it():
     )
     assert len(cands) >= 1 and all(c.avoid for c in cands)
     assert all(not palm._body_in_environment(robot, c.reach.q, "squat", env) for c in cands)
+
+
+def test_an_envelope_is_not_offered_where_its_fingers_would_wrap_over_a_covered_face():
+    # the vase's flared top (90 x 90 x 50 mm) stands on its waist: its bottom face is covered.
+    # envelope4 (spread >= 74 mm) fits that box from a side only with its spread horizontal and
+    # its wrap, the GRC's x, vertical: the thumb over the top face, the fingers under the flare
+    # through the waist. Only the top face's approach (x horizontal) is offered; before, the
+    # side poses were too, and all of their attempts failed at the closing (closing_no_room).
+    cfg = load_scenario("experiments/scenarios/vase.yaml")
+    world = build_world(cfg)
+    boxes, world_boxes = object_boxes(cfg, world)
+    top = world_boxes[2]
+    assert top.free == (True, True, True, True, False, True)  # (z last: the top's axis)
+    styles = {s.name: s for s in load_styles("hdh")}
+    matches = [m for m in select_styles(list(styles.values()), boxes, world["mass"])
+               if m.ocp.region == 2 and m.style.kind == "envelope4"]  # fmt: skip
+    assert matches
+    for m in matches:
+        poses = palm.nominal_poses(m, top)
+        assert poses and {c.face for c in poses} == {5}  # the top face only
+        for c in poses:
+            assert palm.wrap_free(top, c.grc_pose[:3, 0])
+            assert abs(c.grc_pose[2, 0]) < 1e-9  # the wrap across the flare, level
+    # on the top's side face f2, the turns whose x is vertical cover the bottom: not free
+    side = top.face(2)
+    verdicts = {k: palm.wrap_free(top, rot[:, 0]) for k, rot, _, _ in palm.grc_orientations(side)}
+    assert sorted(verdicts.values()) == [False, False, True, True]
+    # a fingertip style is not a wrap: its side poses on the top stay offered
+    tip = next(m for m in select_styles(list(styles.values()), boxes, 0.1)
+               if m.ocp.region == 2 and m.style.kind == "fingertip4")  # fmt: skip
+    assert 2 in {c.face for c in palm.nominal_poses(tip, top)}

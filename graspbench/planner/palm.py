@@ -101,6 +101,27 @@ def grc_orientations(face: Face) -> list[tuple[int, FloatArray, float, float]]:
     return out
 
 
+#: the kinds whose fingers wrap the section across the spread axis (GRC y): the thumb and the
+#: fingers close in the GRC's x-z plane, over the box faces whose normals are +-x
+WRAP_KINDS = ("envelope3", "envelope4")
+
+
+def wrap_free(box: OCP, across: FloatArray) -> bool:
+    """Whether both faces of ``box`` whose outer normals lie along +-``across`` are free.
+
+    An enveloping grasp (section 4.1: the thumb's distal link, the fingers' 2nd and 4th links)
+    wraps the section in the GRC's x-z plane: from the palm on the approached face, the thumb
+    closes over one of the two faces along the GRC's x, the fingers over the other. A face
+    that is not free (:func:`~graspbench.planner.ocp.mark_touching`) is covered by another
+    region of the object (the vase's waist under its flared top) or by the environment (a
+    roll's side on the table, the palm beside it): the thumb or the fingers would have to
+    close through it. The seed offers the palm no covered face (section 3.2); this asks the
+    same of the faces an envelope's links close over.
+    """
+    axis = int(np.argmax(np.abs(box.rotation.T @ across)))
+    return bool(box.free[2 * axis] and box.free[2 * axis + 1])
+
+
 def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     """Every face x rotation of ``box`` (world frame, free faces only) whose extents fit the GRCs.
 
@@ -124,6 +145,8 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
                 continue  # Fig. 7 (b), (d): GRCmax cannot contain the box
             if not (ex > gmin[0] and ey > gmin[1]):
                 continue  # the fingers of the style would not all find the box
+            if style.kind in WRAP_KINDS and not wrap_free(box, rot[:, 0]):
+                continue  # the thumb or the fingers would wrap over a covered face
             grc = np.eye(4)
             grc[:3, :3] = rot
             grc[:3, 3] = center
