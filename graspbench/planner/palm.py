@@ -61,6 +61,8 @@ class PalmCandidate:
         the whole-body IK (:func:`_reach_clear`); Algorithm 1 then solves its IK so too.
     turn : (about a body of revolution's axis, about the approach) [rad] of a pose turned off
         the box's faces and quarter turns (:func:`graspbench.planner.turns.turned_poses`).
+    pitch : the turn [rad] of the GRC about its opposition axis off the face's own approach, of
+        a pitched pose (:func:`pitched_poses`).
     """
 
     match: StyleMatch
@@ -74,14 +76,22 @@ class PalmCandidate:
     score: float = 0.0
     avoid: bool = False
     turn: tuple[float, float] = (0.0, 0.0)
+    pitch: float = 0.0
 
     @property
     def name(self) -> str:
-        """Short label: ``style@region/face/rotation`` (and ``/t<deg>/p<deg>`` if turned)."""
+        """Label ``style@region/face/rotation``, ``/t<deg>/p<deg>`` turned, ``/x<deg>`` pitched."""
         out = f"{self.match.style.name}@r{self.match.ocp.region}/f{self.face}/q{self.rotation}"
         if self.turn != (0.0, 0.0):
             out += f"/t{np.degrees(self.turn[0]):.0f}/p{np.degrees(self.turn[1]):.0f}"
+        if self.pitch != 0.0:
+            out += f"/x{np.degrees(self.pitch):.0f}"
         return out
+
+    @property
+    def group(self) -> tuple[int, int, int, tuple[float, float], float]:
+        """(region, face, rotation, turn, pitch): the poses of one group differ by a few cm."""
+        return (self.match.ocp.region, self.face, self.rotation, self.turn, self.pitch)
 
 
 def grc_orientations(face: Face) -> list[tuple[int, FloatArray, float, float]]:
@@ -129,6 +139,74 @@ def nominal_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
             grc[:3, 3] = center
             fit = float(np.linalg.norm(np.array([ex, ey, face.depth]) - gdes))
             out.append(PalmCandidate(match, face.index, k, grc, grc @ grc_from_palm, fit))
+    return out
+
+
+#: pitches [deg] of a pitched pose about the GRC's opposition axis, off its face's approach:
+#: the sector (-45, 45] about each face, so the faces around one opposition axis tile the
+#: full turn once (the box's own pose, 0, is the earlier rounds')
+PITCH_DEGREES = (15.0, 30.0, 45.0, -15.0, -30.0)
+
+
+def pitched_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
+    """Palm poses turned about the GRC's opposition axis, off the box's faces' own approaches.
+
+    A humanoid takes a small box standing on a high table from above and in front, the hand
+    pitched down, its fingers on the box's two side faces: the approach and the fingers'
+    spread turn together about the opposition axis, which stays normal to the two faces the
+    thumb and the fingers press. The contact normals are those of the box's own pose on the
+    same faces (the grasp's opposition does not change); what changes is where the hand and
+    the forearm stand against the environment, and where the fingers land on the faces.
+
+    For each free face of ``box`` (world frame) and each of its GRC orientations
+    (:func:`grc_orientations`) whose extent along the opposition axis fits GRCmax and reaches
+    GRCmin (as :func:`nominal_poses`), the GRC is turned about its x axis by each of
+    :data:`PITCH_DEGREES`. In the plane across the opposition axis the box is the face's
+    ``extent_y`` x ``depth`` rectangle; the turned pose is kept when the box's extent across
+    the turned approach fits GRCmax and, GRCdes's centre slid from the box centre towards the
+    palm until GRCdes's far half-depth meets the box's far side along the turned approach (no
+    slide when GRCdes is as deep), both ends of GRCmin's extent along the turned spread lie
+    on the rectangle: every finger of the style lands on the face, the pad's centre half a
+    pad inside its edge as the box's own poses require (``extent_y > GRCmin_y``). Not for a
+    body of revolution (the turned round's, :func:`graspbench.planner.turns.turned_poses`:
+    across its axis a pitch moves the fingers off the widest chord, along it the section is
+    the same at every turn), nor on a face :func:`_slide` gives no pose. Each candidate's
+    ``pitch`` is the turn [rad]; ``fit`` as :func:`nominal_poses`, with the box's extents
+    along the turned axes.
+    """
+    if box.axis_of_revolution is not None:
+        return []
+    style = match.style
+    gmax, gmin, gdes = style.grc_max.edges, style.grc_min.edges, style.grc_des.edges
+    grc_from_palm = np.linalg.inv(style.grc_des.pose)
+    out = []
+    for face in box.free_faces():
+        if _slide(style, box, face, match.mass) is None:
+            continue  # the style's contacts on this face cannot hold the object's weight
+        for k, rot, ex, ey in grc_orientations(face):
+            if not gmin[0] < ex < gmax[0]:
+                continue  # the opposition as in nominal_poses
+            half = 0.5 * np.array([ey, face.depth])  # the rectangle across the opposition
+            for phi in np.radians(PITCH_DEGREES):
+                c, s = float(np.cos(phi)), float(np.sin(phi))
+                spread, approach = np.array([c, s]), np.array([-s, c])  # in (y, z) of rot
+                across = abs(c) * ey + abs(s) * face.depth
+                deep = abs(s) * ey + abs(c) * face.depth
+                if not across < gmax[1]:
+                    continue  # Fig. 7 (b), (d): GRCmax cannot contain the box
+                centre = -max(0.0, 0.5 * (deep - gdes[2])) * approach
+                ends = [centre + t * 0.5 * gmin[1] * spread for t in (-1.0, 1.0)]
+                if any(bool(np.any(np.abs(e) > half)) for e in ends):
+                    continue  # a finger of the style would miss the face
+                turned = rot.copy()
+                turned[:, 1] = c * rot[:, 1] + s * rot[:, 2]
+                turned[:, 2] = -s * rot[:, 1] + c * rot[:, 2]
+                grc = np.eye(4)
+                grc[:3, :3] = turned
+                grc[:3, 3] = box.center + rot[:, 1:] @ centre
+                fit = float(np.linalg.norm(np.array([ex, across, deep]) - gdes))
+                pose = PalmCandidate(match, face.index, k, grc, grc @ grc_from_palm, fit)
+                out.append(replace(pose, pitch=float(phi)))
     return out
 
 
@@ -359,6 +437,7 @@ def palm_candidates(
     palm_offset: Sequence[float] = (0.0, 0.0, 0.0),
     deferred: list[PalmCandidate] | None = None,
     poses: Sequence[PalmCandidate] | None = None,
+    screened: list[PalmCandidate] | None = None,
 ) -> list[PalmCandidate]:
     """Nominal palm poses where the IK at ``level`` solves, best first.
 
@@ -392,11 +471,16 @@ def palm_candidates(
     poses : the nominal poses to visit, in this order, instead of those of ``matches`` by eq.
         (3), already screened for the hand (the turned poses of
         :func:`graspbench.planner.turns.turned_candidates`).
+    screened : a list to receive the nominal poses dropped because the hand stands in the
+        environment at every palm offset tried (:func:`_hand_clear`; not with ``poses``).
     """
     if poses is None:
         nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region])]
         nominal.sort(key=lambda c: c.match.cost + c.fit)
-        nominal = [c for c in nominal if _hand_clear(robot, c, environment, palm_offset)]
+        clear = [_hand_clear(robot, c, environment, palm_offset) for c in nominal]
+        if screened is not None:
+            screened.extend(c for c, ok in zip(nominal, clear, strict=True) if not ok)
+        nominal = [c for c, ok in zip(nominal, clear, strict=True) if ok]
     else:  # screened by their maker (turns.turned_candidates), once for every level
         nominal = list(poses)
     reach_check = None
@@ -411,7 +495,7 @@ def palm_candidates(
     # poses of one (region, face, rotation) differ by a few cm: the first (lowest cost) is
     # solved from q_init, the others from its solution; a group whose first IK misses by more
     # than `group_miss` [m] is skipped
-    groups: dict[tuple[int, int, int, tuple[float, float]], ReachResult | None] = {}
+    groups: dict[tuple[int, int, int, tuple[float, float], float], ReachResult | None] = {}
     effort = 0 if level == "arm" else 1  # the whole body has more joints to start from
     found: list[PalmCandidate] = []
     blocked: list[PalmCandidate] = []
@@ -422,7 +506,7 @@ def palm_candidates(
             wrist = (cand.palm_pose @ base_from_palm)[:3, 3]
             if np.linalg.norm(wrist - origin) > far:
                 continue
-        key = (cand.match.ocp.region, cand.face, cand.rotation, cand.turn)
+        key = cand.group
         if key in groups:
             head = groups[key]
             if head is None:
@@ -479,11 +563,11 @@ def cleared_candidates(
     effort = 0 if level == "arm" else 1
     found = list(kept)
     now = _best(found, per_style, limit)
-    missed: set[tuple[str, int, int, int, tuple[float, float]]] = set()
+    missed: set[tuple[str, tuple[int, int, int, tuple[float, float], float]]] = set()
     for cand in blocked:
         style = cand.match.style.name
         full = per_style is not None and sum(c.match.style.name == style for c in now) >= per_style
-        key = (cand.match.style.kind, cand.match.ocp.region, cand.face, cand.rotation, cand.turn)
+        key = (cand.match.style.kind, cand.group)
         if full or key in missed or (limit is not None and len(now) >= limit):
             continue
         r = _reach_clear(robot, level, q_init, cand.palm_pose, environment, effort)

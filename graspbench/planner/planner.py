@@ -26,7 +26,7 @@ from graspbench.planner.rim import rim_matches, rim_round
 from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import StyleMatch, other_kinds, ruled_out_by_mass, select_styles
 from graspbench.planner.styles import load_styles
-from graspbench.planner.turns import stopped_by_environment, turned_candidates
+from graspbench.planner.turns import pitched_candidates, stopped_by_environment, turned_candidates
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
 
@@ -148,14 +148,15 @@ def plan(
     q_start = robot.q0.copy()
     # the seed's styles first, at every fallback level; a style of another kind only after they
     # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs; last,
-    # an object with a hole through it offers the quarters about the hole (rim.rim_round), and a
-    # body of revolution the palm poses turned about its axis and the approach (turns.py)
+    # an object with a hole through it offers the quarters about the hole (rim.rim_round), a
+    # body of revolution the palm poses turned about its axis and the approach (turns.py), and
+    # any other box the poses pitched about the opposition axis (palm.pitched_poses)
     seed_attempts, searched = 0, 0
-    for k, (round_matches, after, turned) in enumerate(_rounds(world, boxes, styles, matches)):
-        if turned and not stopped_by_environment(scene.counts):
-            continue  # a finger met the object: turned about the axis it meets the same section
+    for k, (round_matches, after, poses) in enumerate(_rounds(world, boxes, styles, matches)):
+        if poses and not stopped_by_environment(scene.counts, screened=poses == "pitched"):
+            continue  # a finger met the object: turned, it meets the same faces or section
         searched += 1
-        outcome = _search(result, scene, cfg, world, round_matches, q_start, timings, turned)
+        outcome = _search(result, scene, cfg, world, round_matches, q_start, timings, poses)
         if outcome == "found":
             if k > 0:
                 result.message += f" {after.format(style=result.style)} ({seed_attempts} attempts)"
@@ -193,35 +194,42 @@ def plan(
 
 def _rounds(
     world: dict[str, Any], boxes: list[OCP], styles: list[Any], matches: list[StyleMatch]
-) -> Iterator[tuple[list[StyleMatch], str, bool]]:
-    """The rounds the planner searches in turn: (style matches, message suffix, turned).
+) -> Iterator[tuple[list[StyleMatch], str, str]]:
+    """The rounds the planner searches in turn: (style matches, message suffix, poses).
 
     The seed's kinds (``matches``), then the other kinds (:func:`selection.other_kinds`), then,
     for an object with a hole through its box, every style on the quarters about the hole
     (:func:`graspbench.planner.rim.rim_round`, which adds their boxes to
     ``world["world_boxes"]``), last every style on the boxes of a body of revolution with the
-    palm poses turned about its axis and about the approach (``turned``:
-    :func:`graspbench.planner.turns.turned_poses`); each later round is built only when the
-    ones before found none.
+    palm poses turned about its axis and about the approach (``poses`` ``"turned"``:
+    :func:`graspbench.planner.turns.turned_poses`), and after it the seed's and the other
+    kinds' matches on every box that is not a body of revolution with the palm poses pitched
+    about the opposition axis (``"pitched"``: :func:`graspbench.planner.palm.pitched_poses`);
+    ``poses`` is ``""`` for the box's own poses. Each later round is built only when the ones
+    before found none.
     """
     if matches:
-        yield matches, "", False
+        yield matches, "", ""
     others = other_kinds(styles, boxes, world["mass"], matches)
     if others:
         yield (others, "with a style of another kind ({style}) after the seed's styles found none",
-               False)  # fmt: skip
+               "")  # fmt: skip
     rims = rim_round(world, boxes, styles)
     if rims:
         yield (
             rims,
             "on a quarter of the object about its hole after its own boxes found none",
-            False,
+            "",
         )
     round_boxes = [b for b in boxes if b.axis_of_revolution is not None]
     turned = rim_matches(styles, round_boxes, float(world["mass"])) if round_boxes else []
     if turned:
         yield (turned, "with a palm turned about the object's axis of revolution after the box's"
-               " own poses found none", True)  # fmt: skip
+               " own poses found none", "turned")  # fmt: skip
+    pitched = [m for m in matches + others if m.ocp.axis_of_revolution is None]
+    if pitched:
+        yield (pitched, "with a palm pitched about the opposition axis after the box's own poses"
+               " found none", "pitched")  # fmt: skip
 
 
 def _search(
@@ -232,15 +240,18 @@ def _search(
     matches: list[StyleMatch],
     q_start: np.ndarray,
     timings: dict[str, float],
-    turned: bool = False,
+    turned: str = "",
 ) -> str:
     """Algorithm 1 on the palm candidates of ``matches`` at each fallback level in turn.
 
-    ``turned``: the candidates are the poses turned about a body of revolution's axis and the
-    approach, the hand clear of the environment (:func:`graspbench.planner.turns.turned_candidates`,
-    at the scenario's friction; screened once for every level), instead of the box's own; their
-    order, fewest forearm links in the environment first, decides which (region, face,
-    rotation, turn) groups get their IK solved, and the solved ones are ranked as the box's own.
+    ``turned``: ``"turned"``, the candidates are the poses turned about a body of revolution's
+    axis and the approach, the hand clear of the environment
+    (:func:`graspbench.planner.turns.turned_candidates`, at the scenario's friction; screened
+    once for every level), instead of the box's own; ``"pitched"``, the poses pitched about the
+    opposition axis (:func:`graspbench.planner.turns.pitched_candidates`), screened so too.
+    Their order, fewest forearm links in the environment first, decides which (region, face,
+    rotation, turn, pitch) groups get their IK solved, and the solved ones are ranked as the
+    box's own.
 
     Fills ``result`` with the first grasp found and returns ``"found"``; ``"timeout"`` once
     ``planner.max_time`` has passed; ``"none"`` when every candidate at every level failed
@@ -251,9 +262,13 @@ def _search(
     poses = None
     if turned:
         t0 = time.perf_counter()
-        poses = turned_candidates(robot, matches, world["world_boxes"],
-                                  float(cfg["contact"]["friction"]), world["env_objects"],
-                                  p["palm_offset"])  # fmt: skip
+        if turned == "pitched":
+            poses = pitched_candidates(robot, matches, world["world_boxes"],
+                                       world["env_objects"], p["palm_offset"])  # fmt: skip
+        else:
+            poses = turned_candidates(robot, matches, world["world_boxes"],
+                                      float(cfg["contact"]["friction"]), world["env_objects"],
+                                      p["palm_offset"])  # fmt: skip
         scene.add_time("palm_s", time.perf_counter() - t0)
     for level in levels_for(robot, p["fallbacks"]):
         for cand in _level_candidates(scene, world, matches, q_start, level, poses):
@@ -332,11 +347,14 @@ def _level_candidates(
     rank = {"cost_weight": float(p["cost_weight"]), "limit": int(p["candidates"]),
             "per_style": int(p["per_style"]), "environment": world["env_objects"]}  # fmt: skip
     blocked: list[PalmCandidate] = []
+    screened: list[PalmCandidate] = []
     t0 = time.perf_counter()
     cands = palm_candidates(robot, matches, world["world_boxes"], q_start, level, **rank,
                             palm_offset=p["palm_offset"], deferred=blocked,
-                            poses=poses)  # fmt: skip
+                            poses=poses, screened=screened)  # fmt: skip
     scene.add_time("palm_s", time.perf_counter() - t0)
+    if screened:  # the hand in the environment at every offset: for the pitched round's rule
+        scene.count("screened_by_environment", len(screened))
     yield from cands
     if not blocked:
         return

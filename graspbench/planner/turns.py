@@ -39,7 +39,7 @@ import trimesh
 from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP
-from graspbench.planner.palm import PalmCandidate, _hand_clear, nominal_poses
+from graspbench.planner.palm import PalmCandidate, _hand_clear, nominal_poses, pitched_poses
 from graspbench.planner.selection import StyleMatch
 from graspbench.planner.styles import _FINGER_Y
 
@@ -199,7 +199,25 @@ def turned_candidates(
     return by_forearm(robot, clear, environment)
 
 
-def stopped_by_environment(counts: Mapping[str, int]) -> bool:
+def pitched_candidates(
+    robot: Any,
+    matches: Sequence[StyleMatch],
+    boxes_world: Sequence[OCP],
+    environment: Sequence[Any],
+    palm_offset: Sequence[float],
+) -> list[PalmCandidate]:
+    """The pitched round's nominal poses: :func:`~graspbench.planner.palm.pitched_poses`.
+
+    Of every match, kept where the hand in the style's posture is clear of ``environment`` at
+    the nominal pose or at a face centre of Algorithm 1's dp_p box (``palm_offset``), ordered
+    by :func:`by_forearm` as the turned round's (:func:`turned_candidates`).
+    """
+    poses = [c for m in matches for c in pitched_poses(m, boxes_world[m.ocp.region])]
+    clear = [c for c in poses if _hand_clear(robot, c, environment, palm_offset)]
+    return by_forearm(robot, clear, environment)
+
+
+def stopped_by_environment(counts: Mapping[str, int], screened: bool = False) -> bool:
     """Whether the environment, and nothing else, stopped the box's own palm poses.
 
     ``counts``: the scene's counters. True when the environment stopped something (an
@@ -211,8 +229,15 @@ def stopped_by_environment(counts: Mapping[str, int]) -> bool:
     section at every turn, so where a finger met the object the turn offers nothing new
     (heldout5 08_sphere_table076, 11_revolved_shelf065: their fingers do not close, for reasons
     of the style), and an object the IK does not reach at all (too far) is not reached turned.
+
+    ``screened``: a nominal pose the hand screen dropped before any IK
+    (``screened_by_environment``, :func:`graspbench.planner.palm.palm_candidates`) counts as
+    stopped by the environment too (the pitched round's rule: a small box on a high table
+    offers no pose at all, every side approach putting the hand in the table top).
     """
     other = any(n > 0 for k, n in counts.items()
                 if k.startswith("rejected_") and k != "rejected_environment")  # fmt: skip
     met = counts.get("rejected_environment", 0) + counts.get("blocked_by_environment", 0)
+    if screened:
+        met += counts.get("screened_by_environment", 0)
     return met > 0 and not other
