@@ -193,7 +193,8 @@ def pitched_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
     pad inside its edge as the box's own poses require (``extent_y > GRCmin_y``). Not for a
     body of revolution (the turned round's, :func:`graspbench.planner.turns.turned_poses`:
     across its axis a pitch moves the fingers off the widest chord, along it the section is
-    the same at every turn), nor on a face :func:`_slide` gives no pose. Each candidate's
+    the same at every turn), nor on a face :func:`_slide` gives no pose, nor for an envelope
+    whose wrap crosses a covered face (:func:`wrap_free`; the pitch keeps x). Each candidate's
     ``pitch`` is the turn [rad]; ``fit`` as :func:`nominal_poses`, with the box's extents
     along the turned axes.
     """
@@ -209,6 +210,8 @@ def pitched_poses(match: StyleMatch, box: OCP) -> list[PalmCandidate]:
         for k, rot, ex, ey in grc_orientations(face):
             if not gmin[0] < ex < gmax[0]:
                 continue  # the opposition as in nominal_poses
+            if style.kind in WRAP_KINDS and not wrap_free(box, rot[:, 0]):
+                continue  # a pitch about x keeps the faces an envelope wraps over
             half = 0.5 * np.array([ey, face.depth])  # the rectangle across the opposition
             for phi in np.radians(PITCH_DEGREES):
                 c, s = float(np.cos(phi)), float(np.sin(phi))
