@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +26,7 @@ from graspbench.planner.result import PlanResult
 from graspbench.planner.rim import rim_matches, rim_round
 from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import StyleMatch, other_kinds, ruled_out_by_mass, select_styles
-from graspbench.planner.styles import load_styles
+from graspbench.planner.styles import ENVELOPE_KINDS, load_styles
 from graspbench.planner.turns import pitched_candidates, stopped_by_environment, turned_candidates
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
@@ -205,6 +206,8 @@ def _rounds(
     :func:`graspbench.planner.turns.turned_poses`), and after it the seed's and the other
     kinds' matches on every box that is not a body of revolution with the palm poses pitched
     about the opposition axis (``"pitched"``: :func:`graspbench.planner.palm.pitched_poses`);
+    after them the envelopes of the seed's kinds, then those of the other kinds, with the palm
+    pressed to the object (``StyleMatch.pressed``, :func:`graspbench.planner.palm.envelope_press`);
     ``poses`` is ``""`` for the box's own poses. Each later round is built only when the ones
     before found none.
     """
@@ -230,6 +233,11 @@ def _rounds(
     if pitched:
         yield (pitched, "with a palm pitched about the opposition axis after the box's own poses"
                " found none", "pitched")  # fmt: skip
+    for kinds in (matches, others):  # the seed's kinds, then the others, as at the standoff
+        pressed = [replace(m, pressed=True) for m in kinds if m.style.kind in ENVELOPE_KINDS]
+        if pressed:
+            yield (pressed, "with an envelope's palm pressed to the object ({style}) after the"
+                   " reference standoff found none", "")  # fmt: skip
 
 
 def _search(
