@@ -117,9 +117,9 @@ def grc_orientations(face: Face) -> list[tuple[int, FloatArray, float, float]]:
     return out
 
 
-#: the kinds whose fingers wrap the section across the spread axis (GRC y): the thumb and the
-#: fingers close in the GRC's x-z plane, over the box faces whose normals are +-x
-WRAP_KINDS = ("envelope3", "envelope4")
+#: the kinds whose fingers wrap the section across the spread axis (GRC y), the envelopes: the
+#: thumb and the fingers close in the GRC's x-z plane, over the box faces whose normals are +-x
+WRAP_KINDS = ENVELOPE_KINDS
 
 
 def wrap_free(box: OCP, across: FloatArray) -> bool:
