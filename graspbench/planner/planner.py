@@ -150,8 +150,9 @@ def plan(
     # the seed's styles first, at every fallback level; a style of another kind only after they
     # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs; last,
     # an object with a hole through it offers the quarters about the hole (rim.rim_round), a
-    # body of revolution the palm poses turned about its axis and the approach (turns.py), and
-    # any other box the poses pitched about the opposition axis (palm.pitched_poses)
+    # body of revolution the palm poses turned about its axis and the approach (turns.py), any
+    # other box the poses pitched about the opposition axis (palm.pitched_poses), and last the
+    # envelopes with the palm pressed to the object (palm.envelope_press)
     seed_attempts, searched = 0, 0
     for k, (round_matches, after, poses) in enumerate(_rounds(world, boxes, styles, matches)):
         if poses and not stopped_by_environment(scene.counts, screened=poses == "pitched"):
