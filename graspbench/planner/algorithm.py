@@ -53,10 +53,16 @@ from numpy.typing import NDArray
 
 import graspbench.methods as methods
 from graspbench.contacts import ContactSet
-from graspbench.planner.palm import PalmCandidate
+from graspbench.planner.palm import PalmCandidate, offset_half
 from graspbench.planner.result import Contact
 from graspbench.planner.scenario import method_options
-from graspbench.planner.styles import WEIGHT_CHECKED_KINDS, GraspStyle, StyleContact, max_held_mass
+from graspbench.planner.styles import (
+    ENVELOPE_KINDS,
+    WEIGHT_CHECKED_KINDS,
+    GraspStyle,
+    StyleContact,
+    max_held_mass,
+)
 from graspbench.planner.wholebody import payload_of, reach
 
 FloatArray = NDArray[np.float64]
@@ -962,7 +968,7 @@ def _place_finger(
     robot = scene.robot
     mine = [c for c in style.contacts if c.finger == finger]
     tip = robot.tips[finger]
-    envelope = style.kind.startswith("envelope")
+    envelope = style.kind in ENVELOPE_KINDS
     # fingertip styles: finger IK onto the surface; a pinch (pinch4): its reference posture
     # already lays the distal link beside the face, so it starts there (+ dp_i) as an envelope
     # does, and opens along its closing arc as a fingertip does
@@ -1116,7 +1122,7 @@ def algorithm1(
     hand_ref = np.array(list(style.posture.values()))
     env_links = moving_links(robot, level)  # the others stand where they stood
     grc_rot = cand.grc_pose[:3, :3]
-    half = np.broadcast_to(np.asarray(p["palm_offset"], dtype=float), (3,))
+    half = offset_half(p["palm_offset"])
     attempts = 0
     for _ in range(int(p["attempts"])):
         if time.perf_counter() > scene.deadline:

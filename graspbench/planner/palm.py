@@ -398,6 +398,14 @@ def _hand_boxes(robot: Any, style: GraspStyle) -> tuple[FloatArray, FloatArray]:
     return _HAND_BOXES[key]
 
 
+def offset_half(palm_offset: Any) -> FloatArray:
+    """``planner.palm_offset`` as the (3,) half-widths [m] of Algorithm 1's dp_p box (GRC x, y, z).
+
+    One number is the same half-width along all three axes.
+    """
+    return np.broadcast_to(np.asarray(palm_offset, dtype=float), (3,))
+
+
 def _hand_clear(
     robot: Any, cand: PalmCandidate, environment: Sequence[Any], palm_offset: Sequence[float]
 ) -> bool:
@@ -406,7 +414,7 @@ def _hand_clear(
     Tried: the nominal pose, then the pose moved to each face centre of Algorithm 1's dp_p box
     (``palm_offset`` half-widths [m] along the GRC's x, y, z), first clear one wins.
     """
-    half = np.broadcast_to(np.asarray(palm_offset, dtype=float), (3,))
+    half = offset_half(palm_offset)
     shifts = [np.zeros(3)] + [s * half[k] * np.eye(3)[k] for k in range(3) for s in (1, -1)]
     rot = cand.grc_pose[:3, :3]
     for dp in shifts:
@@ -540,7 +548,7 @@ def palm_candidates(
         environment at every palm offset tried (:func:`_hand_clear`; not with ``poses``).
     """
     if poses is None:
-        room = float(np.broadcast_to(np.asarray(palm_offset, dtype=float), (3,))[2])
+        room = float(offset_half(palm_offset)[2])
         nominal = [c for m in matches for c in nominal_poses(m, boxes_world[m.ocp.region], room)]
         nominal.sort(key=lambda c: c.match.cost + c.fit)
         clear = [_hand_clear(robot, c, environment, palm_offset) for c in nominal]

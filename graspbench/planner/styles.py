@@ -391,7 +391,7 @@ def _derive_one(
     from graspbench.robots.hdh_urdf import FINGER_RADIUS as r
 
     d_ref, x_far, z_axis, thumb_y, mass = _SPECS[(kind, size)]
-    envelope = kind.startswith("envelope")
+    envelope = kind in ENVELOPE_KINDS
     three = kind in ("fingertip3", "envelope3")
     fingers = ("thumb", "index", "middle") if three else tuple(robot.fingers)
     solved = {} if solved is None else solved

@@ -39,7 +39,13 @@ import trimesh
 from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP
-from graspbench.planner.palm import PalmCandidate, _hand_clear, nominal_poses, pitched_poses
+from graspbench.planner.palm import (
+    PalmCandidate,
+    _hand_clear,
+    nominal_poses,
+    offset_half,
+    pitched_poses,
+)
 from graspbench.planner.selection import StyleMatch
 from graspbench.planner.styles import _FINGER_Y
 
@@ -197,10 +203,9 @@ def turned_candidates(
     by :func:`by_forearm`. ``boxes_world``: the OCPs in the world frame, indexed by region;
     ``friction``: the contacts' mu.
     """
-    room = float(np.broadcast_to(np.asarray(palm_offset, dtype=float), (3,))[2])
+    room = float(offset_half(palm_offset)[2])
     poses = [c for m in matches for c in turned_poses(m, boxes_world[m.ocp.region], friction, room)]
-    clear = [c for c in poses if _hand_clear(robot, c, environment, palm_offset)]
-    return by_forearm(robot, clear, environment)
+    return _screened(robot, poses, environment, palm_offset)
 
 
 def pitched_candidates(
@@ -217,6 +222,20 @@ def pitched_candidates(
     by :func:`by_forearm` as the turned round's (:func:`turned_candidates`).
     """
     poses = [c for m in matches for c in pitched_poses(m, boxes_world[m.ocp.region])]
+    return _screened(robot, poses, environment, palm_offset)
+
+
+def _screened(
+    robot: Any,
+    poses: Sequence[PalmCandidate],
+    environment: Sequence[Any],
+    palm_offset: Sequence[float],
+) -> list[PalmCandidate]:
+    """``poses`` whose hand is clear of ``environment`` at some dp_p offset, by :func:`by_forearm`.
+
+    The later rounds' screen (:func:`turned_candidates`, :func:`pitched_candidates`), once for
+    every level: :func:`graspbench.planner.palm._hand_clear` at ``palm_offset``.
+    """
     clear = [c for c in poses if _hand_clear(robot, c, environment, palm_offset)]
     return by_forearm(robot, clear, environment)
 
