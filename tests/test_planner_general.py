@@ -24,6 +24,8 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout8/planner_heldout8.yaml",
     "experiments/scenarios/heldout9/planner_heldout9.yaml",
     "experiments/scenarios/heldout10/planner_heldout10.yaml",
+    "experiments/scenarios/heldout11/planner_heldout11.yaml",
+    "experiments/scenarios/heldout12/planner_heldout12.yaml",
 ]
 
 
