@@ -67,8 +67,10 @@ def test_refine_off_is_the_unchanged_result(waist):
 
 
 def test_a_rejected_refinement_keeps_the_original_and_says_why():
-    off = plan(path("can_breast"))
-    on = plan(path("can_breast"), ["planner.refine=true"])
+    # can_waist at seed 1: no refinement within 5 mm raises the margin (found by trying
+    # seeds 0-5 of the seed scenes; most refinements are kept)
+    off = plan(path("can_waist"), ["planner.seed=1"])
+    on = plan(path("can_waist"), ["planner.refine=true", "planner.seed=1"])
     info = on.refinement
     assert info is not None and not info["kept"]
     assert info["reason"] and len(info["tries"]) == 4  # 5 mm halved three times

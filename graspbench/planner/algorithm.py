@@ -86,7 +86,9 @@ class Scene:
     object_pose : (4, 4) world pose of the object frame.
     environment : collision objects of the environment (world frame).
     cfg : the scenario (``planner``, ``contact``, ``method``, ``options`` sections).
-    rng : the seeded generator of all samples.
+    rng : the seeded generator of the samples; the planner gives each palm candidate its own
+        (:func:`graspbench.planner.planner.candidate_stream`).
+    streams : label -> how many candidates of that label had a stream of their own.
     """
 
     robot: Any
@@ -96,6 +98,7 @@ class Scene:
     cfg: dict[str, Any]
     rng: np.random.Generator
     counts: dict[str, int] = field(default_factory=dict)
+    streams: dict[str, int] = field(default_factory=dict)
     timings: dict[str, float] = field(default_factory=dict)
     deadline: float = float("inf")
     _mesh: Any = None

@@ -9,6 +9,7 @@ next fallback level (arm, waist, squat) -> the accepted grasp, also checked by t
 from __future__ import annotations
 
 import time
+import zlib
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import replace
 from pathlib import Path
@@ -241,6 +242,22 @@ def _rounds(
                    " reference standoff found none", "")  # fmt: skip
 
 
+def candidate_stream(scene: Scene, label: str) -> np.random.Generator:
+    """The generator of Algorithm 1's samples on one palm candidate: its own stream.
+
+    Seeded by ``planner.seed``, the candidate's label (``level:style@region/face/rotation...``,
+    CRC-32) and how many candidates of that label this plan tried before (a later round may
+    offer one again). A candidate's dp_p, dp_s and dp_i draws then depend on the seed and on
+    the candidate alone, not on how many draws the candidates before it used: a rule that adds
+    or removes a candidate leaves every other candidate's samples, and so its outcome, as they
+    were, and a different seed still gives every candidate different samples.
+    """
+    n = scene.streams.get(label, 0)
+    scene.streams[label] = n + 1
+    seed = int(scene.cfg["planner"]["seed"])
+    return np.random.default_rng([seed, zlib.crc32(label.encode()), n])
+
+
 def _search(
     result: PlanResult,
     scene: Scene,
@@ -283,6 +300,7 @@ def _search(
         for cand in _level_candidates(scene, world, matches, q_start, level, poses):
             result.candidates.append(f"{level}:{cand.name}")
             scene.count("candidates")
+            scene.rng = candidate_stream(scene, f"{level}:{cand.name}")
             grasp, used = algorithm1(scene, cand, level, q_start)
             result.attempts += used
             if grasp is None:
