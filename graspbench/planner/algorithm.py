@@ -1196,6 +1196,7 @@ def algorithm1(
         cs = contact_set(scene, found)
         accepted, quality, exact, untested = _accepts(scene, cs)
         weighed = bool(p["hold_weight"]) or style.kind in WEIGHT_CHECKED_KINDS
+        weighed = weighed or cand.match.weighed  # a style tried above its mass range
         held = held_mass(scene, cs) if accepted and weighed else None
         if held is not None and held < payload_of(scene.cfg, scene.object_pose)[0]:
             scene.count("rejected_weight_not_held")  # force closure, not this weight

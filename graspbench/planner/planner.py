@@ -26,7 +26,13 @@ from graspbench.planner.refine import refine_grasp
 from graspbench.planner.result import PlanResult
 from graspbench.planner.rim import rim_matches, rim_round
 from graspbench.planner.scenario import load_scenario, method_options
-from graspbench.planner.selection import StyleMatch, other_kinds, ruled_out_by_mass, select_styles
+from graspbench.planner.selection import (
+    StyleMatch,
+    heavier_fingertips,
+    other_kinds,
+    ruled_out_by_mass,
+    select_styles,
+)
 from graspbench.planner.styles import ENVELOPE_KINDS, load_styles
 from graspbench.planner.turns import pitched_candidates, stopped_by_environment, turned_candidates
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
@@ -152,16 +158,19 @@ def plan(
     # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs; last,
     # an object with a hole through it offers the quarters about the hole (rim.rim_round), a
     # body of revolution the palm poses turned about its axis and the approach (turns.py), any
-    # other box the poses pitched about the opposition axis (palm.pitched_poses), and last the
-    # envelopes with the palm pressed to the object (palm.envelope_press)
+    # other box the poses pitched about the opposition axis (palm.pitched_poses), then the
+    # envelopes with the palm pressed to the object (palm.envelope_press), and last the
+    # fingertip styles above their mass range, weighed (selection.heavier_fingertips)
     seed_attempts, searched = 0, 0
-    for k, (round_matches, after, poses) in enumerate(_rounds(world, boxes, styles, matches)):
+    for k, (round_matches, after, poses) in enumerate(
+        _rounds(world, boxes, styles, matches, cfg["contact"])
+    ):
         if poses and not stopped_by_environment(scene.counts, screened=poses == "pitched"):
             continue  # a finger met the object: turned, it meets the same faces or section
         searched += 1
         outcome = _search(result, scene, cfg, world, round_matches, q_start, timings, poses)
         if outcome == "found":
-            if k > 0:
+            if k > 0 or any(m.weighed for m in round_matches):  # the weighed round: always said
                 result.message += f" {after.format(style=result.style)} ({seed_attempts} attempts)"
             return _finish(result, scene, timings, t_start)
         if outcome == "timeout":
@@ -192,11 +201,20 @@ def plan(
             result.message += f"; {why}"
     if by_mass:
         result.message += f"; {by_mass}"
+        if _heavier(styles, boxes, world, cfg["contact"]):
+            result.message += (
+                " (its fingertip styles, tried last with each grasp weighed, found none that"
+                " holds it)"
+            )
     return _finish(result, scene, timings, t_start)
 
 
 def _rounds(
-    world: dict[str, Any], boxes: list[OCP], styles: list[Any], matches: list[StyleMatch]
+    world: dict[str, Any],
+    boxes: list[OCP],
+    styles: list[Any],
+    matches: list[StyleMatch],
+    contact: Mapping[str, Any],
 ) -> Iterator[tuple[list[StyleMatch], str, str]]:
     """The rounds the planner searches in turn: (style matches, message suffix, poses).
 
@@ -210,8 +228,9 @@ def _rounds(
     about the opposition axis (``"pitched"``: :func:`graspbench.planner.palm.pitched_poses`);
     after them the envelopes of the seed's kinds, then those of the other kinds, with the palm
     pressed to the object (``StyleMatch.pressed``, :func:`graspbench.planner.palm.envelope_press`);
-    ``poses`` is ``""`` for the box's own poses. Each later round is built only when the ones
-    before found none.
+    last the fingertip styles above their mass range, each grasp weighed
+    (:func:`graspbench.planner.selection.heavier_fingertips`); ``poses`` is ``""`` for the
+    box's own poses. Each later round is built only when the ones before found none.
     """
     if matches:
         yield matches, "", ""
@@ -240,6 +259,18 @@ def _rounds(
         if pressed:
             yield (pressed, "with an envelope's palm pressed to the object ({style}) after the"
                    " reference standoff found none", "")  # fmt: skip
+    heavier = _heavier(styles, boxes, world, contact)
+    if heavier:
+        yield (heavier, "with a fingertip style above its mass range ({style}), the grasp weighed,"
+               " after every other round found none", "")  # fmt: skip
+
+
+def _heavier(
+    styles: list[Any], boxes: list[OCP], world: dict[str, Any], contact: Mapping[str, Any]
+) -> list[StyleMatch]:
+    """The last round's matches (:func:`heavier_fingertips`) at the scenario's fmax and mu."""
+    mass, fmax, mu = float(world["mass"]), float(contact["fmax"]), float(contact["friction"])
+    return heavier_fingertips(styles, boxes, mass, fmax, mu)
 
 
 def candidate_stream(scene: Scene, label: str) -> np.random.Generator:

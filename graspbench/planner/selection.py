@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP
-from graspbench.planner.styles import SEED_KINDS, GraspStyle, mass_limit
+from graspbench.planner.styles import GRAVITY, SEED_KINDS, GraspStyle, mass_limit
 
 FloatArray = NDArray[np.float64]
 
@@ -46,6 +46,8 @@ class StyleMatch:
         by it: :func:`graspbench.planner.palm._slide`).
     pressed : an envelope's palm goes to the object, the box's face dp_p's half-width off it
         (:func:`graspbench.planner.palm.envelope_press`; the planner's last two rounds).
+    weighed : the style's mass range did not admit the mass (:func:`heavier_fingertips`):
+        Algorithm 1 accepts a grasp only if it holds the object's weight.
     """
 
     style: GraspStyle
@@ -55,6 +57,7 @@ class StyleMatch:
     cost: float
     mass: float = 0.0
     pressed: bool = False
+    weighed: bool = False
 
 
 def _size_bounds(style: GraspStyle, ocp: OCP) -> tuple[FloatArray, FloatArray] | None:
@@ -128,6 +131,55 @@ def other_kinds(
         return []
     rest = [s for s in styles if s.kind not in SEED_KINDS]
     return select_styles(rest, boxes, mass)
+
+
+#: the kinds :func:`heavier_fingertips` offers above their mass range
+HEAVIER_KINDS = ("fingertip3", "fingertip4")
+
+
+def can_carry(style: GraspStyle, mass: float, fmax: float, friction: float) -> bool:
+    """Whether ``style``'s contacts could carry ``mass`` [kg] at all: a necessary condition.
+
+    Each contact force lies in its friction cone with its normal part at most ``fmax`` [N], so
+    its size is at most fmax * sqrt(1 + mu^2); the contacts together carry at most that times
+    their number against gravity (3 x 5 N x 1.118 / g = 1.71 kg for three fingertips at mu 0.5).
+    """
+    most = len(style.contacts) * fmax * float(np.hypot(1.0, friction)) / GRAVITY
+    return mass <= most
+
+
+def heavier_fingertips(
+    styles: Sequence[GraspStyle],
+    boxes: Sequence[OCP],
+    mass: float,
+    fmax: float = 5.0,
+    friction: float = 0.5,
+) -> list[StyleMatch]:
+    """The fingertip styles that fit a box (eq. 1, 2) but whose range stops below ``mass``, weighed.
+
+    The planner's last round. The fingertip kinds' mass ranges (0-0.25 and 0-0.30 kg) are the
+    seed's setting for its 0.15 kg can (section 4.1), a stand-in for what the grasp holds;
+    Algorithm 1 can weigh each grasp it finds (:func:`graspbench.planner.algorithm.held_mass`,
+    every normal force within ``fmax``), so once every other round found none these styles are
+    tried above their range with ``weighed`` set: a grasp is accepted only if it holds the
+    object. Smallest eq. (3) cost first; eq. (5) (``mass`` above ``mass_min``) still applies,
+    and a mass no grasp of the style's contacts could carry (:func:`can_carry`) is not tried.
+    """
+    found = []
+    for j, box in enumerate(boxes):
+        for i, style in enumerate(styles):
+            if style.kind not in HEAVIER_KINDS or mass < style.mass_max:
+                continue
+            if not can_carry(style, mass, fmax, friction):
+                continue
+            bounds = _size_bounds(style, box)
+            if bounds is None or not mass - style.mass_min > 0:
+                continue
+            cost = float(np.linalg.norm(sort_desc(style.grc_des.edges) - sort_desc(box.edges)))
+            m = StyleMatch(style, box, bounds[0], bounds[1], cost, mass, weighed=True)
+            found.append((cost, j, i, m))
+    found.sort(key=lambda t: (t[0], t[1], t[2]))
+    return [t[3] for t in found]
 
 
 def ruled_out_by_mass(styles: Sequence[GraspStyle], boxes: Sequence[OCP], mass: float) -> str:
