@@ -77,7 +77,7 @@ def test_the_pitched_round_counts_the_hand_screen_as_the_environment() -> None:
     counts = {"screened_by_environment": 48}  # no pose left, no attempt
     assert turns.stopped_by_environment(counts, screened=True)
     assert not turns.stopped_by_environment(counts)  # the turned round's rule: unchanged
-    assert not turns.stopped_by_environment(counts | {"rejected_fingers": 1}, screened=True)
+    assert not turns.stopped_by_environment({"rejected_fingers": 1}, screened=True)
 
 
 def test_a_small_box_on_a_high_table_is_clear_only_pitched() -> None:

@@ -73,13 +73,17 @@ def test_a_box_that_is_not_round_offers_no_turned_pose() -> None:
     assert turns.turned_poses(_match("fingertip4-mid", box), box, 0.5) == []
 
 
-def test_the_turned_round_follows_only_attempts_the_environment_stopped() -> None:
+def test_the_turned_round_follows_only_plans_the_environment_stopped() -> None:
     assert turns.stopped_by_environment({"blocked_by_environment": 6})  # no candidate left
     assert turns.stopped_by_environment({"rejected_environment": 24, "ik_calls": 96})
     assert not turns.stopped_by_environment({})  # nothing reached: the IK, not the environment
-    assert not turns.stopped_by_environment({"rejected_environment": 3, "rejected_fingers": 1})
-    assert not turns.stopped_by_environment({"blocked_by_environment": 2,
-                                             "rejected_weight_not_held": 2})  # fmt: skip
+    # other rejections beside it do not keep the round out: the table does not turn with it
+    assert turns.stopped_by_environment({"rejected_environment": 3, "rejected_fingers": 1})
+    assert turns.stopped_by_environment({"blocked_by_environment": 2,
+                                         "rejected_weight_not_held": 2})  # fmt: skip
+    # a finger sample that closed into the table (the attempt counted as the fingers')
+    assert turns.stopped_by_environment({"finger_in_environment": 2, "rejected_fingers": 1})
+    assert not turns.stopped_by_environment({"rejected_fingers": 12, "rejected_check": 3})
 
 
 def test_a_turned_opposition_must_span_the_section_at_the_farthest_finger() -> None:

@@ -23,7 +23,7 @@ compartment, where the elbow meets the ceiling or a wall; turned by ``psi`` the 
 towards the fridge's front. Which of the turned poses the arm reaches is the whole-body IK's
 to find; they are offered fewest forearm links in the environment first, the wrist straight
 (:func:`by_forearm`). Only after every other round found no grasp
-(:func:`graspbench.planner.planner._rounds`), and only where the environment stopped every
+(:func:`graspbench.planner.planner._rounds`), and only where the environment stopped some
 attempt before (:func:`stopped_by_environment`), so no plan found without them changes.
 """
 
@@ -240,27 +240,35 @@ def _screened(
     return by_forearm(robot, clear, environment)
 
 
-def stopped_by_environment(counts: Mapping[str, int], screened: bool = False) -> bool:
-    """Whether the environment, and nothing else, stopped the box's own palm poses.
+#: the counters of an environment that stopped an attempt, a finger sample or a nominal pose
+ENVIRONMENT_STOPS = ("rejected_environment", "finger_in_environment", "blocked_by_environment")
 
-    ``counts``: the scene's counters. True when the environment stopped something (an
-    attempt of Algorithm 1, ``rejected_environment``, or a nominal pose whose free IK answer
-    put a moving body link in it, ``blocked_by_environment``) and no attempt was rejected for
-    anything else (``rejected_*``: the fingers, the check, the weight...). The turned round is
-    offered only then: turning the palm about a body of revolution's axis changes where the
-    arm and the hand stand against the environment, while the fingers close on the same round
-    section at every turn, so where a finger met the object the turn offers nothing new
-    (heldout5 08_sphere_table076, 11_revolved_shelf065: their fingers do not close, for reasons
-    of the style), and an object the IK does not reach at all (too far) is not reached turned.
+
+def stopped_by_environment(counts: Mapping[str, int], screened: bool = False) -> bool:
+    """Whether the environment stopped some of the box's own palm poses.
+
+    ``counts``: the scene's counters. True when the environment stopped something: an attempt
+    of Algorithm 1 (``rejected_environment``), a finger sample that closed into it
+    (``finger_in_environment``), or a nominal pose whose free IK answer put a moving body link
+    in it (``blocked_by_environment``). The turned and pitched rounds are offered only then:
+    turning the palm changes where the arm, the hand and the fingers' wrap stand against the
+    environment; an object the IK does not reach at all (too far) is not reached turned.
+
+    Other rejections alongside no longer keep them out (2026-12-23 evening). The earlier rule
+    asked that nothing else had stopped an attempt, on the reading that the fingers close on
+    the same round section at every turn; but the table or shelf does not turn with the palm,
+    and of the 33 seen poses that failed, offering the rounds wherever some attempt met the
+    environment planned six: a lying roll on a table whose envelope thumb closed into the table
+    top (heldout10 11_roll_table083 p0 and p1, turned, envelope4), lying rolls on shelves
+    (heldout10 12_roll_shelf101 p1, heldout9 21_roll_shelf114 p1, heldout6 27_roll_shelf110
+    p0) and heldout7 03_prism8_shelf053 p1 (pitched), each with fingers that also failed.
 
     ``screened``: a nominal pose the hand screen dropped before any IK
     (``screened_by_environment``, :func:`graspbench.planner.palm.palm_candidates`) counts as
     stopped by the environment too (the pitched round's rule: a small box on a high table
     offers no pose at all, every side approach putting the hand in the table top).
     """
-    other = any(n > 0 for k, n in counts.items()
-                if k.startswith("rejected_") and k != "rejected_environment")  # fmt: skip
-    met = counts.get("rejected_environment", 0) + counts.get("blocked_by_environment", 0)
+    met = sum(counts.get(k, 0) for k in ENVIRONMENT_STOPS)
     if screened:
         met += counts.get("screened_by_environment", 0)
-    return met > 0 and not other
+    return met > 0
