@@ -129,6 +129,27 @@ def test_attempts_stopped_by_counts_every_attempt():
     assert attempts_stopped_by({}, 0) == ""
 
 
+def test_the_fingers_stops_say_which_finger_and_why():
+    from graspbench.planner.algorithm import finger_stop
+
+    counts = {"rejected_fingers": 9, "rejected_environment": 3,
+              "finger_stop:thumb:closing_touch_when_open": 6,
+              "finger_stop:index:closing_no_room": 2,
+              "finger_stop:middle:finger_ik": 1}  # fmt: skip
+    assert attempts_stopped_by(counts, 12) == (
+        "a finger that did not close onto the object 9 of 12 (thumb in the object even fully"
+        " open 6, index its distal link on the object before its proximal one 2, middle its IK"
+        " short of every target 1), collision with the environment 3 of 12"
+    )
+    # the step counter that grew the most names the stop; none grown: the finger IK
+    before = {"closing_limit": 4, "closing_guard": 1}
+    after = {"closing_limit": 5, "closing_guard": 3, "finger_samples": 9}
+    assert finger_stop(after, before) == "closing_guard"
+    assert finger_stop(before, before) == "finger_ik"
+    # a tie goes to the earlier counter of FINGER_STOPS
+    assert finger_stop({"closing_limit": 1, "closing_no_room": 1}, {}) == "closing_no_room"
+
+
 def test_the_table_as_a_constraint_of_the_ik_keeps_the_squatting_body_out_of_it(talos):
     # a top approach to a can on a 0.4 m table, the palm 13 cm above the table top: the
     # squatting answer puts the right thigh 5 mm into the table; with the table as a

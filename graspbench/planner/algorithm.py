@@ -44,6 +44,7 @@ not adjacent touch each other (the palm included). The accepted grasp records it
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -1109,6 +1110,29 @@ def exact_check(scene: Scene, cs: ContactSet) -> Any:
     return out
 
 
+#: what stopped a finger's last sample (the counters of :func:`_place_finger`'s steps), in the
+#: order :func:`finger_stop` breaks ties
+FINGER_STOPS = (
+    "closing_touch_when_open",
+    "closing_no_room",
+    "closing_guard",
+    "closing_limit",
+    "closing_bisection",
+    "finger_in_environment",
+)
+
+
+def finger_stop(counts: Mapping[str, int], before: Mapping[str, int]) -> str:
+    """What stopped a finger whose samples all failed: the step counter that grew the most.
+
+    ``before``: those counters before the finger was placed; ``"finger_ik"`` when none grew (no
+    sample's finger IK reached its target).
+    """
+    grown = [(counts.get(k, 0) - before.get(k, 0), -i, k) for i, k in enumerate(FINGER_STOPS)]
+    n, _, key = max(grown)
+    return key if n > 0 else "finger_ik"
+
+
 def algorithm1(
     scene: Scene, cand: PalmCandidate, level: str, q_start: FloatArray
 ) -> tuple[Grasp | None, int]:
@@ -1174,8 +1198,10 @@ def algorithm1(
         pairs: list[tuple[StyleContact, Any]] = []
         ok = True
         for finger in style.fingers:
+            before = {k: scene.counts.get(k, 0) for k in FINGER_STOPS}
             out = _place_finger(scene, q, style, finger, palm_pose, cand.match.ocp.rim)
             if out is None:
+                scene.count(f"finger_stop:{finger}:{finger_stop(scene.counts, before)}")
                 ok = False
                 break
             q, placed = out

@@ -436,19 +436,54 @@ _STOPS = {
 }
 
 
+#: what stopped a finger (``finger_stop:<finger>:<key>``, :func:`algorithm.finger_stop`)
+_FINGER_STOPS = {
+    "closing_touch_when_open": "in the object even fully open",
+    "closing_no_room": "its distal link on the object before its proximal one",
+    "closing_guard": "another of its links on the object first",
+    "closing_limit": "short of the object at its joint limit",
+    "closing_bisection": "no contact within the threshold",
+    "finger_in_environment": "closed into the environment",
+    "finger_ik": "its IK short of every target",
+}
+
+
+def fingers_stopped_by(counts: Mapping[str, int], most: int = 3) -> str:
+    """Which finger stopped the attempts at the fingers and why, most frequent first.
+
+    From the ``finger_stop:<finger>:<reason>`` counters (:func:`algorithm.finger_stop`): at
+    most ``most`` of them, e.g. ``"thumb in the object even fully open 150, index its distal
+    link on the object before its proximal one 50"``; "" when there are none.
+    """
+    stops = []
+    for key, n in counts.items():
+        if key.startswith("finger_stop:") and n > 0:
+            _, finger, why = key.split(":", 2)
+            stops.append((n, f"{finger} {_FINGER_STOPS.get(why, why.replace('_', ' '))}"))
+    stops.sort(key=lambda t: (-t[0], t[1]))
+    return ", ".join(f"{what} {n}" for n, what in stops[:most])
+
+
 def attempts_stopped_by(counts: Mapping[str, int], attempts: int) -> str:
     """Where Algorithm 1's failed attempts stopped, most frequent first, from its counters.
 
     Every attempt ends at one rejection (a ``rejected_*`` counter) or, when no sampled palm
-    pose was reached, at the IK (the attempts less every rejection). "" for no attempts.
+    pose was reached, at the IK (the attempts less every rejection). "" for no attempts. The
+    fingers' stops say which finger and why (:func:`fingers_stopped_by`), in parentheses.
     """
+    fingers = fingers_stopped_by(counts)
     stops = [(n, _STOPS.get(k, k.removeprefix("rejected_").replace("_", " ")))
              for k, n in counts.items() if k.startswith("rejected_") and n > 0]  # fmt: skip
     ik = attempts - sum(n for n, _ in stops)
     if ik > 0:
         stops.append((ik, "no palm pose reached by the IK"))
     stops.sort(key=lambda t: -t[0])
-    return ", ".join(f"{what} {n} of {attempts}" for n, what in stops)
+
+    def said(n: int, what: str) -> str:
+        why = f" ({fingers})" if fingers and what == _STOPS["rejected_fingers"] else ""
+        return f"{what} {n} of {attempts}{why}"
+
+    return ", ".join(said(n, what) for n, what in stops)
 
 
 def _finish(
