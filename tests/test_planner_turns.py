@@ -105,3 +105,21 @@ def test_a_turned_opposition_must_span_the_section_at_the_farthest_finger() -> N
     assert round(psi, 9) not in kept  # the widest turn no longer fits at the far finger
     for p in kept:
         assert d / math.cos(p) + spread * math.tan(p) < gmax
+
+
+def test_a_roll_whose_thumb_closes_into_the_table_is_planned_turned() -> None:
+    # heldout10 11_roll_table083 (a 72 mm roll, 0.60 kg, lying on a 0.83 m table), the two
+    # envelope4 sizes alone: on the box's own poses the envelope thumb closes into the table
+    # top and other attempts end at the environment; turned about the roll's axis the wrap
+    # stands above the table. The rule before (the environment alone) kept this round out, as
+    # fingers had stopped attempts too.
+    from graspbench.planner.planner import plan
+
+    r = plan("experiments/scenarios/heldout10/11_roll_table083.yaml",
+             ["planner.styles=[envelope4-small,envelope4-mid]", "planner.accept=exact"],
+             method="socp")  # fmt: skip
+    assert r.success, r.message
+    assert "turned about the object's axis of revolution" in r.message
+    assert r.exact_force_closure
+    assert r.counts["finger_stop:thumb:finger_in_environment"] > 0
+    assert r.counts["rejected_fingers"] > 0  # what the earlier rule read as "not the environment"
