@@ -161,16 +161,17 @@ def plan(
     # other box the poses pitched about the opposition axis (palm.pitched_poses), then the
     # envelopes with the palm pressed to the object (palm.envelope_press), and last the
     # fingertip styles above their mass range, weighed (selection.heavier_fingertips)
-    seed_attempts, searched = 0, 0
+    seed_attempts, searched, weighed = 0, 0, False
     for k, (round_matches, after, poses) in enumerate(
         _rounds(world, boxes, styles, matches, cfg["contact"])
     ):
         if poses and not stopped_by_environment(scene.counts, screened=poses == "pitched"):
-            continue  # a finger met the object: turned, it meets the same faces or section
+            continue  # the environment stopped nothing: turned, the hand meets the same object
         searched += 1
+        weighed = weighed or any(m.weighed for m in round_matches)
         outcome = _search(result, scene, cfg, world, round_matches, q_start, timings, poses)
         if outcome == "found":
-            if k > 0 or any(m.weighed for m in round_matches):  # the weighed round: always said
+            if k > 0 or weighed:  # the weighed round is always said
                 result.message += f" {after.format(style=result.style)} ({seed_attempts} attempts)"
             return _finish(result, scene, timings, t_start)
         if outcome == "timeout":
@@ -201,7 +202,7 @@ def plan(
             result.message += f"; {why}"
     if by_mass:
         result.message += f"; {by_mass}"
-        if _heavier(styles, boxes, world, cfg["contact"]):
+        if weighed:  # the weighed round was searched
             result.message += (
                 " (its fingertip styles, tried last with each grasp weighed, found none that"
                 " holds it)"
@@ -259,18 +260,11 @@ def _rounds(
         if pressed:
             yield (pressed, "with an envelope's palm pressed to the object ({style}) after the"
                    " reference standoff found none", "")  # fmt: skip
-    heavier = _heavier(styles, boxes, world, contact)
+    mass, fmax, mu = float(world["mass"]), float(contact["fmax"]), float(contact["friction"])
+    heavier = heavier_fingertips(styles, boxes, mass, fmax, mu)
     if heavier:
         yield (heavier, "with a fingertip style above its mass range ({style}), the grasp weighed,"
                " after every other round found none", "")  # fmt: skip
-
-
-def _heavier(
-    styles: list[Any], boxes: list[OCP], world: dict[str, Any], contact: Mapping[str, Any]
-) -> list[StyleMatch]:
-    """The last round's matches (:func:`heavier_fingertips`) at the scenario's fmax and mu."""
-    mass, fmax, mu = float(world["mass"]), float(contact["fmax"]), float(contact["friction"])
-    return heavier_fingertips(styles, boxes, mass, fmax, mu)
 
 
 def candidate_stream(scene: Scene, label: str) -> np.random.Generator:

@@ -70,6 +70,11 @@ def _size_bounds(style: GraspStyle, ocp: OCP) -> tuple[FloatArray, FloatArray] |
     return b_max, b_min
 
 
+def _cost(style: GraspStyle, ocp: OCP) -> float:
+    """l_ij of eq. (3) [m]: how far the box's sorted edges lie from GRCdes's."""
+    return float(np.linalg.norm(sort_desc(style.grc_des.edges) - sort_desc(ocp.edges)))
+
+
 def match(style: GraspStyle, ocp: OCP, mass: float) -> StyleMatch | None:
     """The match of one style with one box, or None when eq. (1), (2), (4) or (5) fails."""
     bounds = _size_bounds(style, ocp)
@@ -82,8 +87,7 @@ def match(style: GraspStyle, ocp: OCP, mass: float) -> StyleMatch | None:
     ):
         return None
     b_max, b_min = bounds
-    cost = float(np.linalg.norm(sort_desc(style.grc_des.edges) - sort_desc(ocp.edges)))
-    return StyleMatch(style, ocp, b_max, b_min, cost, mass)
+    return StyleMatch(style, ocp, b_max, b_min, _cost(style, ocp), mass)
 
 
 def select_styles(
@@ -175,9 +179,8 @@ def heavier_fingertips(
             bounds = _size_bounds(style, box)
             if bounds is None or not mass - style.mass_min > 0:
                 continue
-            cost = float(np.linalg.norm(sort_desc(style.grc_des.edges) - sort_desc(box.edges)))
-            m = StyleMatch(style, box, bounds[0], bounds[1], cost, mass, weighed=True)
-            found.append((cost, j, i, m))
+            m = StyleMatch(style, box, bounds[0], bounds[1], _cost(style, box), mass, weighed=True)
+            found.append((m.cost, j, i, m))
     found.sort(key=lambda t: (t[0], t[1], t[2]))
     return [t[3] for t in found]
 
