@@ -26,6 +26,8 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout10/planner_heldout10.yaml",
     "experiments/scenarios/heldout11/planner_heldout11.yaml",
     "experiments/scenarios/heldout12/planner_heldout12.yaml",
+    "experiments/scenarios/heldout13/planner_heldout13.yaml",
+    "experiments/scenarios/heldout14/planner_heldout14.yaml",
 ]
 
 
