@@ -269,3 +269,22 @@ def test_an_envelope_is_not_offered_where_its_fingers_would_wrap_over_a_covered_
     tip = next(m for m in select_styles(list(styles.values()), boxes, 0.1)
                if m.ocp.region == 2 and m.style.kind == "fingertip4")  # fmt: skip
     assert 2 in {c.face for c in palm.nominal_poses(tip, top)}
+
+
+def test_a_blocked_pose_gets_its_turn_once_the_free_ones_failed() -> None:
+    # heldout11 00_box_shelf072 (62 x 93 x 107 mm, 0.62 kg, on a 0.72 m fridge shelf) with
+    # envelope3-large alone: the free poses approach from the side, across 93 mm, where the
+    # thumb stands in the box even fully open; the frontal approach across 62 mm puts the body
+    # in the fridge at its free IK answer, and it was reached clear only for a slot the free
+    # ones left empty (they fill both of the style's): the plan failed, 120 attempts
+    from graspbench.planner.planner import plan
+
+    r = plan("experiments/scenarios/heldout11/00_box_shelf072.yaml",
+             ["planner.styles=[envelope3-large]", "planner.accept=exact"],
+             method="socp")  # fmt: skip
+    assert r.success, r.message
+    assert r.exact_force_closure
+    assert r.counts["blocked_late"] >= 1
+    assert r.counts["finger_stop:thumb:closing_touch_when_open"] > 0  # the side approaches'
+    assert r.candidates[-1] == "squat:envelope3-large@r0/f2/q2"  # the frontal one, a late one
+    assert r.face == 2

@@ -620,6 +620,7 @@ def cleared_candidates(
     limit: int | None = None,
     per_style: int | None = None,
     environment: Sequence[Any] = (),
+    missed: set[tuple[str, Any]] | None = None,
 ) -> list[PalmCandidate]:
     """Blocked nominal poses reached again clear of the environment, for the slots left empty.
 
@@ -632,12 +633,13 @@ def cleared_candidates(
     kinds differ by their GRCdes offsets, a pinch's palm 25 mm higher and 25 mm back from an
     envelope's on heldout4 21_roll_shelf070, so one kind's failure says nothing of another's).
     A scene with enough free approaches is planned as without it. Returned: the new candidates
-    (``avoid`` set), best first.
+    (``avoid`` set), best first. ``missed``: the (kind, group) keys whose solve failed, shared
+    with a later call on the same level (filled in; a group that failed is not solved again).
     """
     effort = 0 if level == "arm" else 1
     found = list(kept)
     now = _best(found, per_style, limit)
-    missed: set[tuple[str, tuple[int, int, int, tuple[float, float], float]]] = set()
+    missed = set() if missed is None else missed
     for cand in blocked:
         style = cand.match.style.name
         full = per_style is not None and sum(c.match.style.name == style for c in now) >= per_style

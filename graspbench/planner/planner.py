@@ -391,7 +391,10 @@ def _level_candidates(
     First those whose free IK answer is clear of the environment (best first); only after
     them, for the candidate slots they left empty, the poses reached again with the
     environment as a constraint of the whole-body IK (:func:`palm.cleared_candidates`), so that
-    a level with enough free approaches pays nothing for them. ``poses``: the nominal poses
+    a level with enough free approaches pays nothing for them; and once all of those failed,
+    the other blocked poses, reached so too and ranked among themselves (the same
+    ``per_style`` and ``limit``): a free pose the hand cannot take must not keep a blocked one
+    it can take from its turn (counted ``blocked_late``). ``poses``: the nominal poses
     to visit in this order instead of those of ``matches`` (the turned round's). Timed as
     ``palm_s``.
     """
@@ -412,9 +415,22 @@ def _level_candidates(
         return
     scene.count("blocked_by_environment", len(blocked))  # for turns.stopped_by_environment
     t0 = time.perf_counter()
-    more = cleared_candidates(robot, blocked, cands, level, q_start, **rank)
+    missed: set[tuple[str, Any]] = set()
+    more = cleared_candidates(robot, blocked, cands, level, q_start, **rank, missed=missed)
     scene.add_time("palm_s", time.perf_counter() - t0)
     yield from more
+    # every free candidate failed: the blocked poses the free ones left no slot for get theirs,
+    # ranked among themselves (a free pose that the hand cannot take must not crowd out a
+    # blocked one that it can: heldout11 00_box_shelf072, the frontal approach across 62 mm)
+    taken = {c.name for c in more}
+    rest = [c for c in blocked if c.name not in taken]
+    if not rest:
+        return
+    t0 = time.perf_counter()
+    late = cleared_candidates(robot, rest, [], level, q_start, **rank, missed=missed)
+    scene.add_time("palm_s", time.perf_counter() - t0)
+    scene.count("blocked_late", len(late))
+    yield from late
 
 
 #: Algorithm 1's rejection counters and what each says stopped an attempt
