@@ -28,6 +28,8 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout12/planner_heldout12.yaml",
     "experiments/scenarios/heldout13/planner_heldout13.yaml",
     "experiments/scenarios/heldout14/planner_heldout14.yaml",
+    "experiments/scenarios/heldout15/planner_heldout15.yaml",
+    "experiments/scenarios/heldout16/planner_heldout16.yaml",
 ]
 
 
