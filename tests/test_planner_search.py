@@ -288,3 +288,20 @@ def test_a_blocked_pose_gets_its_turn_once_the_free_ones_failed() -> None:
     assert r.counts["finger_stop:thumb:closing_touch_when_open"] > 0  # the side approaches'
     assert r.candidates[-1] == "squat:envelope3-large@r0/f2/q2"  # the frontal one, a late one
     assert r.face == 2
+
+
+def test_the_late_turn_skips_poses_the_round_searched_at_an_earlier_level() -> None:
+    # the vase, envelope4-mid then envelope3-large: the seed round tries the flared top from
+    # above (r2/f5/q3) at the arm level; at the waist level that pose is blocked at its free IK
+    # answer, and the late turn reached it clear and tried it again (36 more failed attempts on
+    # the whole vase, 3.25 -> 4.43 s median in planner_methods), though its fingers close on
+    # the object as they did at the arm level
+    from graspbench.planner.planner import plan
+
+    r = plan("experiments/scenarios/vase.yaml",
+             ["planner.styles=[envelope4-mid,envelope3-large]"], method="ellipsoid")  # fmt: skip
+    assert r.success and r.style == "envelope3-large", r.message
+    assert r.counts["blocked_by_environment"] > 0
+    assert "arm:envelope4-mid@r2/f5/q3" in r.candidates
+    assert not any(c.endswith("@r2/f5/q3") for c in r.candidates[1:])
+    assert r.counts.get("blocked_late", 0) == 0

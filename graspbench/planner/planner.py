@@ -321,8 +321,10 @@ def _search(
                                       float(cfg["contact"]["friction"]), world["env_objects"],
                                       p["palm_offset"])  # fmt: skip
         scene.add_time("palm_s", time.perf_counter() - t0)
+    searched: set[str] = set()  # the poses this round tried, at any level
     for level in levels_for(robot, p["fallbacks"]):
-        for cand in _level_candidates(scene, world, matches, q_start, level, poses):
+        for cand in _level_candidates(scene, world, matches, q_start, level, poses, searched):
+            searched.add(cand.name)
             result.candidates.append(f"{level}:{cand.name}")
             scene.count("candidates")
             scene.rng = candidate_stream(scene, f"{level}:{cand.name}")
@@ -385,6 +387,7 @@ def _level_candidates(
     q_start: np.ndarray,
     level: str,
     poses: list[PalmCandidate] | None = None,
+    searched: set[str] | frozenset[str] = frozenset(),
 ) -> Iterator[PalmCandidate]:
     """The palm candidates of one fallback level, in the order Algorithm 1 tries them.
 
@@ -394,7 +397,9 @@ def _level_candidates(
     a level with enough free approaches pays nothing for them; and once all of those failed,
     the other blocked poses, reached so too and ranked among themselves (the same
     ``per_style`` and ``limit``): a free pose the hand cannot take must not keep a blocked one
-    it can take from its turn (counted ``blocked_late``). ``poses``: the nominal poses
+    it can take from its turn (counted ``blocked_late``); not those of ``searched`` (the names
+    of the poses the round tried at an earlier level: they had their turn, and their fingers
+    close on the object as they did there). ``poses``: the nominal poses
     to visit in this order instead of those of ``matches`` (the turned round's). Timed as
     ``palm_s``.
     """
@@ -422,7 +427,7 @@ def _level_candidates(
     # every free candidate failed: the blocked poses the free ones left no slot for get theirs,
     # ranked among themselves (a free pose that the hand cannot take must not crowd out a
     # blocked one that it can: heldout11 00_box_shelf072, the frontal approach across 62 mm)
-    taken = {c.name for c in more}
+    taken = {c.name for c in more} | set(searched)
     rest = [c for c in blocked if c.name not in taken]
     if not rest:
         return
