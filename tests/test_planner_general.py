@@ -30,6 +30,8 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout14/planner_heldout14.yaml",
     "experiments/scenarios/heldout15/planner_heldout15.yaml",
     "experiments/scenarios/heldout16/planner_heldout16.yaml",
+    "experiments/scenarios/heldout17/planner_heldout17.yaml",
+    "experiments/scenarios/heldout18/planner_heldout18.yaml",
 ]
 
 
