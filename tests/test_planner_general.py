@@ -32,6 +32,8 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout16/planner_heldout16.yaml",
     "experiments/scenarios/heldout17/planner_heldout17.yaml",
     "experiments/scenarios/heldout18/planner_heldout18.yaml",
+    "experiments/scenarios/heldout19/planner_heldout19.yaml",
+    "experiments/scenarios/heldout20/planner_heldout20.yaml",
 ]
 
 
