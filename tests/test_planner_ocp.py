@@ -10,7 +10,7 @@ import graspbench.objects as objects
 from graspbench.exceptions import ConfigError, ModelError
 from graspbench.planner.ocp import OCP, mark_touching, ocp_from_mesh, ocp_from_points, split_regions
 from graspbench.planner.selection import match, other_kinds, select_styles, sort_desc
-from graspbench.planner.styles import GRC, KINDS, SEED_KINDS, SIZES, load_styles
+from graspbench.planner.styles import GRC, KINDS, SEED_KINDS, SIZES, SIZES_OF, is_seed, load_styles
 
 
 def _blocked_on(world, table):
@@ -126,10 +126,13 @@ def test_bad_inputs_raise_model_error():
         split_regions(objects.load("can_200ml").mesh, max_regions=0)
 
 
-def test_fifteen_styles_with_ordered_grcs():
+def test_nineteen_styles_with_ordered_grcs():
     styles = load_styles("hdh")
-    assert len(styles) == 15
-    assert sorted(s.name for s in styles) == sorted(f"{k}-{s}" for k in KINDS for s in SIZES)
+    assert len(styles) == 19  # five kinds x three sizes, and two wide sizes of two kinds
+    assert sorted(s.name for s in styles) == sorted(f"{k}-{s}" for k in KINDS for s in SIZES_OF[k])
+    assert sorted(s.name for s in styles if is_seed(s)) == sorted(
+        f"{k}-{s}" for k in SEED_KINDS for s in SIZES
+    )  # the seed's nine
     for s in styles:
         assert np.all(s.grc_min.edges < s.grc_des.edges + 1e-9), s.name
         assert np.all(s.grc_des.edges < s.grc_max.edges), s.name

@@ -278,7 +278,7 @@ def test_a_style_of_another_kind_only_after_the_seeds_styles_found_none(results)
     assert r.kind == "envelope3" and r.candidates[: len(seed_candidates)] == seed_candidates
     assert {c.split(":")[0] for c in seed_candidates} == {"arm", "waist", "squat"}
     tried = int(r.message.split("found none (")[1].split(" attempts")[0])
-    assert r.message.startswith("grasp found with a style of another kind (envelope3-")
+    assert r.message.startswith("grasp found with a style beyond the seed's nine (envelope3-")
     assert 0 < tried < r.attempts
     for name in ("can_breast", "can_waist", "can_heavy", "fridge_bottle"):
         assert results[name].message == "grasp found"

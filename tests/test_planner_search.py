@@ -177,7 +177,8 @@ def test_the_hand_box_prefilter_never_changes_the_hand_screening(cube_world):
     rng = np.random.default_rng(7)
     centre = world["object_pose"][:3, 3]
     touching = 0
-    for style in load_styles("hdh")[::4]:
+    for style in load_styles("hdh", ["fingertip3-small", "fingertip4-mid", "envelope4-large",
+                                     "pinch4-small"]):  # fmt: skip
         for _ in range(60):
             pose = np.eye(4)
             pose[:3, :3] = trimesh.transformations.random_rotation_matrix(rng.random(3))[:3, :3]

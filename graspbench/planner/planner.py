@@ -154,7 +154,7 @@ def plan(
         deadline=t_start + float(p["max_time"]),
     )
     q_start = robot.q0.copy()
-    # the seed's styles first, at every fallback level; a style of another kind only after they
+    # the seed's styles first, at every fallback level; any other style only after they
     # found no grasp anywhere (selection.other_kinds), so it never takes a scene of theirs; last,
     # an object with a hole through it offers the quarters about the hole (rim.rim_round), a
     # body of revolution the palm poses turned about its axis and the approach (turns.py), any
@@ -237,8 +237,8 @@ def _rounds(
         yield matches, "", ""
     others = other_kinds(styles, boxes, world["mass"], matches)
     if others:
-        yield (others, "with a style of another kind ({style}) after the seed's styles found none",
-               "")  # fmt: skip
+        yield (others, "with a style beyond the seed's nine ({style}) after the seed's styles found"
+               " none", "")  # fmt: skip
     rims = rim_round(world, boxes, styles)
     if rims:
         yield (

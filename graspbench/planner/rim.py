@@ -31,7 +31,7 @@ from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP, _axes_box, _slab, mark_touching
 from graspbench.planner.selection import StyleMatch, select_styles
-from graspbench.planner.styles import SEED_KINDS, GraspStyle
+from graspbench.planner.styles import GraspStyle, is_seed
 
 FloatArray = NDArray[np.float64]
 
@@ -93,8 +93,8 @@ def rim_matches(
     object's own boxes use it: the rim round on the quarters about a hole, and the turned round
     (planner._rounds) on the boxes of a body of revolution.
     """
-    seed = [s for s in styles if s.kind in SEED_KINDS]
-    rest = [s for s in styles if s.kind not in SEED_KINDS]
+    seed = [s for s in styles if is_seed(s)]
+    rest = [s for s in styles if not is_seed(s)]
     found = select_styles(seed, boxes, mass) + select_styles(rest, boxes, mass)
     return sorted(found, key=lambda m: m.cost)
 

@@ -6,11 +6,12 @@ range (eq. 4-5; a pinch across a body of revolution may hold more than on flat f
 :func:`graspbench.planner.styles.mass_limit`). Candidates are ranked by
 ``l_ij = |sort(e_des,i) - sort(e_o,j)|`` (eq. 3).
 
-The seed's three kinds (:data:`~graspbench.planner.styles.SEED_KINDS`) come first: a style of
-another kind (``envelope3``, ``pinch4``) is offered by :func:`select_styles` only for an object
-that no style of the seed's kinds fits on any of its boxes, and by :func:`other_kinds` to the
-planner after the seed's styles found no grasp at any fallback level; so it never takes a scene
-that the seed's styles could take.
+The seed's nine styles (its three kinds in its three sizes,
+:func:`~graspbench.planner.styles.is_seed`) come first: any other style (the kinds
+``envelope3``, ``pinch4``; the fingertip kinds' wide sizes, ``-xlarge`` and ``-xxlarge``) is
+offered by :func:`select_styles` only for an object that none of the seed's styles fits on any
+of its boxes, and by :func:`other_kinds` to the planner after the seed's styles found no grasp
+at any fallback level; so it never takes a scene that the seed's styles could take.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP
-from graspbench.planner.styles import GRAVITY, SEED_KINDS, GraspStyle, mass_limit
+from graspbench.planner.styles import GRAVITY, GraspStyle, is_seed, mass_limit
 
 FloatArray = NDArray[np.float64]
 
@@ -104,7 +105,7 @@ def select_styles(
     Returns
     -------
     list of StyleMatch, smallest ``cost`` first (ties: style order, then region). When some
-    style of the seed's kinds fits some box, only the seed's kinds are returned.
+    of the seed's styles fits some box, only the seed's styles are returned.
     """
     found = []
     for j, box in enumerate(boxes):
@@ -112,7 +113,7 @@ def select_styles(
             m = match(style, box, mass)
             if m is not None:
                 found.append((m.cost, j, i, m))
-    seed = [t for t in found if t[3].style.kind in SEED_KINDS]
+    seed = [t for t in found if is_seed(t[3].style)]
     found = seed or found
     found.sort(key=lambda t: (t[0], t[1], t[2]))
     return [t[3] for t in found]
@@ -124,16 +125,16 @@ def other_kinds(
     mass: float,
     offered: Sequence[StyleMatch],
 ) -> list[StyleMatch]:
-    """The matches of the styles not of the seed's kinds that ``offered`` left out, ranked.
+    """The matches of the styles not of the seed's nine that ``offered`` left out, ranked.
 
     The planner's second round: after the seed's styles (``offered``, from
-    :func:`select_styles`) found no grasp at any fallback level, the other kinds that pass
+    :func:`select_styles`) found no grasp at any fallback level, the other styles that pass
     eq. (1), (2), (4), (5) are tried, smallest eq. (3) cost first. Empty when ``offered``
     already holds them (no style of the seed's kinds fitted) or none fits.
     """
-    if any(m.style.kind not in SEED_KINDS for m in offered):
+    if any(not is_seed(m.style) for m in offered):
         return []
-    rest = [s for s in styles if s.kind not in SEED_KINDS]
+    rest = [s for s in styles if not is_seed(s)]
     return select_styles(rest, boxes, mass)
 
 

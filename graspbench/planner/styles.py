@@ -1,7 +1,8 @@
 """Grasp styles: reference postures with their grasping rectangular convexes (seed sec. 3.1).
 
 A style (``fingertip3``, ``fingertip4``, ``envelope4``, ``envelope3`` or ``pinch4``, each
-``-small``, ``-mid`` or ``-large``) is a reference posture of the hand with
+``-small``, ``-mid`` or ``-large``; the fingertip kinds also ``-xlarge`` and ``-xxlarge``,
+:data:`WIDE_SIZES`) is a reference posture of the hand with
 
 - the finger links that touch the object, each with the joint assigned to it (closed by small
   steps until the link touches, sec. 3.5) and the sign of the closing motion;
@@ -61,7 +62,15 @@ DATA = Path(__file__).parent / "data"
 KINDS = ("fingertip3", "fingertip4", "envelope4", "envelope3", "pinch4")
 #: the seed's three kinds (sec. 3.1); the others are offered only where none of these fits
 SEED_KINDS = ("fingertip3", "fingertip4", "envelope4")
+#: the seed's three sizes of every kind (sec. 4.1: nine reference postures)
 SIZES = ("small", "mid", "large")
+#: our wider sizes of the fingertip kinds (reference diameters 80 and 95 mm, where the seed's
+#: largest is 55 mm): for bodies wider than an envelope wraps (80 mm), light enough for
+#: fingertips or weighed above the range (:func:`~graspbench.planner.selection.heavier_fingertips`).
+#: Not the seed's styles (:func:`is_seed`): offered in the round after them
+WIDE_SIZES = ("xlarge", "xxlarge")
+#: the sizes each kind comes in
+SIZES_OF = {k: SIZES + WIDE_SIZES if k.startswith("fingertip") else SIZES for k in KINDS}
 #: opening [rad] of the assigned joints that measures GRCmax
 OPEN = 0.4
 #: closing [rad] of the assigned joints that measures GRCmin
@@ -211,8 +220,11 @@ def style_from_dict(name: str, hand: str, rec: dict[str, Any], where: str) -> Gr
     """One style from its YAML record; :class:`ConfigError` naming the key if it is bad."""
     try:
         kind, size = str(rec["kind"]), str(rec["size"])
-        if kind not in KINDS or size not in SIZES:
-            raise ConfigError(f"{where}.{name}: kind/size {kind!r}/{size!r} not in {KINDS}/{SIZES}")
+        if kind not in KINDS or size not in SIZES_OF[kind]:
+            raise ConfigError(
+                f"{where}.{name}: kind/size {kind!r}/{size!r} not in {KINDS} / that kind's sizes"
+                f" {SIZES_OF.get(kind, SIZES)}"
+            )
         grcs = {}
         for key in ("max", "min", "des"):
             g = rec["grc"][key]
@@ -270,6 +282,11 @@ def load_styles(hand: str = "hdh", names: list[str] | None = None) -> list[Grasp
     return [by_name[n] for n in names]
 
 
+def is_seed(style: GraspStyle) -> bool:
+    """Whether ``style`` is one of the seed's nine reference postures (its kinds and sizes)."""
+    return style.kind in SEED_KINDS and style.size in SIZES
+
+
 # --- derivation from the hand geometry ---------------------------------------------------------
 
 #: (kind, size) -> (reference diameter D [m], x of the far contacts (fingertip) or the
@@ -286,6 +303,12 @@ _SPECS: dict[tuple[str, str], tuple[float, float, float, float, tuple[float, flo
     ("fingertip4", "small"): (0.030, 0.100, 0.07, 0.0, (0.0, 0.30)),
     ("fingertip4", "mid"): (0.045, 0.105, 0.07, 0.0, (0.0, 0.30)),
     ("fingertip4", "large"): (0.055, 0.115, 0.065, 0.0, (0.0, 0.30)),
+    # our wide sizes (WIDE_SIZES): the large size's contact plane, thumb and mass range, the far
+    # contacts moved out with the diameter
+    ("fingertip3", "xlarge"): (0.080, 0.130, 0.065, -0.016, (0.0, 0.25)),
+    ("fingertip3", "xxlarge"): (0.095, 0.140, 0.065, -0.016, (0.0, 0.25)),
+    ("fingertip4", "xlarge"): (0.080, 0.130, 0.065, 0.0, (0.0, 0.30)),
+    ("fingertip4", "xxlarge"): (0.095, 0.140, 0.065, 0.0, (0.0, 0.30)),
     ("envelope4", "small"): (0.050, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "mid"): (0.065, 0.07, 0.006, -0.03, (0.20, 1.5)),
     ("envelope4", "large"): (0.080, 0.07, 0.006, -0.03, (0.20, 1.5)),
@@ -1086,7 +1109,7 @@ def derive_styles(hand: str = "hdh") -> list[GraspStyle]:  # pragma: no cover - 
     return [
         _derive_pinch(robot, s, solved) if k == "pinch4" else _derive_one(robot, k, s, solved)
         for k in KINDS
-        for s in SIZES
+        for s in SIZES_OF[k]
     ]
 
 

@@ -234,6 +234,154 @@ styles:
     mass:
     - 0.0
     - 0.25
+  fingertip3-xlarge:
+    kind: fingertip3
+    size: xlarge
+    fingers:
+    - thumb
+    - index
+    - middle
+    diameter: 0.08
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 0.94241
+      thumb_abd: -0.0442
+      thumb_mcp: 0.67244
+      thumb_ip: 0.54882
+      thumb_dip: 0.54882
+      index_abd: 0.0
+      index_mcp: 0.347
+      index_pip: 0.43889
+      index_dip: 0.43889
+      middle_abd: -0.0
+      middle_mcp: 0.33536
+      middle_pip: 0.52816
+      middle_dip: 0.52816
+      third_abd: 0.0
+      third_mcp: 0.0
+      third_pip: 0.0
+      third_dip: 0.0
+    grc:
+      max:
+        center:
+        - 0.09
+        - 0.0
+        - 0.155
+        edges:
+        - 0.13035
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.09
+        - -0.016
+        - 0.065
+        edges:
+        - 0.04164
+        - 0.042
+        - 0.01
+      des:
+        center:
+        - 0.09
+        - -0.016
+        - 0.065
+        edges:
+        - 0.08
+        - 0.052
+        - 0.08
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.0
+    - 0.25
+  fingertip3-xxlarge:
+    kind: fingertip3
+    size: xxlarge
+    fingers:
+    - thumb
+    - index
+    - middle
+    diameter: 0.095
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.21249
+      thumb_abd: -0.21521
+      thumb_mcp: 0.15618
+      thumb_ip: 0.87032
+      thumb_dip: 0.87032
+      index_abd: 0.0
+      index_mcp: 0.24331
+      index_pip: 0.44152
+      index_dip: 0.44152
+      middle_abd: -0.0
+      middle_mcp: 0.24459
+      middle_pip: 0.50572
+      middle_dip: 0.50572
+      third_abd: 0.0
+      third_mcp: 0.0
+      third_pip: 0.0
+      third_dip: 0.0
+    grc:
+      max:
+        center:
+        - 0.0925
+        - 0.0
+        - 0.155
+        edges:
+        - 0.13852
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.0925
+        - -0.016
+        - 0.065
+        edges:
+        - 0.05238
+        - 0.042
+        - 0.01
+      des:
+        center:
+        - 0.0925
+        - -0.016
+        - 0.065
+        edges:
+        - 0.095
+        - 0.052
+        - 0.095
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.0
+    - 0.25
   fingertip4-small:
     kind: fingertip4
     size: small
@@ -464,6 +612,164 @@ styles:
         - 0.055
         - 0.084
         - 0.055
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.0
+    - 0.3
+  fingertip4-xlarge:
+    kind: fingertip4
+    size: xlarge
+    fingers:
+    - thumb
+    - index
+    - middle
+    - third
+    diameter: 0.08
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    - finger: third
+      link: third_distal
+      joint: third_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.11901
+      thumb_abd: -0.0093
+      thumb_mcp: 0.9223
+      thumb_ip: 0.20528
+      thumb_dip: 0.20528
+      index_abd: 0.0
+      index_mcp: 0.347
+      index_pip: 0.43889
+      index_dip: 0.43889
+      middle_abd: -0.0
+      middle_mcp: 0.33536
+      middle_pip: 0.52816
+      middle_dip: 0.52816
+      third_abd: -0.0
+      third_mcp: 0.331
+      third_pip: 0.43936
+      third_dip: 0.43936
+    grc:
+      max:
+        center:
+        - 0.09
+        - 0.0
+        - 0.155
+        edges:
+        - 0.13145
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.09
+        - 0.0
+        - 0.065
+        edges:
+        - 0.04121
+        - 0.074
+        - 0.01
+      des:
+        center:
+        - 0.09
+        - 0.0
+        - 0.065
+        edges:
+        - 0.08
+        - 0.084
+        - 0.08
+    approach:
+    - 0.0
+    - 0.0
+    - 1.0
+    mass:
+    - 0.0
+    - 0.3
+  fingertip4-xxlarge:
+    kind: fingertip4
+    size: xxlarge
+    fingers:
+    - thumb
+    - index
+    - middle
+    - third
+    diameter: 0.095
+    contacts:
+    - finger: thumb
+      link: thumb_distal
+      joint: thumb_abd
+      direction: 1.0
+    - finger: index
+      link: index_distal
+      joint: index_pip
+      direction: 1.0
+    - finger: middle
+      link: middle_distal
+      joint: middle_pip
+      direction: 1.0
+    - finger: third
+      link: third_distal
+      joint: third_pip
+      direction: 1.0
+    posture:
+      thumb_rot: 1.07976
+      thumb_abd: -0.0072
+      thumb_mcp: 1.15358
+      thumb_ip: 0.0
+      thumb_dip: 0.0
+      index_abd: 0.0
+      index_mcp: 0.24331
+      index_pip: 0.44152
+      index_dip: 0.44152
+      middle_abd: -0.0
+      middle_mcp: 0.24459
+      middle_pip: 0.50572
+      middle_dip: 0.50572
+      third_abd: -0.0
+      third_mcp: 0.22921
+      third_pip: 0.44163
+      third_dip: 0.44163
+    grc:
+      max:
+        center:
+        - 0.0925
+        - 0.0
+        - 0.155
+        edges:
+        - 0.14262
+        - 0.3
+        - 0.3
+      min:
+        center:
+        - 0.0925
+        - 0.0
+        - 0.065
+        edges:
+        - 0.05755
+        - 0.074
+        - 0.01
+      des:
+        center:
+        - 0.0925
+        - 0.0
+        - 0.065
+        edges:
+        - 0.095
+        - 0.084
+        - 0.095
     approach:
     - 0.0
     - 0.0
