@@ -130,7 +130,7 @@ def other_kinds(
     The planner's second round: after the seed's styles (``offered``, from
     :func:`select_styles`) found no grasp at any fallback level, the other styles that pass
     eq. (1), (2), (4), (5) are tried, smallest eq. (3) cost first. Empty when ``offered``
-    already holds them (no style of the seed's kinds fitted) or none fits.
+    already holds them (none of the seed's styles fitted) or none fits.
     """
     if any(not is_seed(m.style) for m in offered):
         return []

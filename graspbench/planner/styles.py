@@ -60,7 +60,8 @@ FloatArray = NDArray[np.float64]
 
 DATA = Path(__file__).parent / "data"
 KINDS = ("fingertip3", "fingertip4", "envelope4", "envelope3", "pinch4")
-#: the seed's three kinds (sec. 3.1); the others are offered only where none of these fits
+#: the seed's three kinds (sec. 3.1); in its three sizes (:data:`SIZES`) they are the seed's nine
+#: styles (:func:`is_seed`), and every other style is offered only after them
 SEED_KINDS = ("fingertip3", "fingertip4", "envelope4")
 #: the seed's three sizes of every kind (sec. 4.1: nine reference postures)
 SIZES = ("small", "mid", "large")
