@@ -3,6 +3,8 @@ the low ones are reached by squatting, balanced, with the squat measured from st
 
 from __future__ import annotations
 
+import hashlib
+import json
 from pathlib import Path
 
 import pytest
@@ -34,6 +36,8 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout18/planner_heldout18.yaml",
     "experiments/scenarios/heldout19/planner_heldout19.yaml",
     "experiments/scenarios/heldout20/planner_heldout20.yaml",
+    "experiments/scenarios/heldout21/planner_heldout21.yaml",
+    "experiments/scenarios/heldout22/planner_heldout22.yaml",
 ]
 
 
@@ -52,7 +56,10 @@ def test_scenes_load_with_unique_names_and_span_the_heights(path):
     shelves = [
         s["environment"]["shelf_height"] for s in scenes if s["environment"]["kind"] == "fridge"
     ]
-    assert min(tables) <= 0.45 and max(tables) >= 1.0
+    # the issue's ranges (tables 0.4-1.1 m, shelves 0.4-1.2 m), each set with a table a humanoid
+    # squats for and one above 1 m (the random sets draw their heights: heldout21's lowest
+    # table is 0.465 m)
+    assert 0.4 <= min(tables) < 0.5 and 1.0 <= max(tables) <= 1.1
     assert shelves and 0.4 <= min(shelves) and max(shelves) <= 1.2
 
 
@@ -60,12 +67,22 @@ def test_general_experiment_uses_every_check_and_the_exact_acceptance():
     cfg = load_experiment("experiments/planner_general.yaml")
     assert cfg["methods"] == "all"
     assert cfg["dataset"]["set"]["planner"]["accept"] == "exact"
-    # no held-out scene is among those developed on, nor among an earlier held-out set's
-    seen: set[str] = set()
+    # no held-out scene is among those developed on, nor among an earlier held-out set's: the
+    # same object (its mesh's bytes, mass), pose and environment, whatever the scene's name (two
+    # sets drew different scenes that are both named 03_revolved_table093)
+    seen: set[tuple] = set()
     for path in EXPERIMENTS:
-        names = {s["name"] for s in _scenarios(path)}
-        assert not seen & names, path
-        seen |= names
+        scenes = {_identity(s) for s in _scenarios(path)}
+        assert not seen & scenes, path
+        seen |= scenes
+
+
+def _identity(scene: dict) -> tuple:
+    obj = scene["object"]
+    mesh = Path(obj["name"])
+    shape = hashlib.sha256(mesh.read_bytes()).hexdigest() if mesh.is_file() else obj["name"]
+    return (shape, obj.get("mass"), tuple(obj["xy"]), obj.get("yaw"),
+            json.dumps(scene["environment"], sort_keys=True))  # fmt: skip
 
 
 def test_a_can_on_a_coffee_table_is_grasped_by_squatting():
