@@ -29,6 +29,7 @@ from graspbench.planner.scenario import load_scenario, method_options
 from graspbench.planner.selection import (
     StyleMatch,
     heavier_fingertips,
+    lighter_envelopes,
     other_kinds,
     ruled_out_by_mass,
     select_styles,
@@ -160,15 +161,17 @@ def plan(
     # body of revolution the palm poses turned about its axis and the approach (turns.py), any
     # other box the poses pitched about the opposition axis (palm.pitched_poses), then the
     # envelopes with the palm pressed to the object (palm.envelope_press), and last the
-    # fingertip styles above their mass range, weighed (selection.heavier_fingertips)
-    seed_attempts, searched, weighed = 0, 0, False
+    # fingertip styles above their mass range, weighed (selection.heavier_fingertips), and the
+    # envelope styles below theirs, weighed (selection.lighter_envelopes)
+    seed_attempts, searched = 0, 0
+    weighed: set[str] = set()  # the kinds of the weighed rounds searched (fingertip, envelope)
     for k, (round_matches, after, poses) in enumerate(
         _rounds(world, boxes, styles, matches, cfg["contact"])
     ):
         if poses and not stopped_by_environment(scene.counts, screened=poses == "pitched"):
             continue  # the environment stopped nothing: turned, the hand meets the same object
         searched += 1
-        weighed = weighed or any(m.weighed for m in round_matches)
+        weighed |= {m.style.kind.rstrip("0123456789") for m in round_matches if m.weighed}
         outcome = _search(result, scene, cfg, world, round_matches, q_start, timings, poses)
         if outcome == "found":
             if k > 0 or weighed:  # the weighed round is always said
@@ -202,10 +205,10 @@ def plan(
             result.message += f"; {why}"
     if by_mass:
         result.message += f"; {by_mass}"
-        if weighed:  # the weighed round was searched
+        if weighed:  # a weighed round was searched
             result.message += (
-                " (its fingertip styles, tried last with each grasp weighed, found none that"
-                " holds it)"
+                f" (its {' and '.join(sorted(weighed, reverse=True))} styles, tried last with"
+                " each grasp weighed, found none that holds it)"
             )
     return _finish(result, scene, timings, t_start)
 
@@ -230,7 +233,9 @@ def _rounds(
     after them the envelopes of the seed's kinds, then those of the other kinds, with the palm
     pressed to the object (``StyleMatch.pressed``, :func:`graspbench.planner.palm.envelope_press`);
     last the fingertip styles above their mass range, each grasp weighed
-    (:func:`graspbench.planner.selection.heavier_fingertips`); ``poses`` is ``""`` for the
+    (:func:`graspbench.planner.selection.heavier_fingertips`), and the envelope styles below
+    theirs, weighed too (:func:`graspbench.planner.selection.lighter_envelopes`; an object is
+    never both); ``poses`` is ``""`` for the
     box's own poses. Each later round is built only when the ones before found none.
     """
     if matches:
@@ -264,6 +269,10 @@ def _rounds(
     heavier = heavier_fingertips(styles, boxes, mass, fmax, mu)
     if heavier:
         yield (heavier, "with a fingertip style above its mass range ({style}), the grasp weighed,"
+               " after every other round found none", "")  # fmt: skip
+    lighter = lighter_envelopes(styles, boxes, mass)
+    if lighter:
+        yield (lighter, "with an envelope style below its mass range ({style}), the grasp weighed,"
                " after every other round found none", "")  # fmt: skip
 
 

@@ -23,7 +23,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from graspbench.planner.ocp import OCP
-from graspbench.planner.styles import GRAVITY, GraspStyle, is_seed, mass_limit
+from graspbench.planner.styles import (
+    ENVELOPE_KINDS,
+    GRAVITY,
+    GraspStyle,
+    is_seed,
+    mass_limit,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -179,6 +185,32 @@ def heavier_fingertips(
                 continue
             bounds = _size_bounds(style, box)
             if bounds is None or not mass - style.mass_min > 0:
+                continue
+            m = StyleMatch(style, box, bounds[0], bounds[1], _cost(style, box), mass, weighed=True)
+            found.append((m.cost, j, i, m))
+    found.sort(key=lambda t: (t[0], t[1], t[2]))
+    return [t[3] for t in found]
+
+
+def lighter_envelopes(
+    styles: Sequence[GraspStyle], boxes: Sequence[OCP], mass: float
+) -> list[StyleMatch]:
+    """The envelope styles that fit a box (eq. 1, 2) but whose range starts above ``mass``, weighed.
+
+    The planner's last round, for an object too light for eq. (5). The envelope kinds' lower
+    bound (0.2 kg) is the seed's choice of a fingertip grasp for a light object, not a limit of
+    the grasp: an envelope that holds 0.2 kg holds less. So once every other round found none,
+    these styles are tried below their range with ``weighed`` set, and a grasp is accepted only
+    if it holds the object (as :func:`heavier_fingertips`). Smallest eq. (3) cost first;
+    eq. (4) (``mass`` below ``mass_max``) still applies.
+    """
+    found = []
+    for j, box in enumerate(boxes):
+        for i, style in enumerate(styles):
+            if style.kind not in ENVELOPE_KINDS or mass > style.mass_min:
+                continue
+            bounds = _size_bounds(style, box)
+            if bounds is None or not style.mass_max - mass > 0:
                 continue
             m = StyleMatch(style, box, bounds[0], bounds[1], _cost(style, box), mass, weighed=True)
             found.append((m.cost, j, i, m))
