@@ -23,14 +23,12 @@ from graspbench.planner.selection import (
 )
 from graspbench.planner.styles import load_styles
 
-
-def _box(edges) -> OCP:
-    return OCP(np.array([0.5, 0.0, 0.9]), np.eye(3), np.array(edges, dtype=float))
+CENTRE = np.array([0.5, 0.0, 0.9])
 
 
 def test_only_envelope_styles_under_their_range_are_offered_and_all_are_weighed():
     styles = load_styles("hdh")
-    box = _box([0.06, 0.06, 0.10])  # a can's box: every kind has a size that fits it
+    box = OCP(CENTRE, np.eye(3), np.array([0.06, 0.06, 0.10]))  # a can's: every kind fits it
     lighter = lighter_envelopes(styles, [box], 0.1)
     assert lighter and {m.style.kind for m in lighter} == {"envelope3", "envelope4"}
     assert all(m.weighed and m.mass == 0.1 for m in lighter)
@@ -49,7 +47,7 @@ def test_only_envelope_styles_under_their_range_are_offered_and_all_are_weighed(
     # an object is never in both weighed rounds: 0.1 kg is inside every fingertip range
     assert heavier_fingertips(styles, [box], 0.1) == []
     # a box no envelope size fits (eq. 1-2) gives nothing, whatever the mass
-    assert lighter_envelopes(styles, [_box([0.01, 0.01, 0.01])], 0.1) == []
+    assert lighter_envelopes(styles, [OCP(CENTRE, np.eye(3), np.full(3, 0.01))], 0.1) == []
     costs = [m.cost for m in lighter]
     assert costs == sorted(costs)  # ranked by eq. (3), as the first round
 
