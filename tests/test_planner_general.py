@@ -38,6 +38,10 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout20/planner_heldout20.yaml",
     "experiments/scenarios/heldout21/planner_heldout21.yaml",
     "experiments/scenarios/heldout22/planner_heldout22.yaml",
+    "experiments/scenarios/heldout23/planner_heldout23.yaml",
+    "experiments/scenarios/heldout24/planner_heldout24.yaml",
+    "experiments/scenarios/heldout25/planner_heldout25.yaml",
+    "experiments/scenarios/heldout26/planner_heldout26.yaml",
 ]
 
 
