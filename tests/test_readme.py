@@ -82,7 +82,8 @@ def test_example_scripts_run(script, capsys):
 )
 def test_figure_scripts_named_in_the_readme_redraw_the_committed_results(name, tmp_path):
     module = runpy.run_path(str(ROOT / "paper_figs" / f"{name}.py"), run_name="not_main")
-    out = module["main"](ROOT / "results" / "fc_compare", tmp_path)
+    folder = "planner" if name.startswith("fig_planner") else "fc_compare"  # the tables it reads
+    out = module["main"](ROOT / "results" / folder, tmp_path)
     assert out is not None and Path(out).stat().st_size > 10_000
 
 
