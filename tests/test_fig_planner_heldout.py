@@ -46,3 +46,41 @@ def test_a_folder_without_random_sets_or_with_a_strange_name_is_named(tmp_path):
 def test_the_committed_tables_draw(tmp_path):
     out = FIG["main"](ROOT / "results" / "planner", tmp_path)
     assert Path(out).name == "planner_heldout.png" and Path(out).stat().st_size > 20_000
+
+
+TABLE = runpy.run_path(str(ROOT / "paper_figs" / "table_planner_heldout.py"), run_name="not_main")
+
+
+def _weighed(path: Path, rows: list[tuple[bool, float, float]]) -> None:
+    path.write_text("method,scenario,pose,success,mass_kg,held_mass_kg\n"
+                    + "".join(f"socp,s{i},0,{ok},{m},{h}\n"
+                              for i, (ok, m, h) in enumerate(rows)))  # fmt: skip
+
+
+def test_the_per_set_table_counts_plans_held_weights_and_sums_the_groups(tmp_path):
+    # heldout5: 2 of 3 planned, 1 of them holding its weight; with hold_weight 1 of 3
+    _weighed(tmp_path / "planner_heldout5.csv",
+             [(True, 0.2, 0.3), (True, 0.2, 0.1), (False, 0.2, float("nan"))])  # fmt: skip
+    nan = float("nan")
+    _weighed(tmp_path / "planner_heldout5_hold_weight.csv",
+             [(True, 0.2, 0.3), (False, 0.2, nan), (False, 0.2, nan)])  # fmt: skip
+    _weighed(tmp_path / "planner_heldout20.csv", [(True, 0.1, 0.2)])  # no hold_weight table
+    _weighed(tmp_path / "planner_general.csv", [(True, 0.1, 0.05)])
+    lines = TABLE["table"](tmp_path).splitlines()
+    assert [line.split(" | ")[0] for line in lines[2:]] == [
+        "| general", "| heldout5", "| heldout20",
+        "| **heldout4-18 together (seen in development)**",
+        "| **heldout19-on together (committed before any run)**",
+    ]  # fmt: skip
+    assert lines[3].startswith("| heldout5 | 2 of 3, 66.7% [")
+    assert "| 33.3% [" in lines[3] and lines[3].count("33.3% [") == 2
+    assert lines[4].endswith("| - |")  # heldout20 has no hold_weight table
+    assert lines[6].startswith("| **heldout19-on together (committed before any run)** | 1 of 1")
+
+
+def test_the_per_set_table_names_a_missing_folder_or_column(tmp_path, capsys):
+    assert TABLE["main"]([str(tmp_path / "missing")]) == 2
+    assert "missing: does not exist" in capsys.readouterr().err
+    (tmp_path / "planner_heldout4.csv").write_text("scenario,success\na,True\n")
+    with pytest.raises(ResultsError, match="missing column"):
+        TABLE["table"](tmp_path)
