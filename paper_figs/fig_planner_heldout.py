@@ -20,6 +20,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import cli, save  # noqa: E402
+from table_planner_heldout import read_plans, results_folder  # noqa: E402
 
 from graspbench.exceptions import ResultsError  # noqa: E402
 from graspbench.harness.report import wilson  # noqa: E402
@@ -35,18 +36,13 @@ BANDS = (0.40, 0.55, 0.70, 0.85, 1.00, 1.21)
 
 def plans(results_dir: Path) -> pd.DataFrame:
     """Every plan of the random held-out sets: set, family, kind, height [m], success."""
-    folder = Path(results_dir)
-    if not folder.is_dir():
-        raise ResultsError(f"{folder}: does not exist")
+    folder = results_folder(results_dir)
     frames = []
     for path in sorted(folder.iterdir()):
         found = TABLE.match(path.name)
         if found is None or int(found.group(1)) < 4:
             continue
-        table = pd.read_csv(path)
-        missing = {"scenario", "success"} - set(table.columns)
-        if missing:
-            raise ResultsError(f"{path}: missing column(s) {sorted(missing)}")
+        table = read_plans(path, ("scenario",))
         table["set"] = int(found.group(1))
         frames.append(table)
     if not frames:
@@ -58,7 +54,6 @@ def plans(results_dir: Path) -> pd.DataFrame:
         raise ResultsError(f"{folder}: scene names not <i>_<family>_<table|shelf><cm>: {bad[:5]}")
     out["family"], out["kind"] = parts["family"], parts["kind"]
     out["height"] = parts["cm"].astype(int) / 100.0
-    out["success"] = out["success"].astype(str).str.lower().eq("true")
     return out
 
 

@@ -28,22 +28,36 @@ FIRST_UNSEEN = 19
 _SET = re.compile(r"^planner_(general|heldout(\d*))\.csv$")
 
 
-def _counts(path: Path) -> tuple[int, int, int]:
-    """(plans, planned, planned holding the weight) of one table."""
+def results_folder(results_dir: Path) -> Path:
+    """``results_dir`` as a folder; :class:`ResultsError` if it is not one."""
+    folder = Path(results_dir)
+    if not folder.is_dir():
+        raise ResultsError(f"{folder}: does not exist")
+    return folder
+
+
+def read_plans(path: Path, columns: tuple[str, ...] = ()) -> pd.DataFrame:
+    """A planner experiment's CSV, ``success`` as booleans; :class:`ResultsError` naming the
+    file when ``success`` or one of ``columns`` is missing."""
     table = pd.read_csv(path)
-    missing = {"success", "mass_kg", "held_mass_kg"} - set(table.columns)
+    missing = {"success", *columns} - set(table.columns)
     if missing:
         raise ResultsError(f"{path}: missing column(s) {sorted(missing)}")
-    ok = table["success"].astype(str).str.lower().eq("true")
+    table["success"] = table["success"].astype(str).str.lower().eq("true")
+    return table
+
+
+def _counts(path: Path) -> tuple[int, int, int]:
+    """(plans, planned, planned holding the weight) of one table."""
+    table = read_plans(path, ("mass_kg", "held_mass_kg"))
+    ok = table["success"]
     held = ok & (table["held_mass_kg"] >= table["mass_kg"])
     return len(table), int(ok.sum()), int(held.sum())
 
 
 def rows(results_dir: Path) -> list[dict[str, int | str]]:
     """One record per set (name, number, plans, planned, held, hold_weight plans and planned)."""
-    folder = Path(results_dir)
-    if not folder.is_dir():
-        raise ResultsError(f"{folder}: does not exist")
+    folder = results_folder(results_dir)
     out = []
     for path in sorted(folder.iterdir()):
         found = _SET.match(path.name)
