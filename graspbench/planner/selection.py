@@ -176,20 +176,12 @@ def heavier_fingertips(
     object. Smallest eq. (3) cost first; eq. (5) (``mass`` above ``mass_min``) still applies,
     and a mass no grasp of the style's contacts could carry (:func:`can_carry`) is not tried.
     """
-    found = []
-    for j, box in enumerate(boxes):
-        for i, style in enumerate(styles):
-            if style.kind not in HEAVIER_KINDS or mass < style.mass_max:
-                continue
-            if not can_carry(style, mass, fmax, friction):
-                continue
-            bounds = _size_bounds(style, box)
-            if bounds is None or not mass - style.mass_min > 0:
-                continue
-            m = StyleMatch(style, box, bounds[0], bounds[1], _cost(style, box), mass, weighed=True)
-            found.append((m.cost, j, i, m))
-    found.sort(key=lambda t: (t[0], t[1], t[2]))
-    return [t[3] for t in found]
+    return _weighed_matches(
+        [s for s in styles
+         if s.kind in HEAVIER_KINDS and mass >= s.mass_max and mass - s.mass_min > 0
+         and can_carry(s, mass, fmax, friction)],
+        boxes, mass,
+    )  # fmt: skip
 
 
 def lighter_envelopes(
@@ -204,13 +196,26 @@ def lighter_envelopes(
     if it holds the object (as :func:`heavier_fingertips`). Smallest eq. (3) cost first;
     eq. (4) (``mass`` below ``mass_max``) still applies.
     """
+    return _weighed_matches(
+        [s for s in styles
+         if s.kind in ENVELOPE_KINDS and mass <= s.mass_min and s.mass_max - mass > 0],
+        boxes, mass,
+    )  # fmt: skip
+
+
+def _weighed_matches(
+    styles: Sequence[GraspStyle], boxes: Sequence[OCP], mass: float
+) -> list[StyleMatch]:
+    """The weighed rounds' matches of ``styles`` (their mass ranges judged by the caller).
+
+    Each style on each box it fits (eq. 1, 2), ``weighed`` set; smallest eq. (3) cost first
+    (ties: box, then style order).
+    """
     found = []
     for j, box in enumerate(boxes):
         for i, style in enumerate(styles):
-            if style.kind not in ENVELOPE_KINDS or mass > style.mass_min:
-                continue
             bounds = _size_bounds(style, box)
-            if bounds is None or not style.mass_max - mass > 0:
+            if bounds is None:
                 continue
             m = StyleMatch(style, box, bounds[0], bounds[1], _cost(style, box), mass, weighed=True)
             found.append((m.cost, j, i, m))
