@@ -120,6 +120,16 @@ SEEDS = [6, 14, 21, 7, 67, 106, 13, 16, 74, 214, 0, 4, 65, 98, 1, 9, 2, 25, 3, 2
 def test_the_skip_ahead_returns_what_the_plain_scan_returns(hand, monkeypatch):
     outcomes = set()
     probes = {False: 0, True: 0}
+    # steps where every link but some guards was proven: only those guards are tested
+    guard_tests = {"clear": 0, "blocked": 0}
+    blocked = algorithm._guard_blocked
+
+    def counting(*args, **kwargs):
+        out = blocked(*args, **kwargs)
+        guard_tests["blocked" if out else "clear"] += 1
+        return out
+
+    monkeypatch.setattr(algorithm, "_guard_blocked", counting)
     for seed in SEEDS:
         scan, scene, args, c = _closing(hand, seed)
         plain = _run(monkeypatch, scan, scene, args, skip=False)
@@ -139,6 +149,7 @@ def test_the_skip_ahead_returns_what_the_plain_scan_returns(hand, monkeypatch):
         "hook contact", "hook none", "hook closing_limit",
     }  # fmt: skip
     assert probes[True] < 0.85 * probes[False]  # the skip-ahead skips probes
+    assert guard_tests["blocked"] > 0  # a guard hit found by its own test alone
 
 
 def test_a_proof_without_the_guard_links_would_skip_the_guard_contact(hand, monkeypatch):
@@ -161,7 +172,21 @@ def test_a_proof_without_the_guard_links_would_skip_the_guard_contact(hand, monk
     args = (at(0.0), c, ["index_proximal", "index_middle"], None, 0.0)
     plain = _run(monkeypatch, algorithm._close_contact, scene, args, skip=False)
     assert plain[:2] == (None, {"closing_steps": 8, "closing_guard": 1})
-    assert _run(monkeypatch, algorithm._close_contact, scene, args, skip=True)[:2] == plain[:2]
+    tests: list[bool] = []
+    blocked_by = algorithm._guard_blocked
+
+    def recording(scene_, q, guard, tol=0.0):
+        tests.append(blocked_by(scene_, q, guard, tol))
+        return tests[-1]
+
+    monkeypatch.setattr(algorithm, "_guard_blocked", recording)
+    fast = _run(monkeypatch, algorithm._close_contact, scene, args, skip=True)
+    monkeypatch.setattr(algorithm, "_guard_blocked", blocked_by)
+    assert fast[:2] == plain[:2]
+    # the distal link far, the middle one near: the 5th and the 8th steps test the guards
+    # alone (clear at the 5th; the 8th finds the hit without measuring the distal link)
+    assert tests == [False, True]
+    assert len(fast[2]) < len(plain[2])
     # the guard touches first at the 8th step (0.4 rad); at the 7th the distal link is 9.5 mm
     # from the ball and moves at most 5.3 mm a step: alone, it would let the scan skip the 8th
     first, before = at(0.05 * 8), at(0.05 * 7)

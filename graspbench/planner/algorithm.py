@@ -44,7 +44,7 @@ not adjacent touch each other (the palm included). The accepted grasp records it
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -203,6 +203,9 @@ class _Sweep:
     ``known``: link -> (measured distance [m], margin [m]); ``lazy``: links (each with its
     margin) whose distance is measured only when a step needs it: the surface separation
     (:func:`collision.separation`, after their box gap), which bounds their collision tests.
+    A step where every link but some guards is proven needs only those guards' collision
+    tests (:meth:`untested`, :func:`_guard_blocked`), not the contact link's distance; the
+    hook's scan keeps one proof per link, from the probe that last measured it.
     """
 
     def __init__(
@@ -227,13 +230,10 @@ class _Sweep:
             self.known[link] = (-np.inf if d is None else float(d.distance), margin)
             del self.lazy[link]
             return self.known[link][0]
-        geoms = col.link_geometries(self.scene.robot, self.q, [link])
-        if link not in self._gap:
-            bounds = self.scene.target.world_bounds()
-            self._gap[link] = min(col.box_gap(g.obj.world_bounds(), bounds) for g in geoms)
-        gap = self._gap[link]
+        gap = self._gap_at(link)
         if gap > need:
             return gap
+        geoms = col.link_geometries(self.scene.robot, self.q, [link])
         sep = min(col.separation(g.obj, self.scene.target) for g in geoms)
         self.known[link] = (sep, margin)
         del self.lazy[link]
@@ -241,11 +241,25 @@ class _Sweep:
 
     def covers(self, q: FloatArray) -> bool:
         """Whether the probe at :attr:`q` proves the outcome at ``q`` (see the class)."""
+        return self.untested(q, ()) == []
+
+    def untested(self, q: FloatArray, tested: Iterable[str]) -> list[str] | None:
+        """The links of ``tested`` whose collision test at ``q`` the probe does not prove.
+
+        ``tested``: guard links, whose only part in a step's outcome is their collision test
+        (:func:`_guard_blocked`). None when another link is not proven (the step needs its
+        full probe); ``[]`` when every link is (the outcome is the probe's). A guard whose box
+        gap at :attr:`q` does not prove it is tested rather than measured (a collision test
+        costs a fraction of a distance) once another guard is.
+        """
         col = _collision()
         slack = col.SWEEP_SLACK
         dq = np.abs(q - self.q)
         moved = np.flatnonzero(dq)
         key, dq = moved.tobytes(), dq[moved]
+        tested = set(tested)
+        rest: list[str] = []
+        later: list[tuple[str, float]] = []
         for link in [*self.known, *self.lazy]:
             r = self._radii.get((link, key))
             if r is None:  # the same coordinates move at every step of a scan
@@ -253,14 +267,46 @@ class _Sweep:
             move = float(r @ dq)
             if move == 0.0:
                 continue  # its coordinates did not change: the probe's very poses
+            if link in tested:
+                later.append((link, move))  # after every other link is proven
+                continue
             if link in self.known:
                 dist, margin = self.known[link]
             else:
                 margin = self.lazy[link][0]
                 dist = self._lower(link, move + margin + slack)
             if not move < dist - margin - slack:
-                return False
-        return True
+                return None
+        for link, move in later:
+            if link in self.known:
+                dist, margin = self.known[link]
+            elif not rest:  # measured once, as for a proof of the whole step
+                margin = self.lazy[link][0]
+                dist = self._lower(link, move + margin + slack)
+            else:  # the step tests guards anyway: the box gap or the test
+                margin, dist = self.lazy[link][0], self._gap_at(link)
+            if not move < dist - margin - slack:
+                rest.append(link)
+        return rest
+
+    def _gap_at(self, link: str) -> float:
+        """The gap [m] between ``link``'s box and the object's at :attr:`q` (a lower bound)."""
+        if link not in self._gap:
+            col = _collision()
+            geoms = col.link_geometries(self.scene.robot, self.q, [link])
+            bounds = self.scene.target.world_bounds()
+            self._gap[link] = min(col.box_gap(g.obj.world_bounds(), bounds) for g in geoms)
+        return self._gap[link]
+
+
+def _guard_blocked(scene: Scene, q: FloatArray, guard: list[str], tol: float = 0.0) -> bool:
+    """:func:`_probe`'s first answer for ``guard`` alone: one enters the object beyond ``tol``."""
+    col = _collision()
+    for g in col.link_geometries(scene.robot, q, guard):
+        if col.collide(g.obj, scene.target):
+            if tol <= 0.0 or col.distance(g.obj, scene.target).distance < -tol:
+                return True
+    return False
 
 
 def _link_object(scene: Scene, q: FloatArray, link: str) -> Any:
@@ -279,9 +325,21 @@ def links_in_environment(
     if not environment:
         return None
     col = _collision()
-    for g in col.link_geometries(robot, q, links):
-        if any(col.collide(g.obj, e) for e in environment):
-            return str(g.link)
+    geoms = col.link_geometries(robot, q, links)
+    if not geoms:
+        return None
+    # the box test of collision.collide for every pair at once (the same comparisons of the
+    # same floats); fcl tests only the pairs whose boxes meet, link by link as before
+    a = np.array([g.obj.box() for g in geoms])
+    b = np.array([e.box() for e in environment])
+    apart = (
+        (a[:, None, 0] > b[None, :, 3]) | (a[:, None, 1] > b[None, :, 4])
+        | (a[:, None, 2] > b[None, :, 5]) | (b[None, :, 0] > a[:, None, 3])
+        | (b[None, :, 1] > a[:, None, 4]) | (b[None, :, 2] > a[:, None, 5])
+    )  # fmt: skip
+    for i, j in zip(*np.nonzero(~apart), strict=True):  # by link, then by object, as before
+        if col.collide(geoms[i].obj, environment[j]):
+            return str(geoms[i].link)
     return None
 
 
@@ -564,12 +622,17 @@ def _close_contact(
             return None  # the finger still touches the object when fully open
         opening = min(2.0 * opening + step, widest)
     proof = sweep(at(value), d)
+    tested = [lk for lk in guard if lk not in yielding]  # guards only: a collision test each
     while True:
         scene.count("closing_steps")
         nxt = value + s * step
         if (nxt - limit) * s > 0:
             nxt = limit
-        if proof is not None and proof.covers(at(nxt)):  # the plain scan's outcome: go on
+        rest = None if proof is None else proof.untested(at(nxt), tested)
+        if rest is not None:  # the plain scan's outcome, but for the guards not proven clear
+            if rest and _guard_blocked(scene, at(nxt), rest, tol):
+                scene.count("closing_guard")
+                return None
             if nxt == limit:
                 scene.count("closing_limit")
                 return None
@@ -584,7 +647,11 @@ def _close_contact(
             for _ in range(7):
                 scene.count("closing_steps")
                 mid = 0.5 * (free + hit)
-                if proof is not None and proof.covers(at(mid)):  # free, not yet in contact
+                rest = None if proof is None else proof.untested(at(mid), tested)
+                if rest is not None:  # free, not yet in contact, unless a guard hits
+                    if rest and _guard_blocked(scene, at(mid), rest, tol):
+                        scene.count("closing_guard")
+                        return None
                     free = mid
                     continue
                 blocked_m, dm, _ = _probe(scene, at(mid), capable, guard, tol)
@@ -646,17 +713,18 @@ def _hook(
     qq = q.copy()
     qq[i] = float(np.clip(q[i] - c.direction * open_by, lo[i], hi[i]))
     qq = robot.apply_couplings(qq)
-    proof = None
+    proofs: dict[str, _Sweep] = {}  # each link's own, from the probe that last measured it
     while True:
         scene.count("closing_steps")
-        if proof is None or not proof.covers(qq):  # else the outcome is the probe's: go on
-            _, d, _, each = _probe_links(scene, qq, links, [])
+        need = [lk for lk in links if lk not in proofs or not proofs[lk].covers(qq)]
+        if need:  # else the outcome is the probes': go on
+            _, d, _, each = _probe_links(scene, qq, need, [])
             if d is None:
                 return None  # a link touches the object before the finger is near
             if d.distance < gap:
                 break
             if SKIP_AHEAD:
-                proof = _Sweep(scene, qq, {lk: (each[lk], gap) for lk in links})
+                proofs.update({lk: _Sweep(scene, qq, {lk: (each[lk], gap)}) for lk in need})
         nxt = qq[i] + c.direction * step
         if not lo[i] <= nxt <= hi[i]:
             return None
