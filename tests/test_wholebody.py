@@ -175,3 +175,59 @@ def test_the_table_as_a_constraint_of_the_ik_keeps_the_squatting_body_out_of_it(
     with pytest.raises(ModelError, match="clearance must be a distance >= 0"):
         ik.whole_body_ik(talos, talos.q0, pose, environment=table, avoid_links=links,
                          clearance=-0.01)  # fmt: skip
+
+
+def test_the_environment_distance_is_the_nearest_link_object_pair(talos):
+    # extras["environment_distance"]: one broad phase over every (link, object) pair, which
+    # measures only the pairs whose boxes come nearer than the nearest distance; the value is
+    # the least of every link's own nearest distance, to the bit
+    from graspbench import objects
+
+    table = collision.from_environment(objects.table(height=0.4, distance=0.3))
+    pose = np.array(
+        [[0.0, -1.0, 0.0, 0.434], [-1.0, 0.0, 0.0, -0.1625], [0.0, 0.0, -1.0, 0.5315], [0, 0, 0, 1]]
+    )
+    links = wholebody.body_links(talos, "squat")
+    r = ik.whole_body_ik(talos, talos.q0, pose, environment=table, avoid_links=links,
+                         restarts=1, max_iterations=60)  # fmt: skip
+    each = collision.link_distances(talos, r.q, table, links)
+    assert len(each) == len(links)
+    assert r.extras["environment_distance"] == min(d.distance for d in each.values())
+    nearest = min(each, key=lambda lk: each[lk].distance)
+    assert nearest == "leg_right_4_link"  # the shin, held at the 5 mm clearance
+    assert r.extras["environment_distance"] == pytest.approx(0.005, abs=1e-4)
+
+
+def test_the_environment_rows_are_those_of_every_pair_measured(talos):
+    # _Avoid.inequality skips a pair apart by 5 cm along one axis without computing its box
+    # gap (the gap is the norm of the axes' gaps); the rows (a pair within 5 cm each, in link
+    # then object order) are those of measuring every pair whose box gap is under 5 cm
+    import pinocchio as pin
+
+    from graspbench import objects
+
+    fridge = collision.from_environment(objects.fridge(shelf_height=0.8, distance=0.35))
+    links = tuple(wholebody.body_links(talos, "squat"))
+    body = ik._body(talos, list(talos.arm_joints) + list(talos.torso_joints), True, talos.q0)
+    avoid = ik._Avoid(talos, talos.q0, links, tuple(fridge), 0.005, 0.05)
+    rng = np.random.default_rng(3)
+    lo, hi = body.model.lowerPositionLimit, body.model.upperPositionLimit
+    counts = []
+    for _ in range(12):
+        qr = body.reduce(talos.q0).copy()
+        arm = [body.model.idx_qs[body.model.getJointId(j)] for j in talos.arm_joints]
+        qr[arm] = rng.uniform(np.maximum(lo[arm], -2.0), np.minimum(hi[arm], 2.0))
+        pin.computeJointJacobians(body.model, body.data, qr)
+        g, h = avoid.inequality(body, body.data, qr)
+        q = body.expand(qr, talos.q0)
+        want = []
+        for geom in collision.link_geometries(talos, q, links):
+            for e in fridge:
+                if collision.box_gap(geom.obj.world_bounds(), e.world_bounds()) >= 0.05:
+                    continue
+                d = collision.distance(geom.obj, e)
+                if d.distance < 0.05:
+                    want.append(d.distance - 0.005)
+        assert h.tolist() == want and g.shape == (len(want), body.model.nv)
+        counts.append(len(want))
+    assert counts == [0, 0, 2, 0, 0, 0, 2, 0, 4, 0, 0, 0]  # three postures near the fridge

@@ -737,10 +737,23 @@ class _Avoid:
         model = body.model
         q = body.expand(qr, self.q_full)
         rows, rhs = [], []
-        for g in collision.link_geometries(self.robot, q, self.links):
+        geoms = collision.link_geometries(self.robot, q, self.links)
+        if not geoms or not self.environment:
+            return np.zeros((0, model.nv)), np.zeros(0)
+        # a pair apart by ``active`` along one axis has a box gap of at least that (the gap is
+        # the norm of the axes' gaps): only the other pairs' gaps are computed, as before
+        a = np.array([g.obj.world_bounds() for g in geoms])  # (n, 2, 3)
+        b = np.array([e.world_bounds() for e in self.environment])  # (m, 2, 3)
+        axis_gap = np.maximum(a[:, None, 0] - b[None, :, 1], b[None, :, 0] - a[:, None, 1])
+        near_boxes = ~np.any(axis_gap >= self.active, axis=2)  # (n, m)
+        for i, g in enumerate(geoms):
+            if not near_boxes[i].any():
+                continue
             if not model.existFrame(g.link):  # pragma: no cover - a link of a locked joint
                 continue
-            for e in self.environment:
+            for j, e in enumerate(self.environment):
+                if not near_boxes[i, j]:
+                    continue
                 if collision.box_gap(g.obj.world_bounds(), e.world_bounds()) >= self.active:
                     continue
                 d = collision.distance(g.obj, e)
@@ -1148,8 +1161,11 @@ def whole_body_ik(
     if avoid is not None:
         from graspbench.robots import collision
 
-        near = collision.link_distances(robot, out.q, list(environment), list(avoid_links))
-        out.extras["environment_distance"] = min(d.distance for d in near.values())
+        # the smallest over every (link, object) pair: one broad phase over all of them, so
+        # that only the pairs whose boxes come nearer than the nearest distance are measured
+        geoms = collision.link_geometries(robot, out.q, list(avoid_links))
+        _, near = collision.nearest([(g.obj, e) for g in geoms for e in environment])
+        out.extras["environment_distance"] = np.inf if near is None else near.distance
     return out
 
 
