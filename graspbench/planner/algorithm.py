@@ -289,6 +289,16 @@ class _Sweep:
                 rest.append(link)
         return rest
 
+    def lower(self, q: FloatArray, link: str) -> float:
+        """A lower bound [m] of a known link's distance at ``q``: at :attr:`q`, less its motion."""
+        col = _collision()
+        dq = np.abs(q - self.q)
+        moved = np.flatnonzero(dq)
+        if len(moved) == 0:
+            return self.known[link][0]
+        r = col.sweep_radii(self.scene.robot, link)[moved]
+        return self.known[link][0] - float(r @ dq[moved])
+
     def _gap_at(self, link: str) -> float:
         """The gap [m] between ``link``'s box and the object's at :attr:`q` (a lower bound)."""
         if link not in self._gap:
@@ -579,7 +589,10 @@ def _close_contact(
         qq[i] = value
         return robot.apply_couplings(qq)
 
-    room: list[Any] = [None]  # make_room's last distance result of the yielding links
+    # make_room's lower bound [m] of each yielding link's distance where it last made room, and
+    # each yielding link's own proof, from the probe that last measured it
+    room: dict[str, float] = {}
+    room_proofs: dict[str, _Sweep] = {}
     yielding = [] if later is None else [later.link, *carried_by(robot, guard, later.joint)]
 
     def make_room(value: float) -> bool:
@@ -587,8 +600,25 @@ def _close_contact(
         assert later is not None
         k = robot.q_index(later.joint)
         for _ in range(40):
-            d = room[0] = _probe(scene, at(value), yielding, [])[1]
-            if d is not None and d.distance >= threshold:
+            qq = at(value)
+            # a link its proof covers is clear by more than the threshold: only the others
+            need = [lk for lk in yielding
+                    if lk not in room_proofs or not room_proofs[lk].covers(qq)]  # fmt: skip
+            clear = True
+            if need:
+                _, d, _, each = _probe_links(scene, qq, need, [])
+                clear = d is not None and d.distance >= threshold
+                if d is None:
+                    for lk in need:
+                        room_proofs.pop(lk, None)
+                elif SKIP_AHEAD:
+                    room_proofs.update(
+                        {lk: _Sweep(scene, qq, {lk: (each[lk], threshold)}) for lk in need}
+                    )
+            if clear:
+                if SKIP_AHEAD:
+                    room.clear()
+                    room.update({lk: room_proofs[lk].lower(qq, lk) for lk in yielding})
                 return True
             nxt = base[k] - later.direction * step
             if not lo[k] <= nxt <= hi[k]:
@@ -602,12 +632,12 @@ def _close_contact(
             return None
         known = {c.link: (float(d.distance), threshold)}
         lazy = {lk: (0.0, False) for lk in guard if lk not in known and lk not in yielding}
-        if later is not None:  # their distance from make_room's probe there, or measured
+        if later is not None:  # their bounds from make_room there, or measured when needed
             for lk in yielding:
-                if room[0] is None:
+                if not room:
                     lazy[lk] = (threshold, True)
-                else:  # the nearest of them: a lower bound of each
-                    known[lk] = (float(room[0].distance), threshold)
+                else:
+                    known[lk] = (room[lk], threshold)
         return _Sweep(scene, qq, known, lazy)
 
     opening = float(p["open"]) if open_by is None else float(open_by)
