@@ -183,9 +183,9 @@ def test_a_proof_without_the_guard_links_would_skip_the_guard_contact(hand, monk
     fast = _run(monkeypatch, algorithm._close_contact, scene, args, skip=True)
     monkeypatch.setattr(algorithm, "_guard_blocked", blocked_by)
     assert fast[:2] == plain[:2]
-    # the distal link far, the middle one near: the 5th and the 8th steps test the guards
-    # alone (clear at the 5th; the 8th finds the hit without measuring the distal link)
-    assert tests == [False, True]
+    # the distal link far, the middle one near: the 5th, 7th and 8th steps test the guards
+    # alone (clear at the 5th and 7th; the 8th finds the hit without measuring the distal link)
+    assert tests == [False, False, True]
     assert len(fast[2]) < len(plain[2])
     # the guard touches first at the 8th step (0.4 rad); at the 7th the distal link is 9.5 mm
     # from the ball and moves at most 5.3 mm a step: alone, it would let the scan skip the 8th

@@ -248,9 +248,10 @@ class _Sweep:
 
         ``tested``: guard links, whose only part in a step's outcome is their collision test
         (:func:`_guard_blocked`). None when another link is not proven (the step needs its
-        full probe); ``[]`` when every link is (the outcome is the probe's). A guard whose box
-        gap at :attr:`q` does not prove it is tested rather than measured (a collision test
-        costs a fraction of a distance) once another guard is.
+        full probe); ``[]`` when every link is (the outcome is the probe's). A lazy guard whose
+        box gap at :attr:`q` does not prove it is tested rather than measured (a collision
+        test costs a fraction of a separation; measured on the vase's five poses, 3-9 % less
+        time than measuring its separation once, :meth:`covers`' way).
         """
         col = _collision()
         slack = col.SWEEP_SLACK
@@ -259,7 +260,7 @@ class _Sweep:
         key, dq = moved.tobytes(), dq[moved]
         tested = set(tested)
         rest: list[str] = []
-        later: list[tuple[str, float]] = []
+        later: list[tuple[str, float]] = []  # the guards, with how far each may move
         for link in [*self.known, *self.lazy]:
             r = self._radii.get((link, key))
             if r is None:  # the same coordinates move at every step of a scan
@@ -280,10 +281,7 @@ class _Sweep:
         for link, move in later:
             if link in self.known:
                 dist, margin = self.known[link]
-            elif not rest:  # measured once, as for a proof of the whole step
-                margin = self.lazy[link][0]
-                dist = self._lower(link, move + margin + slack)
-            else:  # the step tests guards anyway: the box gap or the test
+            else:  # the box gap, else the test (a fraction of a separation's cost)
                 margin, dist = self.lazy[link][0], self._gap_at(link)
             if not move < dist - margin - slack:
                 rest.append(link)
