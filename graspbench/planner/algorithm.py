@@ -250,7 +250,7 @@ class _Sweep:
         (:func:`_guard_blocked`). None when another link is not proven (the step needs its
         full probe); ``[]`` when every link is (the outcome is the probe's). A lazy guard whose
         box gap at :attr:`q` does not prove it is tested rather than measured (a collision
-        test costs a fraction of a separation; measured on the vase's five poses, 3-9 % less
+        test costs a fraction of a separation; measured on the vase's five poses, 1-14 % less
         time than measuring its separation once, :meth:`covers`' way).
         """
         col = _collision()
