@@ -46,6 +46,16 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout28/planner_heldout28.yaml",
     "experiments/scenarios/heldout29/planner_heldout29.yaml",
     "experiments/scenarios/heldout30/planner_heldout30.yaml",
+    "experiments/scenarios/heldout31/planner_heldout31.yaml",
+    "experiments/scenarios/heldout32/planner_heldout32.yaml",
+    "experiments/scenarios/heldout33/planner_heldout33.yaml",
+    "experiments/scenarios/heldout34/planner_heldout34.yaml",
+    "experiments/scenarios/heldout35/planner_heldout35.yaml",
+    "experiments/scenarios/heldout36/planner_heldout36.yaml",
+    "experiments/scenarios/heldout37/planner_heldout37.yaml",
+    "experiments/scenarios/heldout38/planner_heldout38.yaml",
+    "experiments/scenarios/heldout39/planner_heldout39.yaml",
+    "experiments/scenarios/heldout40/planner_heldout40.yaml",
 ]
 
 
