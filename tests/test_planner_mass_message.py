@@ -45,3 +45,11 @@ def test_only_styles_that_fit_the_size_and_not_the_mass_are_named():
         " envelope3 (0.2-1.07 kg)"
     )
     assert ruled_out_by_mass(styles, boxes, 0.22) == ""  # every style that fits admits it
+
+
+def test_every_kind_has_a_family():
+    # the failure message names the weighed rounds' styles by family ("its fingertip styles")
+    from graspbench.planner.styles import FAMILY, KINDS
+
+    assert set(FAMILY) == set(KINDS)
+    assert {FAMILY[k] for k in KINDS} == {"fingertip", "envelope", "pinch"}

@@ -34,7 +34,7 @@ from graspbench.planner.selection import (
     ruled_out_by_mass,
     select_styles,
 )
-from graspbench.planner.styles import ENVELOPE_KINDS, load_styles
+from graspbench.planner.styles import ENVELOPE_KINDS, FAMILY, load_styles
 from graspbench.planner.turns import pitched_candidates, stopped_by_environment, turned_candidates
 from graspbench.planner.wholebody import levels_for, payload_of, unreached
 from graspbench.robots.balance import balance_margin
@@ -171,7 +171,7 @@ def plan(
         if poses and not stopped_by_environment(scene.counts, screened=poses == "pitched"):
             continue  # the environment stopped nothing: turned, the hand meets the same object
         searched += 1
-        weighed |= {m.style.kind.rstrip("0123456789") for m in round_matches if m.weighed}
+        weighed |= {FAMILY[m.style.kind] for m in round_matches if m.weighed}
         outcome = _search(result, scene, cfg, world, round_matches, q_start, timings, poses)
         if outcome == "found":
             if k > 0 or weighed:  # the weighed round is always said

@@ -60,6 +60,9 @@ FloatArray = NDArray[np.float64]
 
 DATA = Path(__file__).parent / "data"
 KINDS = ("fingertip3", "fingertip4", "envelope4", "envelope3", "pinch4")
+#: the family of each kind (how a failure message names the styles a weighed round searched)
+FAMILY = {"fingertip3": "fingertip", "fingertip4": "fingertip", "envelope4": "envelope",
+          "envelope3": "envelope", "pinch4": "pinch"}  # fmt: skip
 #: the seed's three kinds (sec. 3.1); in its three sizes (:data:`SIZES`) they are the seed's nine
 #: styles (:func:`is_seed`), and every other style is offered only after them
 SEED_KINDS = ("fingertip3", "fingertip4", "envelope4")
