@@ -289,3 +289,18 @@ def test_pinch_mass_limit_is_the_weight_its_reference_contacts_hold():
         held = max_held_mass(points, normals, s.grc_des.center, np.array([0.0, 0.0, 1.0]))
         assert s.mass_max == pytest.approx(np.floor(held * 100) / 100), s.name
         assert s.mass_min == 0.0 and 0.3 < s.mass_max < 0.51, s.name
+
+
+def test_cross3_is_numpy_cross_to_the_bit():
+    # the planner's faces, GRC frames and point-triangle distances take cross3 for np.cross
+    from graspbench.planner.ocp import cross3
+
+    rng = np.random.default_rng(7)
+    a = rng.normal(size=(5000, 3)) * 10.0 ** rng.integers(-9, 4, (5000, 1))
+    b = rng.normal(size=(5000, 3))
+    b[:50] = 0.0  # signed zeros: -0.0 where numpy gives it
+    b[50:100] = -a[50:100]
+    for u, v in zip(a, b, strict=True):
+        got, want = cross3(u, v), np.cross(u, v)
+        assert got.tobytes() == want.tobytes()
+    assert cross3([1, 0, 0], [0, 1, 0]).tolist() == [0.0, 0.0, 1.0]  # ints read as floats

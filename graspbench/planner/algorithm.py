@@ -54,6 +54,7 @@ from numpy.typing import NDArray
 
 import graspbench.methods as methods
 from graspbench.contacts import ContactSet
+from graspbench.planner.ocp import cross3
 from graspbench.planner.palm import PalmCandidate, offset_half
 from graspbench.planner.result import Contact
 from graspbench.planner.scenario import method_options
@@ -430,14 +431,14 @@ def _segment_distance(p: FloatArray, a: FloatArray, b: FloatArray) -> float:
 def _point_triangle_distance(p: FloatArray, tri: FloatArray) -> float:
     """Distance from ``p`` to a triangle (3, 3), all in one frame [m]."""
     a, b, c = tri
-    n = np.cross(b - a, c - a)
+    n = cross3(b - a, c - a)
     norm = float(np.linalg.norm(n))
     if norm < 1e-30:  # a degenerate triangle: its edges
         return min(_segment_distance(p, u, v) for u, v in ((a, b), (b, c), (c, a)))
     n = n / norm
     h = float((p - a) @ n)
     x = p - h * n  # projection on the plane
-    inside = all(float(np.cross(v1 - v0, x - v0) @ n) >= 0.0 for v0, v1 in ((a, b), (b, c), (c, a)))
+    inside = all(float(cross3(v1 - v0, x - v0) @ n) >= 0.0 for v0, v1 in ((a, b), (b, c), (c, a)))
     if inside:
         return abs(h)
     edge = min(_segment_distance(x, a, b), _segment_distance(x, b, c), _segment_distance(x, c, a))

@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from graspbench.planner.ocp import OCP, Face
+from graspbench.planner.ocp import OCP, Face, cross3
 from graspbench.planner.selection import StyleMatch
 from graspbench.planner.styles import (
     ENVELOPE_KINDS,
@@ -112,7 +112,7 @@ def grc_orientations(face: Face) -> list[tuple[int, FloatArray, float, float]]:
             (-face.v, face.extent_v, face.extent_u),
         )
     ):
-        y = np.cross(z, x)
+        y = cross3(z, x)
         out.append((k, np.stack([x, y, z], axis=1), ex, ey))
     return out
 
