@@ -36,6 +36,7 @@ def cross3(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
     b0, b1, b2 = (float(x) for x in np.asarray(b, dtype=float))
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
+
 FloatArray = NDArray[np.float64]
 
 #: relative eigenvalue gap under which two principal axes count as one degenerate subspace
