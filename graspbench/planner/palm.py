@@ -349,7 +349,6 @@ def hand_in_environment(
     """
     if not environment:
         return None
-    from graspbench.planner.algorithm import hand_links
     from graspbench.robots import collision
 
     # a box prefilter: only links whose world box meets an environment object's box can touch
@@ -363,15 +362,36 @@ def hand_in_environment(
     near = gap.all(axis=2).any(axis=1)
     if not near.any():
         return None
-    geoms = {g.name: g for g in collision.link_geometries(robot, robot.q0, hand_links(robot))}
+    objects = _hand_objects(robot)
     for k, (name, pose) in enumerate(_hand_from_palm(robot, style)):
         if not near[k]:
             continue
-        g = geoms[name]
-        g.obj.set_pose(palm_pose @ pose, check=False)
-        if any(collision.collide(g.obj, e) for e in environment):
-            return g.link
+        link, obj = objects[name]
+        obj.set_pose(palm_pose @ pose, check=False)
+        if any(collision.collide(obj, e) for e in environment):
+            return str(link)
     return None
+
+
+#: id(geometry model) -> (the model, geometry name -> (link, collision object) of the hand)
+_HAND_OBJECTS: dict[int, tuple[Any, dict[str, tuple[str, Any]]]] = {}
+
+
+def _hand_objects(robot: Any) -> dict[str, tuple[str, Any]]:
+    """Geometry name -> (link, collision object) of every hand link, looked up once per model.
+
+    The objects :func:`collision.link_geometries` returns (one per geometry, whatever ``q``);
+    :func:`hand_in_environment` poses them itself, and every query poses them anew.
+    """
+    from graspbench.planner.algorithm import hand_links
+    from graspbench.robots import collision
+
+    entry = _HAND_OBJECTS.get(id(robot.geometry))
+    if entry is None or entry[0] is not robot.geometry:
+        geoms = collision.link_geometries(robot, robot.q0, hand_links(robot))
+        entry = (robot.geometry, {g.name: (g.link, g.obj) for g in geoms})
+        _HAND_OBJECTS[id(robot.geometry)] = entry
+    return entry[1]
 
 
 _HAND_BOXES: dict[tuple[str, str], tuple[FloatArray, FloatArray]] = {}
