@@ -113,3 +113,29 @@ def test_whole_body_plans_stand_balanced(name):
     assert r.success and r.fallback in ("waist", "squat")
     assert r.balance_margin is not None and r.balance_margin >= 0.0
     assert r.to_dict()["balance_margin"] == r.balance_margin
+
+
+def test_the_polygon_edges_are_made_once_and_as_before(talos):
+    # support_halfplanes and balance_margin share one cached set of edges per polygon: the same
+    # numbers as computing them at every query, and read-only (every query at those feet shares
+    # them)
+    rng = np.random.default_rng(5)
+    for _ in range(6):
+        q = talos.q0.copy()
+        root = talos.model.idx_qs[talos.model.getJointId("root_joint")]
+        q[root : root + 2] += rng.uniform(-0.3, 0.3, 2)
+        poly = balance.support_polygon(talos, q)
+        edges = np.roll(poly, -1, axis=0) - poly
+        out = np.c_[edges[:, 1], -edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]
+        a, b = balance.support_halfplanes(talos, q)
+        assert a.tobytes() == out.tobytes()
+        assert b.tobytes() == np.einsum("ij,ij->i", out, poly).tobytes()
+        assert not a.flags.writeable and not b.flags.writeable
+        c = balance.center_of_mass(talos, q)[:2] + rng.uniform(-0.2, 0.2, 2)
+        inward = -out
+        signed = np.einsum("ij,ij->i", c - poly, inward)
+        margin = balance.balance_margin(talos, q, com=np.r_[c, 0.0])
+        if np.all(signed >= 0.0):
+            assert margin == float(signed.min())
+        else:
+            assert margin < 0.0

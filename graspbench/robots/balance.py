@@ -75,6 +75,31 @@ def sole_corners(robot: Any, side: str) -> FloatArray:
     return _SOLES[key][1]
 
 
+#: (id(model), side) -> (model, the sole's corners (4, 3) at z = 0 in its frame)
+_SOLES_3D: dict[tuple[int, str], tuple[Any, FloatArray]] = {}
+
+#: id(polygon) -> (polygon, its edges, unit outward normals, offsets, unit inward normals):
+#: a cached polygon (:data:`_POLYGONS`) is met again at every query with the feet where they were
+_EDGES: dict[int, tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]] = {}
+
+
+def _edges(poly: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """(edges, unit outward normals, their offsets, unit inward normals) of a polygon."""
+    hit = _EDGES.get(id(poly))
+    if hit is None or hit[0] is not poly:
+        if len(_EDGES) > 256:
+            _EDGES.clear()
+        edges = np.roll(poly, -1, axis=0) - poly
+        norms = np.linalg.norm(edges, axis=1)[:, None]
+        outward = np.c_[edges[:, 1], -edges[:, 0]] / norms
+        inward = np.c_[-edges[:, 1], edges[:, 0]] / norms
+        offsets = np.einsum("ij,ij->i", outward, poly)
+        for arr in (edges, outward, offsets, inward):
+            arr.setflags(write=False)  # shared by every query at these feet
+        hit = _EDGES[id(poly)] = (poly, edges, outward, offsets, inward)
+    return hit[1], hit[2], hit[3], hit[4]
+
+
 #: (id(model), the soles' corners) -> (model, polygon): the feet rarely move between queries
 #: (a whole-body IK keeps them where they stand), and qhull costs ~1 ms
 _POLYGONS: dict[tuple[int, bytes], tuple[Any, FloatArray]] = {}
@@ -87,7 +112,10 @@ def support_polygon(robot: Any, q: Any) -> FloatArray:
     poses = robot.frame_poses(q, list(robot.feet.values()))
     for side, frame in robot.feet.items():
         pose = poses[frame]
-        local = np.c_[sole_corners(robot, side), np.zeros(4)]
+        key = (id(robot.model), side)
+        if key not in _SOLES_3D:  # the corners at z = 0 in the sole frame, made once
+            _SOLES_3D[key] = (robot.model, np.c_[sole_corners(robot, side), np.zeros(4)])
+        local = _SOLES_3D[key][1]
         corners.append((local @ pose[:3, :3].T + pose[:3, 3])[:, :2])
     points = np.vstack(corners)
     key = (id(robot.model), points.tobytes())
@@ -107,10 +135,8 @@ def support_halfplanes(robot: Any, q: Any) -> tuple[FloatArray, FloatArray]:
     ``A`` (K, 2) holds the edges' unit outward normals, ``b`` (K,) their offsets [m]; a point is
     ``d`` inside every edge iff ``A c <= b - d``.
     """
-    poly = support_polygon(robot, q)
-    edges = np.roll(poly, -1, axis=0) - poly
-    normals = np.c_[edges[:, 1], -edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]
-    return normals, np.einsum("ij,ij->i", normals, poly)
+    _, normals, offsets, _ = _edges(support_polygon(robot, q))
+    return normals, offsets
 
 
 def check_payload(payload: Any) -> tuple[float, FloatArray] | None:
@@ -151,8 +177,7 @@ def balance_margin(robot: Any, q: Any, com: FloatArray | None = None, payload: A
     """
     poly = support_polygon(robot, q)
     c = (center_of_mass(robot, q, payload) if com is None else np.asarray(com, dtype=float))[:2]
-    edges = np.roll(poly, -1, axis=0) - poly
-    normals = np.c_[-edges[:, 1], edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]  # inward
+    edges, _, _, normals = _edges(poly)  # inward normals
     signed = np.einsum("ij,ij->i", c - poly, normals)
     if np.all(signed >= 0.0):
         return float(signed.min())
