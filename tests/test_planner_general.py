@@ -56,6 +56,16 @@ EXPERIMENTS = [
     "experiments/scenarios/heldout38/planner_heldout38.yaml",
     "experiments/scenarios/heldout39/planner_heldout39.yaml",
     "experiments/scenarios/heldout40/planner_heldout40.yaml",
+    "experiments/scenarios/heldout41/planner_heldout41.yaml",
+    "experiments/scenarios/heldout42/planner_heldout42.yaml",
+    "experiments/scenarios/heldout43/planner_heldout43.yaml",
+    "experiments/scenarios/heldout44/planner_heldout44.yaml",
+    "experiments/scenarios/heldout45/planner_heldout45.yaml",
+    "experiments/scenarios/heldout46/planner_heldout46.yaml",
+    "experiments/scenarios/heldout47/planner_heldout47.yaml",
+    "experiments/scenarios/heldout48/planner_heldout48.yaml",
+    "experiments/scenarios/heldout49/planner_heldout49.yaml",
+    "experiments/scenarios/heldout50/planner_heldout50.yaml",
 ]
 
 
