@@ -22,8 +22,8 @@ from graspbench.harness.report import rate_cell
 
 #: the first set drawn and committed before any run of it (heldout19-22 were run once on the
 #: planner before its light-envelope round, heldout23 on after it; heldout20's committed table is
-#: a re-run after that round, which planned one more of its poses: of heldout19-40's 1,760
-#: poses, 1,667 planned at their only or first run)
+#: a re-run after that round, which planned one more of its poses: of heldout19-50's 2,560
+#: poses, 2,417 planned at their only or first run)
 FIRST_UNSEEN = 19
 _SET = re.compile(r"^planner_(general|heldout(\d*))\.csv$")
 
