@@ -44,7 +44,7 @@ not adjacent touch each other (the palm included). The accepted grasp records it
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable, Mapping
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -244,7 +244,7 @@ class _Sweep:
         """Whether the probe at :attr:`q` proves the outcome at ``q`` (see the class)."""
         return self.untested(q, ()) == []
 
-    def untested(self, q: FloatArray, tested: Iterable[str]) -> list[str] | None:
+    def untested(self, q: FloatArray, tested: Collection[str]) -> list[str] | None:
         """The links of ``tested`` whose collision test at ``q`` the probe does not prove.
 
         ``tested``: guard links, whose only part in a step's outcome is their collision test
@@ -259,7 +259,6 @@ class _Sweep:
         dq = np.abs(q - self.q)
         moved = np.flatnonzero(dq)
         key, dq = moved.tobytes(), dq[moved]
-        tested = set(tested)
         rest: list[str] = []
         later: list[tuple[str, float]] = []  # the guards, with how far each may move
         for link in [*self.known, *self.lazy]:
@@ -335,17 +334,9 @@ def links_in_environment(
         return None
     col = _collision()
     geoms = col.link_geometries(robot, q, links)
-    if not geoms:
-        return None
-    # the box test of collision.collide for every pair at once (the same comparisons of the
-    # same floats); fcl tests only the pairs whose boxes meet, link by link as before
-    a = np.array([g.obj.box() for g in geoms])
-    b = np.array([e.box() for e in environment])
-    apart = (
-        (a[:, None, 0] > b[None, :, 3]) | (a[:, None, 1] > b[None, :, 4])
-        | (a[:, None, 2] > b[None, :, 5]) | (b[None, :, 0] > a[:, None, 3])
-        | (b[None, :, 1] > a[:, None, 4]) | (b[None, :, 2] > a[:, None, 5])
-    )  # fmt: skip
+    # collide's box test for every pair at once; fcl tests only the pairs whose boxes meet,
+    # link by link as before
+    apart = col.boxes_apart([g.obj for g in geoms], environment)
     for i, j in zip(*np.nonzero(~apart), strict=True):  # by link, then by object, as before
         if col.collide(geoms[i].obj, environment[j]):
             return str(geoms[i].link)
@@ -588,9 +579,7 @@ def _close_contact(
         qq[i] = value
         return robot.apply_couplings(qq)
 
-    # make_room's lower bound [m] of each yielding link's distance where it last made room, and
-    # each yielding link's own proof, from the probe that last measured it
-    room: dict[str, float] = {}
+    # each yielding link's own proof, from the probe that last measured it (make_room's)
     room_proofs: dict[str, _Sweep] = {}
     yielding = [] if later is None else [later.link, *carried_by(robot, guard, later.joint)]
 
@@ -615,9 +604,6 @@ def _close_contact(
                         {lk: _Sweep(scene, qq, {lk: (each[lk], threshold)}) for lk in need}
                     )
             if clear:
-                if SKIP_AHEAD:
-                    room.clear()
-                    room.update({lk: room_proofs[lk].lower(qq, lk) for lk in yielding})
                 return True
             nxt = base[k] - later.direction * step
             if not lo[k] <= nxt <= hi[k]:
@@ -626,17 +612,21 @@ def _close_contact(
         return False
 
     def sweep(qq: FloatArray, d: Any) -> _Sweep | None:
-        """What the probe at ``qq`` (contact distance ``d``) proves about the next steps."""
+        """What the probe at ``qq`` (contact distance ``d``) proves about the next steps.
+
+        ``qq`` is where make_room last made room (it runs before every probe but the first):
+        each yielding link's bound there, from its own proof; before it, measured when needed.
+        """
         if not SKIP_AHEAD:
             return None
         known = {c.link: (float(d.distance), threshold)}
         lazy = {lk: (0.0, False) for lk in guard if lk not in known and lk not in yielding}
-        if later is not None:  # their bounds from make_room there, or measured when needed
+        if later is not None:
             for lk in yielding:
-                if not room:
-                    lazy[lk] = (threshold, True)
+                if lk in room_proofs:
+                    known[lk] = (room_proofs[lk].lower(qq, lk), threshold)
                 else:
-                    known[lk] = (room[lk], threshold)
+                    lazy[lk] = (threshold, True)
         return _Sweep(scene, qq, known, lazy)
 
     opening = float(p["open"]) if open_by is None else float(open_by)
@@ -651,7 +641,7 @@ def _close_contact(
             return None  # the finger still touches the object when fully open
         opening = min(2.0 * opening + step, widest)
     proof = sweep(at(value), d)
-    tested = [lk for lk in guard if lk not in yielding]  # guards only: a collision test each
+    tested = frozenset(guard) - set(yielding)  # guards only: a collision test each
     while True:
         scene.count("closing_steps")
         nxt = value + s * step

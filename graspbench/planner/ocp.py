@@ -24,20 +24,20 @@ from numpy.typing import ArrayLike, NDArray
 
 from graspbench.exceptions import ModelError
 
+FloatArray = NDArray[np.float64]
 
-def cross3(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
+
+def cross3(a: ArrayLike, b: ArrayLike) -> FloatArray:
     """``numpy.cross`` of two 3-vectors, to the bit, without its array machinery.
 
     The same products and differences (``a1 b2 - a2 b1``, ...), each rounded as numpy rounds
-    them; a tenth of ``numpy.cross``'s time on 3-vectors, which the planner takes by the
-    hundred thousand (faces, GRC frames, point-triangle distances).
+    them; a sixth of ``numpy.cross``'s time on 3-vectors (1.7 against 11 us), which the
+    planner takes by the hundred thousand (faces, GRC frames, point-triangle distances).
     """
     a0, a1, a2 = (float(x) for x in np.asarray(a, dtype=float))
     b0, b1, b2 = (float(x) for x in np.asarray(b, dtype=float))
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
-
-FloatArray = NDArray[np.float64]
 
 #: relative eigenvalue gap under which two principal axes count as one degenerate subspace
 _DEGENERATE = 0.05

@@ -38,7 +38,8 @@ def _require_feet(robot: Any) -> None:
         raise ModelError(f"robot {robot.name!r} has no feet: balance applies to humanoids only")
 
 
-_SOLES: dict[tuple[int, str], tuple[Any, FloatArray]] = {}  # (id(model), side) -> (model, xy)
+#: (id(model), side) -> (model, the sole's corners (4, 2), the same at z = 0 (4, 3))
+_SOLES: dict[tuple[int, str], tuple[Any, FloatArray, FloatArray]] = {}
 
 
 def _sole_rectangle(robot: Any, side: str) -> FloatArray:
@@ -69,14 +70,19 @@ def sole_corners(robot: Any, side: str) -> FloatArray:
     _require_feet(robot)
     if side not in robot.feet:
         raise ModelError(f"robot {robot.name!r}: no foot {side!r}; feet: {sorted(robot.feet)}")
+    return _sole(robot, side)[1]
+
+
+def _sole(robot: Any, side: str) -> tuple[Any, FloatArray, FloatArray]:
+    """The ``_SOLES`` entry of a foot: (model, corners (4, 2), corners at z = 0 (4, 3))."""
     key = (id(robot.model), side)
     if key not in _SOLES:  # the model is kept with its entry, so its id stays unique
-        _SOLES[key] = (robot.model, _sole_rectangle(robot, side))
-    return _SOLES[key][1]
+        xy = _sole_rectangle(robot, side)
+        xyz = np.c_[xy, np.zeros(4)]
+        xyz.setflags(write=False)
+        _SOLES[key] = (robot.model, xy, xyz)
+    return _SOLES[key]
 
-
-#: (id(model), side) -> (model, the sole's corners (4, 3) at z = 0 in its frame)
-_SOLES_3D: dict[tuple[int, str], tuple[Any, FloatArray]] = {}
 
 #: id(polygon) -> (polygon, its edges, unit outward normals, offsets, unit inward normals):
 #: a cached polygon (:data:`_POLYGONS`) is met again at every query with the feet where they were
@@ -112,10 +118,7 @@ def support_polygon(robot: Any, q: Any) -> FloatArray:
     poses = robot.frame_poses(q, list(robot.feet.values()))
     for side, frame in robot.feet.items():
         pose = poses[frame]
-        key = (id(robot.model), side)
-        if key not in _SOLES_3D:  # the corners at z = 0 in the sole frame, made once
-            _SOLES_3D[key] = (robot.model, np.c_[sole_corners(robot, side), np.zeros(4)])
-        local = _SOLES_3D[key][1]
+        local = _sole(robot, side)[2]  # the sole's corners at z = 0 in its frame
         corners.append((local @ pose[:3, :3].T + pose[:3, 3])[:, :2])
     points = np.vstack(corners)
     key = (id(robot.model), points.tobytes())

@@ -691,6 +691,17 @@ def _apart(ba: tuple[float, ...], bb: tuple[float, ...]) -> bool:
     )  # fmt: skip
 
 
+def boxes_apart(a: Sequence[CollisionObject], b: Sequence[CollisionObject]) -> NDArray[np.bool_]:
+    """(len(a), len(b)): :func:`_apart` for every pair at once (the same comparisons, floats)."""
+    ba = np.array([o.box() for o in a]).reshape(-1, 6)
+    bb = np.array([o.box() for o in b]).reshape(-1, 6)
+    return (
+        (ba[:, None, 0] > bb[None, :, 3]) | (ba[:, None, 1] > bb[None, :, 4])
+        | (ba[:, None, 2] > bb[None, :, 5]) | (bb[None, :, 0] > ba[:, None, 3])
+        | (bb[None, :, 1] > ba[:, None, 4]) | (bb[None, :, 2] > ba[:, None, 5])
+    )  # fmt: skip
+
+
 def collide(a: CollisionObject, b: CollisionObject) -> bool:
     """True if ``a`` and ``b`` touch or overlap (fcl collision test, no distance).
 
